@@ -1,0 +1,49 @@
+# The sample registry's one verb. samples/registry.cmake calls it once per sample:
+#
+#   lit_sample(NN id "Title" "Lecture slide")
+#
+# and it creates the executable bin/NN_id from samples/NN_id/NN_id.cpp, its test
+# tests/samples/NN_id_test.cpp (when present) as ctest tests, and its line in the registry
+# file the docs index is generated from.
+
+set_property(GLOBAL PROPERTY LIT_REGISTRY "")
+
+function(lit_sample number id title slide)
+    set(name ${number}_${id})
+    set(dir ${PROJECT_SOURCE_DIR}/samples/${name})
+    if(NOT EXISTS ${dir}/${name}.cpp)
+        message(FATAL_ERROR "registry: ${dir}/${name}.cpp does not exist")
+    endif()
+    add_executable(${name} ${dir}/${name}.cpp)
+    target_include_directories(${name} PRIVATE ${dir})
+    target_link_libraries(${name} PRIVATE lit_framework)
+    target_compile_definitions(${name} PRIVATE
+        LIT_SAMPLE_ID="${name}" LIT_SAMPLE_TITLE="${title}" LIT_SAMPLE_SLIDE="${slide}")
+    add_dependencies(${name} shaders)
+
+    set(test_source ${PROJECT_SOURCE_DIR}/tests/samples/${name}_test.cpp)
+    if(LIT_BUILD_TESTS AND EXISTS ${test_source})
+        add_executable(${name}_test ${test_source})
+        target_include_directories(${name}_test PRIVATE ${dir})
+        target_link_libraries(${name}_test PRIVATE lit_harness GTest::gtest_main)
+        target_compile_definitions(${name}_test PRIVATE LIT_SAMPLE_ID="${name}")
+        add_dependencies(${name}_test ${name})
+        gtest_discover_tests(${name}_test
+            TEST_PREFIX "${name}."
+            DISCOVERY_MODE PRE_TEST
+            PROPERTIES ENVIRONMENT "${LIT_TEST_ENVIRONMENT}" LABELS "sample")
+    endif()
+
+    string(JSON entry SET "{}" number "\"${number}\"")
+    string(JSON entry SET "${entry}" id "\"${name}\"")
+    string(JSON entry SET "${entry}" title "\"${title}\"")
+    string(JSON entry SET "${entry}" slide "\"${slide}\"")
+    set_property(GLOBAL APPEND PROPERTY LIT_REGISTRY "${entry}")
+endfunction()
+
+# <build dir>/registry.json: the samples in registry order, for the docs generator.
+function(lit_write_registry)
+    get_property(entries GLOBAL PROPERTY LIT_REGISTRY)
+    list(JOIN entries ",\n  " body)
+    file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/registry.json CONTENT "[\n  ${body}\n]\n")
+endfunction()

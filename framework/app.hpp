@@ -1,0 +1,105 @@
+// The sample interface and the frame loop that runs it, headless or in a window.
+//
+// A sample declares its parameters, creates its pipelines and meshes in setup(), and records
+// its draws in draw(). Everything else (device, targets, swapchain, command buffers, frames in
+// flight, readback, the command line) belongs to the framework.
+#pragma once
+
+#include "camera.hpp"
+#include "descriptors.hpp"
+#include "mesh.hpp"
+#include "params.hpp"
+#include "pipeline.hpp"
+#include "shared.h"
+
+#include <memory>
+
+namespace lit {
+
+// One line of the sample registry (samples/registry.cmake), compiled into each sample.
+struct SampleInfo {
+    const char* id;    // "01_unlit"
+    const char* title; // "Without Lighting or Color"
+    const char* slide; // the lecture slide(s) it comes from
+};
+
+// What setup() may create. Pipelines made here draw into the frame's target and have the
+// frame's Scene block bound at set 0.
+class Renderer {
+public:
+    Renderer(const Context& ctx, TargetFormats formats);
+
+    const Context& context() const { return ctx_; }
+    Pipeline pipeline(const PipelineDesc& desc) const;
+    Mesh mesh(const MeshData& data) const { return Mesh(ctx_, data); }
+    DescriptorSets descriptors(std::vector<BindingDesc> bindings) const {
+        return DescriptorSets(ctx_, std::move(bindings));
+    }
+
+    DescriptorSets& scene_sets() { return scene_; }
+
+private:
+    const Context& ctx_;
+    TargetFormats formats_;
+    DescriptorSets scene_;
+};
+
+// One frame being recorded. The main pass has begun when draw() is called, with a viewport
+// covering the whole target.
+struct Frame {
+    VkCommandBuffer cmd;
+    uint32_t slot;     // which frame in flight: index for per-frame resources
+    uint64_t number;   // frames rendered before this one
+    float time;        // seconds; fixed by --time, so a headless frame is reproducible
+    VkExtent2D extent; // of the target
+    const OrbitCamera& camera;
+    gpu::Scene& scene; // uploaded after draw() returns; eye and time are already filled in
+    VkDescriptorSet scene_set;
+
+    float aspect() const { return float(extent.width) / float(extent.height); }
+
+    // The i-th of n equal side-by-side panels, for samples that compare variants.
+    VkRect2D column(uint32_t i, uint32_t n) const;
+    // Restricts drawing to `area`, with OpenGL's y-up orientation (a flipped viewport).
+    void viewport(VkRect2D area) const;
+
+    // Binds `pipeline` and the Scene block at set 0.
+    void bind(const Pipeline& pipeline) const;
+    // Pushes the transforms of an object drawn at `model` through the camera, for a viewport of
+    // the given aspect ratio.
+    void push(const Pipeline& pipeline, const glm::mat4& model, float viewport_aspect) const;
+};
+
+class Sample {
+public:
+    virtual ~Sample() = default;
+
+    // Registers the sample's parameters; called before the command line is read.
+    virtual void declare(Params&) {}
+    // Creates pipelines, meshes and descriptor sets, once the device exists.
+    virtual void setup(Renderer&) = 0;
+    // Records work that must happen before the main pass (compute, shadow maps).
+    virtual void prepare(Frame&) {}
+    // Records the main pass.
+    virtual void draw(Frame&) = 0;
+
+    OrbitCamera camera;                        // as set by the constructor: what R resets to
+    glm::vec3 background{0.08f, 0.08f, 0.10f}; // the target's clear colour
+    VkExtent2D size{800, 600};                 // frame size unless --size says otherwise
+};
+
+// The sample is made twice: once to read its parameters for the command line, and once inside
+// the device's lifetime, so its GPU resources are destroyed before the device is.
+using SampleFactory = std::unique_ptr<Sample> (*)();
+int run(int argc, char** argv, const SampleInfo& info, SampleFactory make);
+
+#ifdef LIT_SAMPLE_ID // defined by lit_sample() for each sample's executable
+// The main() of every sample: `return lit::run<MySample>(argc, argv);`.
+template <typename S>
+int run(int argc, char** argv) {
+    return run(argc, argv, SampleInfo{LIT_SAMPLE_ID, LIT_SAMPLE_TITLE, LIT_SAMPLE_SLIDE},
+               [] { return std::unique_ptr<Sample>(new S()); });
+}
+#endif
+
+} // namespace lit

@@ -1,0 +1,27 @@
+// The orbit camera every sample uses: it circles `target` at `distance`, looking at it.
+#pragma once
+
+#include <glm/glm.hpp>
+
+namespace lit {
+
+struct OrbitCamera {
+    glm::vec3 target{0.0f};
+    float yaw = 0.0f;   // radians around +Y; 0 looks down -Z from +Z
+    float pitch = 0.0f; // radians above the target's horizontal plane
+    float distance = 4.0f;
+    float fov_y = 0.7854f; // 45 degrees
+    float near_plane = 0.1f;
+    float far_plane = 100.0f;
+
+    glm::vec3 eye() const;
+    glm::mat4 view() const;
+    // Vulkan depth range [0, 1]; the framework's flipped viewport keeps OpenGL's y-up NDC.
+    glm::mat4 projection(float aspect) const;
+
+    void orbit(float d_yaw, float d_pitch);
+    void zoom(float factor);
+    void pan(float dx, float dy); // in units of the distance to the target
+};
+
+} // namespace lit

@@ -1,0 +1,68 @@
+// The Vulkan instance, device and queue every sample runs on, plus the validation-message count.
+#pragma once
+
+#include "vk.hpp"
+
+#include <atomic>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace lit {
+
+struct ContextOptions {
+    bool validation = false;                      // VK_LAYER_KHRONOS_validation + sync validation
+    std::vector<const char*> instance_extensions; // e.g. what GLFW needs for a surface
+    bool need_swapchain = false;
+};
+
+class Context {
+public:
+    explicit Context(const ContextOptions& options);
+    ~Context();
+    Context(const Context&) = delete;
+    Context& operator=(const Context&) = delete;
+
+    VkInstance instance() const { return instance_; }
+    VkPhysicalDevice physical_device() const { return physical_device_; }
+    VkDevice device() const { return device_; }
+    VkQueue queue() const { return queue_; }
+    uint32_t queue_family() const { return queue_family_; }
+    const VkPhysicalDeviceProperties& properties() const { return properties_; }
+    const std::string& device_name() const { return device_name_; }
+
+    // Validation messages (warnings and errors) seen so far; any makes the sample fail.
+    static int validation_messages() { return messages_.load(); }
+
+    uint32_t memory_type(uint32_t type_bits, VkMemoryPropertyFlags wanted) const;
+
+    // Records with `record`, submits, and waits: for uploads and one-off work, not per frame.
+    void submit_now(const std::function<void(VkCommandBuffer)>& record) const;
+
+    // True when the queue family can present to `surface` (window mode).
+    bool can_present(VkSurfaceKHR surface) const;
+
+    UniqueCommandPool make_command_pool() const;
+    UniqueFence make_fence(bool signalled) const;
+    UniqueSemaphore make_semaphore() const;
+
+private:
+    static VKAPI_ATTR VkBool32 VKAPI_CALL on_message(VkDebugUtilsMessageSeverityFlagBitsEXT,
+                                                     VkDebugUtilsMessageTypeFlagsEXT,
+                                                     const VkDebugUtilsMessengerCallbackDataEXT*,
+                                                     void*);
+    static inline std::atomic<int> messages_{0};
+
+    VkInstance instance_ = VK_NULL_HANDLE;
+    VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+    VkPhysicalDevice physical_device_ = VK_NULL_HANDLE;
+    VkDevice device_ = VK_NULL_HANDLE;
+    VkQueue queue_ = VK_NULL_HANDLE;
+    uint32_t queue_family_ = 0;
+    VkPhysicalDeviceProperties properties_{};
+    VkPhysicalDeviceMemoryProperties memory_{};
+    std::string device_name_;
+    UniqueCommandPool upload_pool_;
+};
+
+} // namespace lit

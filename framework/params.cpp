@@ -1,0 +1,165 @@
+#include "params.hpp"
+
+#include "vk.hpp"
+
+#include <charconv>
+#include <sstream>
+
+namespace lit {
+
+namespace {
+
+bool parse_float(std::string_view text, float& out) {
+    auto [end, err] = std::from_chars(text.data(), text.data() + text.size(), out);
+    return err == std::errc() && end == text.data() + text.size() && std::isfinite(out);
+}
+
+std::string range_text(const Param& p) {
+    std::ostringstream s;
+    s << p.min << ".." << p.max;
+    return s.str();
+}
+
+} // namespace
+
+Param& Params::push(Param p) {
+    params_.push_back(std::move(p));
+    params_.back().default_text = format(params_.back());
+    return params_.back();
+}
+
+void Params::add(std::string name, float& value, float min, float max, std::string help) {
+    push({std::move(name), std::move(help), Param::Kind::Float, &value, min, max, {}});
+}
+
+void Params::add(std::string name, int& value, int min, int max, std::string help) {
+    push({std::move(name), std::move(help), Param::Kind::Int, &value, float(min), float(max), {}});
+}
+
+void Params::add(std::string name, bool& value, std::string help) {
+    push({std::move(name), std::move(help), Param::Kind::Bool, &value, 0, 1, {}});
+}
+
+void Params::add(std::string name, glm::vec3& value, float min, float max, std::string help) {
+    push({std::move(name), std::move(help), Param::Kind::Vec3, &value, min, max, {}});
+}
+
+void Params::add_color(std::string name, glm::vec3& value, std::string help) {
+    push({std::move(name), std::move(help), Param::Kind::Color, &value, 0, 1, {}});
+}
+
+std::string Params::format(const Param& p) {
+    std::ostringstream s;
+    switch (p.kind) {
+    case Param::Kind::Float:
+        s << *std::get<float*>(p.value);
+        break;
+    case Param::Kind::Int:
+        s << *std::get<int*>(p.value);
+        break;
+    case Param::Kind::Bool:
+        s << (*std::get<bool*>(p.value) ? "on" : "off");
+        break;
+    case Param::Kind::Vec3:
+    case Param::Kind::Color: {
+        const glm::vec3& v = *std::get<glm::vec3*>(p.value);
+        s << v.x << ',' << v.y << ',' << v.z;
+        break;
+    }
+    }
+    return s.str();
+}
+
+void Params::set(const std::string& assignment) {
+    const auto eq = assignment.find('=');
+    if (eq == std::string::npos || eq == 0)
+        throw UsageError("--set expects name=value, got '" + assignment + "'");
+    const std::string name = assignment.substr(0, eq);
+    const std::string text = assignment.substr(eq + 1);
+    Param* param = nullptr;
+    for (Param& p : params_)
+        if (p.name == name)
+            param = &p;
+    if (!param)
+        throw UsageError("--set: unknown parameter '" + name + "' (see --help)");
+    auto bad = [&](const std::string& why) {
+        return UsageError("--set " + name + "=" + text + ": " + why);
+    };
+    auto in_range = [&](float v) { return v >= param->min && v <= param->max; };
+
+    switch (param->kind) {
+    case Param::Kind::Float: {
+        float v;
+        if (!parse_float(text, v))
+            throw bad("not a number");
+        if (!in_range(v))
+            throw bad("out of range " + range_text(*param));
+        *std::get<float*>(param->value) = v;
+        break;
+    }
+    case Param::Kind::Int: {
+        int v;
+        auto [end, err] = std::from_chars(text.data(), text.data() + text.size(), v);
+        if (err != std::errc() || end != text.data() + text.size())
+            throw bad("not an integer");
+        if (!in_range(float(v)))
+            throw bad("out of range " + range_text(*param));
+        *std::get<int*>(param->value) = v;
+        break;
+    }
+    case Param::Kind::Bool:
+        if (text == "on" || text == "true" || text == "1")
+            *std::get<bool*>(param->value) = true;
+        else if (text == "off" || text == "false" || text == "0")
+            *std::get<bool*>(param->value) = false;
+        else
+            throw bad("expected on/off, true/false or 1/0");
+        break;
+    case Param::Kind::Vec3:
+    case Param::Kind::Color: {
+        glm::vec3 v;
+        std::string_view rest = text;
+        for (int i = 0; i < 3; ++i) {
+            auto comma = rest.find(',');
+            if ((i < 2) != (comma != std::string_view::npos) ||
+                !parse_float(rest.substr(0, comma), v[i]))
+                throw bad("expected three numbers x,y,z");
+            if (!in_range(v[i]))
+                throw bad("component out of range " + range_text(*param));
+            rest = comma == std::string_view::npos ? std::string_view{} : rest.substr(comma + 1);
+        }
+        *std::get<glm::vec3*>(param->value) = v;
+        break;
+    }
+    }
+}
+
+std::string Params::describe() const {
+    if (params_.empty())
+        return "";
+    std::ostringstream s;
+    s << "Parameters (--set name=value):\n";
+    for (const Param& p : params_) {
+        std::string kind;
+        switch (p.kind) {
+        case Param::Kind::Float:
+        case Param::Kind::Int:
+            kind = range_text(p);
+            break;
+        case Param::Kind::Bool:
+            kind = "on|off";
+            break;
+        case Param::Kind::Vec3:
+            kind = "x,y,z in " + range_text(p);
+            break;
+        case Param::Kind::Color:
+            kind = "r,g,b in 0..1";
+            break;
+        }
+        s << "  " << p.name << "  (" << kind << ", default " << p.default_text << ")\n      "
+          << p.help << "\n";
+    }
+    return s.str();
+}
+
+} // namespace lit

@@ -1,0 +1,159 @@
+#include "window.hpp"
+
+#define GLFW_INCLUDE_VULKAN
+#include <GLFW/glfw3.h>
+
+#include <algorithm>
+
+namespace lit {
+
+namespace {
+
+std::string glfw_error() {
+    const char* description = nullptr;
+    glfwGetError(&description);
+    return description ? description : "unknown GLFW error";
+}
+
+} // namespace
+
+Window::Window(const std::string& title, VkExtent2D size) {
+    if (!glfwInit())
+        throw Error("cannot open a window: " + glfw_error());
+    if (!glfwVulkanSupported()) {
+        glfwTerminate();
+        throw Error("cannot open a window: GLFW finds no Vulkan loader");
+    }
+    glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
+    window_ = glfwCreateWindow(int(size.width), int(size.height), title.c_str(), nullptr, nullptr);
+    if (!window_) {
+        std::string why = glfw_error();
+        glfwTerminate();
+        throw Error("cannot open a window: " + why);
+    }
+}
+
+Window::~Window() {
+    glfwDestroyWindow(window_);
+    glfwTerminate();
+}
+
+VkExtent2D Window::framebuffer_size() const {
+    int w = 0, h = 0;
+    glfwGetFramebufferSize(window_, &w, &h);
+    return {uint32_t(std::max(w, 0)), uint32_t(std::max(h, 0))};
+}
+
+bool Window::should_close() const {
+    return glfwWindowShouldClose(window_);
+}
+
+void Window::set_title(const std::string& title) {
+    glfwSetWindowTitle(window_, title.c_str());
+}
+
+std::vector<const char*> Window::instance_extensions() {
+    uint32_t count = 0;
+    const char** names = glfwGetRequiredInstanceExtensions(&count);
+    if (!names)
+        throw Error("cannot open a window: " + glfw_error());
+    return {names, names + count};
+}
+
+Surface::Surface(const Context& ctx, const Window& window) : instance_(ctx.instance()) {
+    check(glfwCreateWindowSurface(instance_, window.handle(), nullptr, &surface_),
+          "glfwCreateWindowSurface");
+    if (!ctx.can_present(surface_)) {
+        vkDestroySurfaceKHR(instance_, surface_, nullptr);
+        throw Error(ctx.device_name() + " cannot present to this window");
+    }
+}
+
+Surface::~Surface() {
+    vkDestroySurfaceKHR(instance_, surface_, nullptr);
+}
+
+Swapchain::Swapchain(const Context& ctx, VkSurfaceKHR surface, VkPresentModeKHR mode)
+    : ctx_(ctx), surface_(surface), mode_(mode) {
+    uint32_t count = 0;
+    vkGetPhysicalDeviceSurfaceFormatsKHR(ctx.physical_device(), surface, &count, nullptr);
+    std::vector<VkSurfaceFormatKHR> formats(count);
+    vkGetPhysicalDeviceSurfaceFormatsKHR(ctx.physical_device(), surface, &count, formats.data());
+    if (formats.empty())
+        throw Error("the window surface offers no formats");
+    // A UNORM format shows the shader's output values unchanged, exactly as the headless PNG
+    // stores them, so a window frame and a headless frame can be compared.
+    format_ = formats[0].format;
+    color_space_ = formats[0].colorSpace;
+    for (const auto& f : formats)
+        if (f.format == VK_FORMAT_B8G8R8A8_UNORM || f.format == VK_FORMAT_R8G8B8A8_UNORM) {
+            format_ = f.format;
+            color_space_ = f.colorSpace;
+            break;
+        }
+
+    vkGetPhysicalDeviceSurfacePresentModesKHR(ctx.physical_device(), surface, &count, nullptr);
+    std::vector<VkPresentModeKHR> modes(count);
+    vkGetPhysicalDeviceSurfacePresentModesKHR(ctx.physical_device(), surface, &count, modes.data());
+    if (std::find(modes.begin(), modes.end(), mode_) == modes.end())
+        mode_ = VK_PRESENT_MODE_FIFO_KHR; // the one mode every surface supports
+}
+
+bool Swapchain::resize(VkExtent2D size) {
+    VkSurfaceCapabilitiesKHR caps;
+    check(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(ctx_.physical_device(), surface_, &caps),
+          "vkGetPhysicalDeviceSurfaceCapabilitiesKHR");
+    VkExtent2D extent = caps.currentExtent.width != UINT32_MAX ? caps.currentExtent : size;
+    extent.width = std::clamp(extent.width, caps.minImageExtent.width, caps.maxImageExtent.width);
+    extent.height =
+        std::clamp(extent.height, caps.minImageExtent.height, caps.maxImageExtent.height);
+    if (extent.width == 0 || extent.height == 0)
+        return false;
+
+    uint32_t image_count = caps.minImageCount + 1;
+    if (caps.maxImageCount)
+        image_count = std::min(image_count, caps.maxImageCount);
+    readable_ = caps.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+    VkSwapchainKHR old = swapchain_;
+    VkSwapchainCreateInfoKHR info{
+        .sType = VK_STRUCTURE_TYPE_SWAPCHAIN_CREATE_INFO_KHR,
+        .surface = surface_,
+        .minImageCount = image_count,
+        .imageFormat = format_,
+        .imageColorSpace = color_space_,
+        .imageExtent = extent,
+        .imageArrayLayers = 1,
+        .imageUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT |
+                      (readable_ ? VkImageUsageFlags(VK_IMAGE_USAGE_TRANSFER_SRC_BIT) : 0u),
+        .imageSharingMode = VK_SHARING_MODE_EXCLUSIVE,
+        .preTransform = caps.currentTransform,
+        .compositeAlpha = VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR,
+        .presentMode = mode_,
+        .clipped = VK_TRUE,
+        .oldSwapchain = old};
+    VkSwapchainKHR created;
+    check(vkCreateSwapchainKHR(ctx_.device(), &info, nullptr, &created), "vkCreateSwapchainKHR");
+    // The caller has waited for the device to be idle, so the old images are no longer in use.
+    views_.clear();
+    render_done_.clear();
+    swapchain_ = {ctx_.device(), created};
+    extent_ = extent;
+
+    vkGetSwapchainImagesKHR(ctx_.device(), created, &image_count, nullptr);
+    images_.resize(image_count);
+    vkGetSwapchainImagesKHR(ctx_.device(), created, &image_count, images_.data());
+    for (VkImage image : images_) {
+        VkImageViewCreateInfo view{.sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO,
+                                   .image = image,
+                                   .viewType = VK_IMAGE_VIEW_TYPE_2D,
+                                   .format = format_,
+                                   .subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1}};
+        VkImageView handle;
+        check(vkCreateImageView(ctx_.device(), &view, nullptr, &handle), "vkCreateImageView");
+        views_.emplace_back(ctx_.device(), handle);
+        render_done_.push_back(ctx_.make_semaphore());
+    }
+    return true;
+}
+
+} // namespace lit

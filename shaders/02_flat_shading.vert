@@ -1,0 +1,17 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+#include "shared.h"
+
+layout(location = LIT_LOC_POSITION) in vec3 position;
+layout(location = LIT_LOC_COLOR) in vec4 color;
+layout(push_constant) uniform Push { Draw draw; };
+
+// docs:begin flat-out
+// `flat`: the rasterizer hands every fragment the provoking vertex's value, unblended.
+layout(location = 0) flat out vec3 v_color;
+// docs:end flat-out
+
+void main() {
+    v_color = color.rgb;
+    gl_Position = draw.mvp * vec4(position, 1.0);
+}

@@ -1,0 +1,73 @@
+#include "harness.hpp"
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <sstream>
+#include <sys/wait.h>
+
+namespace lit::test {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string quote(const std::string& s) {
+    std::string q = "'";
+    for (char c : s)
+        q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+}
+
+std::string slurp(const fs::path& path) {
+    std::ifstream in(path);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+} // namespace
+
+fs::path artifact_dir(const std::string& id) {
+    fs::path dir = fs::path(LIT_ARTIFACT_DIR) / id;
+    fs::create_directories(dir);
+    return dir;
+}
+
+RunResult run(const std::string& id, const std::vector<std::string>& args) {
+    RunResult r;
+    const fs::path err_file = artifact_dir(id) / ("stderr." + std::to_string(getpid()));
+    r.command = quote((fs::path(LIT_BIN_DIR) / id).string());
+    for (const auto& a : args)
+        r.command += " " + quote(a);
+    FILE* pipe = popen((r.command + " 2>" + quote(err_file.string()) + " </dev/null").c_str(), "r");
+    if (!pipe)
+        throw std::runtime_error("cannot run " + r.command);
+    std::array<char, 4096> buf;
+    size_t n;
+    while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0)
+        r.out.append(buf.data(), n);
+    const int status = pclose(pipe);
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    r.err = slurp(err_file);
+    fs::remove(err_file);
+    return r;
+}
+
+check::Image render(const std::string& id, const std::string& tag,
+                    const std::vector<std::string>& args, const std::string& size) {
+    const fs::path output = artifact_dir(id) / (tag + ".png");
+    fs::remove(output);
+    std::vector<std::string> full{"--headless", "--validation", "--size",
+                                  size,         "--output",     output.string()};
+    full.insert(full.end(), args.begin(), args.end());
+    RunResult r = run(id, full);
+    EXPECT_EQ(r.exit_code, 0) << r.command << "\n" << r.err;
+    EXPECT_EQ(r.err.find("validation"), std::string::npos) << r.command << "\n" << r.err;
+    if (r.exit_code != 0 || !fs::exists(output))
+        return {};
+    return check::load_png(output);
+}
+
+} // namespace lit::test

@@ -1,0 +1,32 @@
+// Runs samples the way a user does (their executable, their command line) and hands the frame
+// to the checks. Every run is headless, with validation (core + synchronization) on.
+#pragma once
+
+#include "imagecheck.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace lit::test {
+
+struct RunResult {
+    int exit_code = -1;
+    std::string out, err;
+    std::filesystem::path output; // where --output pointed
+    std::string command;
+};
+
+// Runs bin/<id> with `args` and captures its exit code and output. No options are added.
+RunResult run(const std::string& id, const std::vector<std::string>& args);
+
+// Renders one headless frame of `id` at `size` with validation on, into
+// <build dir>/test-output/<id>/<tag>.png (kept for inspection), and loads it. A non-zero exit
+// or any validation message fails the calling test with the sample's stderr.
+check::Image render(const std::string& id, const std::string& tag,
+                    const std::vector<std::string>& args = {}, const std::string& size = "160x120");
+
+// Where failing tests leave their images: <build dir>/test-output/<id>.
+std::filesystem::path artifact_dir(const std::string& id);
+
+} // namespace lit::test
