@@ -35,13 +35,21 @@ fs::path artifact_dir(const std::string& id) {
     return dir;
 }
 
-RunResult run(const std::string& id, const std::vector<std::string>& args) {
+RunResult run(const std::string& id, const std::vector<std::string>& args, const RunEnv& env) {
     RunResult r;
     const fs::path err_file = artifact_dir(id) / ("stderr." + std::to_string(getpid()));
-    r.command = quote((fs::path(LIT_BIN_DIR) / id).string());
+    r.command = "env";
+    for (const auto& name : env.unset)
+        r.command += " -u " + quote(name);
+    for (const auto& assignment : env.set)
+        r.command += " " + quote(assignment);
+    r.command += " " + quote((fs::path(LIT_BIN_DIR) / id).string());
     for (const auto& a : args)
         r.command += " " + quote(a);
-    FILE* pipe = popen((r.command + " 2>" + quote(err_file.string()) + " </dev/null").c_str(), "r");
+    std::string shell = r.command + " 2>" + quote(err_file.string()) + " </dev/null";
+    if (!env.cwd.empty())
+        shell = "cd " + quote(env.cwd.string()) + " && " + shell;
+    FILE* pipe = popen(shell.c_str(), "r");
     if (!pipe)
         throw std::runtime_error("cannot run " + r.command);
     std::array<char, 4096> buf;
@@ -55,8 +63,8 @@ RunResult run(const std::string& id, const std::vector<std::string>& args) {
     return r;
 }
 
-check::Image render(const std::string& id, const std::string& tag,
-                    const std::vector<std::string>& args, const std::string& size) {
+img::Image render(const std::string& id, const std::string& tag,
+                  const std::vector<std::string>& args, const std::string& size) {
     const fs::path output = artifact_dir(id) / (tag + ".png");
     fs::remove(output);
     std::vector<std::string> full{"--headless", "--validation", "--size",
@@ -67,7 +75,7 @@ check::Image render(const std::string& id, const std::string& tag,
     EXPECT_EQ(r.err.find("validation"), std::string::npos) << r.command << "\n" << r.err;
     if (r.exit_code != 0 || !fs::exists(output))
         return {};
-    return check::load_png(output);
+    return img::load_png(output);
 }
 
 } // namespace lit::test

@@ -17,14 +17,20 @@ struct RunResult {
     std::string command;
 };
 
+struct RunEnv {
+    std::vector<std::string> set;   // "NAME=value" added to the environment
+    std::vector<std::string> unset; // names removed from it
+    std::filesystem::path cwd;      // working directory (default: the test's)
+};
+
 // Runs bin/<id> with `args` and captures its exit code and output. No options are added.
-RunResult run(const std::string& id, const std::vector<std::string>& args);
+RunResult run(const std::string& id, const std::vector<std::string>& args, const RunEnv& env = {});
 
 // Renders one headless frame of `id` at `size` with validation on, into
 // <build dir>/test-output/<id>/<tag>.png (kept for inspection), and loads it. A non-zero exit
 // or any validation message fails the calling test with the sample's stderr.
-check::Image render(const std::string& id, const std::string& tag,
-                    const std::vector<std::string>& args = {}, const std::string& size = "160x120");
+img::Image render(const std::string& id, const std::string& tag,
+                  const std::vector<std::string>& args = {}, const std::string& size = "160x120");
 
 // Where failing tests leave their images: <build dir>/test-output/<id>.
 std::filesystem::path artifact_dir(const std::string& id);

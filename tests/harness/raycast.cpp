@@ -1,6 +1,8 @@
 #include "raycast.hpp"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <limits>
 
 namespace lit::test {
@@ -73,6 +75,26 @@ PixelHit cast_pixel(const OrbitCamera& camera, const Viewport& vp, const MeshDat
     if (!out.centre) // a background pixel is interior when no corner touches the object
         out.interior_triangle = out.interior_object;
     return out;
+}
+
+} // namespace lit::test
+
+namespace lit::test {
+
+img::Rgba to_rgba8(glm::vec3 c) {
+    auto q = [](float v) { return uint8_t(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); };
+    return {q(c.r), q(c.g), q(c.b), 255};
+}
+
+Viewport full_frame(const img::Image& image) {
+    return {0, 0, float(image.width), float(image.height)};
+}
+
+Viewport column(const img::Image& image, uint32_t i, uint32_t n) {
+    // Integer edges, exactly as the framework splits the frame.
+    const uint32_t w = uint32_t(image.width);
+    const uint32_t x0 = w * i / n, x1 = w * (i + 1) / n;
+    return {float(x0), 0, float(x1 - x0), float(image.height)};
 }
 
 } // namespace lit::test

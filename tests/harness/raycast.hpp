@@ -5,6 +5,7 @@
 #pragma once
 
 #include "camera.hpp"
+#include "imagecheck.hpp"
 #include "mesh.hpp"
 
 #include <optional>
@@ -49,5 +50,16 @@ struct PixelHit {
 };
 PixelHit cast_pixel(const OrbitCamera& camera, const Viewport& viewport, const MeshData& mesh,
                     const glm::mat4& model, int px, int py);
+
+} // namespace lit::test
+
+namespace lit::test {
+
+// A colour as the GPU stores it in an 8-bit UNORM target (round to nearest).
+img::Rgba to_rgba8(glm::vec3 c);
+
+// The viewport of a whole frame, or of panel i of n side-by-side columns (as Frame::column).
+Viewport full_frame(const img::Image& image);
+Viewport column(const img::Image& image, uint32_t i, uint32_t n);
 
 } // namespace lit::test

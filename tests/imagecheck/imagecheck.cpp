@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
-namespace lit::check {
+namespace lit::img {
 namespace fs = std::filesystem;
 
 namespace {
@@ -271,4 +271,4 @@ Mask excluding(std::vector<bool> excluded, int w) {
     };
 }
 
-} // namespace lit::check
+} // namespace lit::img

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace lit::check {
+namespace lit::img {
 
 struct Rgba {
     uint8_t r, g, b, a;
@@ -96,4 +96,4 @@ std::vector<bool> edge_mask(const Image& image, int radius);
 // Mask selecting the pixels NOT set in `excluded` (e.g. diff everything but the edges).
 Mask excluding(std::vector<bool> excluded, int w);
 
-} // namespace lit::check
+} // namespace lit::img

@@ -7,7 +7,7 @@
 #include <random>
 #include <stdexcept>
 
-using namespace lit::check;
+using namespace lit::img;
 namespace fs = std::filesystem;
 
 namespace {

@@ -1,0 +1,112 @@
+// The command line every sample shares, and how a sample fails: one line naming the problem,
+// exit 2 for a bad command line, 1 for a runtime failure, never a crash or a hang.
+#include "harness.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace lit;
+using namespace lit::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kSample = "01_unlit";
+
+std::string first_line(const std::string& s) {
+    return s.substr(0, s.find('\n'));
+}
+
+void expect_usage_error(const std::vector<std::string>& args, const std::string& named) {
+    const RunResult r = run(kSample, args);
+    EXPECT_EQ(r.exit_code, 2) << r.command << "\n" << r.err;
+    EXPECT_NE(first_line(r.err).find(named), std::string::npos)
+        << "first line should name '" << named << "': " << first_line(r.err);
+    EXPECT_NE(r.err.find("Usage:"), std::string::npos) << "usage should follow: " << r.err;
+}
+
+fs::path fresh_dir(const std::string& name) {
+    fs::path dir = artifact_dir("cli") / name;
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+} // namespace
+
+TEST(CommandLine, HelpListsOptionsAndParameters) {
+    const RunResult r = run(kSample, {"--help"});
+    EXPECT_EQ(r.exit_code, 0);
+    for (const char* option : {"--headless", "--output", "--size", "--frames", "--time",
+                               "--validation", "--set", "--help"})
+        EXPECT_NE(r.out.find(option), std::string::npos) << option;
+    EXPECT_NE(r.out.find("Without Lighting or Color"), std::string::npos) << "title";
+    for (const char* param : {"color", "background", "spin"})
+        EXPECT_NE(r.out.find(std::string("  ") + param + "  "), std::string::npos) << param;
+}
+
+TEST(CommandLine, BadOptionsAreUsageErrors) {
+    expect_usage_error({"--bogus"}, "--bogus");
+    expect_usage_error({"--size"}, "--size");
+    expect_usage_error({"--size", "0x0"}, "0x0");
+    expect_usage_error({"--size", "-5x10"}, "-5x10");
+    expect_usage_error({"--size", "100000x100000"}, "100000x100000");
+    expect_usage_error({"--size", "garbage"}, "garbage");
+    expect_usage_error({"--frames", "0"}, "--frames");
+    expect_usage_error({"--frames", "many"}, "many");
+    expect_usage_error({"--time", "soon"}, "soon");
+    expect_usage_error({"--output"}, "--output");
+    expect_usage_error({"--set", "nope=1"}, "nope");
+    expect_usage_error({"--set", "spin=fast"}, "spin=fast");
+    expect_usage_error({"--set", "spin=99"}, "out of range");
+    expect_usage_error({"--set", "color=1,0"}, "color=1,0");
+    expect_usage_error({"--set", "spin"}, "name=value");
+}
+
+TEST(CommandLine, WithoutADisplayItRendersHeadlessIntoTheWorkingDirectory) {
+    const fs::path dir = fresh_dir("no-display");
+    const RunResult r =
+        run(kSample, {"--size", "64x48"}, {.unset = {"DISPLAY", "WAYLAND_DISPLAY"}, .cwd = dir});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    const fs::path png = dir / (kSample + ".png");
+    ASSERT_TRUE(fs::exists(png));
+    EXPECT_NE(r.out.find(png.string()), std::string::npos) << "says where: " << r.out;
+    const img::Image image = img::load_png(png);
+    EXPECT_EQ(image.width, 64);
+    EXPECT_EQ(image.height, 48);
+}
+
+TEST(RuntimeErrors, OutputPathProblemsFailBeforeRendering) {
+    const fs::path dir = fresh_dir("bad-output");
+    for (const fs::path& bad : {dir / "missing" / "x.png", dir}) {
+        const RunResult r = run(kSample, {"--headless", "--output", bad.string()});
+        EXPECT_EQ(r.exit_code, 1) << bad << "\n" << r.err;
+        EXPECT_NE(r.err.find("cannot write"), std::string::npos) << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
+    }
+    EXPECT_FALSE(fs::exists(dir / "missing"));
+}
+
+TEST(RuntimeErrors, NoVulkanDriver) {
+    const fs::path out = fresh_dir("no-driver") / "x.png";
+    const RunResult r = run(kSample, {"--headless", "--output", out.string()},
+                            {.set = {"VK_DRIVER_FILES=/nonexistent/icd.json",
+                                     "VK_ICD_FILENAMES=/nonexistent/icd.json"}});
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_NE(r.err.find("Vulkan"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
+    EXPECT_FALSE(fs::exists(out)) << "no file at the output path";
+}
+
+TEST(RuntimeErrors, DisplaySetButNoXServer) {
+    const RunResult r =
+        run(kSample, {"--frames", "1"}, {.set = {"DISPLAY=:97"}, .unset = {"WAYLAND_DISPLAY"}});
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_NE(r.err.find("cannot open a window"), std::string::npos) << r.err;
+}
+
+TEST(Determinism, TwoRunsAreBitIdentical) {
+    const img::Image a = render("03_smooth_shading", "run-a", {"--time", "0.8"}, "240x80");
+    const img::Image b = render("03_smooth_shading", "run-b", {"--time", "0.8"}, "240x80");
+    ASSERT_FALSE(a.empty());
+    EXPECT_TRUE(a.pixels == b.pixels) << img::diff(a, b, 0).describe();
+}

@@ -1,0 +1,102 @@
+// The ray caster the pixel checks rely on, tested against geometry worked out by hand.
+#include "raycast.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace lit;
+using namespace lit::test;
+
+namespace {
+
+OrbitCamera front_camera() {
+    return {.distance = 5.0f};
+} // at (0, 0, 5) looking down -Z
+
+const Viewport kSquare{0, 0, 100, 100};
+
+} // namespace
+
+TEST(Raycast, CentreRayLooksAtTheTarget) {
+    const Ray ray = camera_ray(front_camera(), kSquare, 50, 50);
+    EXPECT_NEAR(ray.origin.z, 5.0f, 1e-5f);
+    EXPECT_NEAR(ray.direction.x, 0.0f, 1e-5f);
+    EXPECT_NEAR(ray.direction.y, 0.0f, 1e-5f);
+    EXPECT_NEAR(ray.direction.z, -1.0f, 1e-5f);
+}
+
+TEST(Raycast, TopRowRayPointsUpByHalfTheFieldOfView) {
+    const OrbitCamera camera = front_camera();
+    const Ray ray = camera_ray(camera, kSquare, 50, 0); // y = 0 is the top edge
+    EXPECT_NEAR(std::atan2(ray.direction.y, -ray.direction.z), camera.fov_y / 2, 1e-4f);
+}
+
+TEST(Raycast, HitsTheCubeFrontFaceAtDistanceFour) {
+    const MeshData cube = make_cube(1.0f);
+    const auto hit = intersect(cube, glm::mat4(1), camera_ray(front_camera(), kSquare, 50, 50));
+    ASSERT_TRUE(hit);
+    EXPECT_NEAR(hit->distance, 4.0f, 1e-4f);
+    EXPECT_NEAR(hit->position.z, 1.0f, 1e-4f);
+    EXPECT_NEAR(hit->barycentric.x + hit->barycentric.y + hit->barycentric.z, 1.0f, 1e-5f);
+    // The +Z face is the fifth face of make_cube: triangles 8 and 9.
+    EXPECT_TRUE(hit->triangle == 8 || hit->triangle == 9) << hit->triangle;
+}
+
+TEST(Raycast, MissesBesideTheCubeAndIgnoresBackFaces) {
+    const MeshData cube = make_cube(1.0f);
+    EXPECT_FALSE(intersect(cube, glm::mat4(1), camera_ray(front_camera(), kSquare, 1, 1)));
+    // From inside the cube every face is seen from the back, so the ray finds nothing.
+    const Ray inside{{0, 0, 0}, {0, 0, -1}};
+    EXPECT_FALSE(intersect(cube, glm::mat4(1), inside));
+}
+
+TEST(Raycast, BarycentricWeightsInterpolateVertexColours) {
+    MeshData tri;
+    tri.vertices.resize(3);
+    tri.vertices[0].position = {-1, -1, 0};
+    tri.vertices[1].position = {1, -1, 0};
+    tri.vertices[2].position = {-1, 1, 0};
+    tri.vertices[0].color = {1, 0, 0, 1};
+    tri.vertices[1].color = {0, 1, 0, 1};
+    tri.vertices[2].color = {0, 0, 1, 1};
+    tri.indices = {0, 1, 2};
+    // The point (0, -0.5) is 1/4 of A, 1/2 of B, 1/4 of C.
+    const Ray ray{{0, -0.5f, 3}, {0, 0, -1}};
+    const auto hit = intersect(tri, glm::mat4(1), ray);
+    ASSERT_TRUE(hit);
+    const glm::vec4 c = interpolate_color(tri, *hit);
+    EXPECT_NEAR(c.r, 0.25f, 1e-5f);
+    EXPECT_NEAR(c.g, 0.5f, 1e-5f);
+    EXPECT_NEAR(c.b, 0.25f, 1e-5f);
+}
+
+TEST(Raycast, EdgePixelsAreNotInterior) {
+    const MeshData cube = make_cube(1.0f);
+    const OrbitCamera camera = front_camera();
+    // The cube's front face spans tan^-1(1/4) either side of the centre: find the pixel column
+    // where the silhouette falls and check interior flags flip around it.
+    int inside = 0, edge = 0;
+    for (int x = 0; x < 100; ++x) {
+        const PixelHit p = cast_pixel(camera, kSquare, cube, glm::mat4(1), x, 50);
+        inside += p.centre.has_value() && p.interior_object;
+        edge += !p.interior_object;
+    }
+    EXPECT_GT(inside, 10);
+    EXPECT_GE(edge, 2); // the left and right silhouette
+    EXPECT_LE(edge, 4);
+}
+
+TEST(Raycast, GpuColourConversionRoundsToNearest) {
+    EXPECT_EQ(to_rgba8({0.5f, 0.0f, 1.0f}), (img::Rgba{128, 0, 255, 255}));
+    EXPECT_EQ(to_rgba8({-1.0f, 2.0f, 0.1f}), (img::Rgba{0, 255, 26, 255}));
+}
+
+TEST(Raycast, ColumnsSplitLikeTheFramework) {
+    img::Image frame = img::Image::filled(100, 10, {});
+    const Viewport a = column(frame, 0, 3), b = column(frame, 1, 3), c = column(frame, 2, 3);
+    EXPECT_EQ(a.x, 0);
+    EXPECT_EQ(a.width, 33);
+    EXPECT_EQ(b.x, 33);
+    EXPECT_EQ(b.width, 33);
+    EXPECT_EQ(c.x, 66);
+    EXPECT_EQ(c.width, 34);
+}
