@@ -41,3 +41,16 @@ if(LIT_BUILD_TESTS)
 endif()
 include(samples/registry.cmake)
 lit_write_registry()
+
+# docs/index.md is generated from the registry; `docs_index` rewrites it, and a test fails when
+# the committed one is out of date.
+add_custom_target(docs_index
+    COMMAND ${CMAKE_COMMAND} -DREGISTRY=${CMAKE_BINARY_DIR}/registry.json
+            -DOUTPUT=${PROJECT_SOURCE_DIR}/docs/index.md -P ${PROJECT_SOURCE_DIR}/cmake/LitDocsIndex.cmake
+    COMMENT "Writing docs/index.md from the sample registry")
+if(LIT_BUILD_TESTS)
+    add_test(NAME docs_index_current
+        COMMAND ${CMAKE_COMMAND} -DREGISTRY=${CMAKE_BINARY_DIR}/registry.json
+                -DOUTPUT=${PROJECT_SOURCE_DIR}/docs/index.md -DCHECK=ON
+                -P ${PROJECT_SOURCE_DIR}/cmake/LitDocsIndex.cmake)
+endif()

@@ -6,10 +6,8 @@ layout(location = LIT_LOC_POSITION) in vec3 position;
 layout(location = LIT_LOC_COLOR) in vec4 color;
 layout(push_constant) uniform Push { Draw draw; };
 
-// docs:begin flat-out
-// `flat`: the rasterizer hands every fragment the provoking vertex's value, unblended.
-layout(location = 0) flat out vec3 v_color;
-// docs:end flat-out
+// Whether this is blended or not is decided by the fragment shader's input qualifier.
+layout(location = 0) out vec3 v_color;
 
 void main() {
     v_color = color.rgb;

@@ -47,3 +47,9 @@ if(LIT_CLANG_FORMAT)
 else()
     message(WARNING "clang-format not found: the formatting test is skipped")
 endif()
+
+add_executable(window_test window_test.cpp)
+target_link_libraries(window_test PRIVATE lit_harness GTest::gtest_main)
+add_dependencies(window_test 01_unlit 02_flat_shading 03_smooth_shading)
+gtest_discover_tests(window_test DISCOVERY_MODE PRE_TEST
+    PROPERTIES ENVIRONMENT "${LIT_TEST_ENVIRONMENT}" LABELS "window")

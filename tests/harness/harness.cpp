@@ -43,6 +43,8 @@ RunResult run(const std::string& id, const std::vector<std::string>& args, const
         r.command += " -u " + quote(name);
     for (const auto& assignment : env.set)
         r.command += " " + quote(assignment);
+    if (!env.wrapper.empty())
+        r.command += " " + env.wrapper;
     r.command += " " + quote((fs::path(LIT_BIN_DIR) / id).string());
     for (const auto& a : args)
         r.command += " " + quote(a);

@@ -21,6 +21,7 @@ struct RunEnv {
     std::vector<std::string> set;   // "NAME=value" added to the environment
     std::vector<std::string> unset; // names removed from it
     std::filesystem::path cwd;      // working directory (default: the test's)
+    std::string wrapper;            // a command the sample runs under, e.g. "xvfb-run -a"
 };
 
 // Runs bin/<id> with `args` and captures its exit code and output. No options are added.
