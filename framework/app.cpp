@@ -392,13 +392,17 @@ Image make_depth(const Context& ctx, VkExtent2D extent) {
 // ---------------------------------------------------------------------------------------------
 // The two ways to run
 
-std::unique_ptr<Sample> instantiate(SampleFactory make, const Options& o) {
-    std::unique_ptr<Sample> sample = make();
-    Params params;
-    sample->declare(params);
+struct Instance {
+    std::unique_ptr<Sample> sample;
+    Params params; // points into *sample
+};
+
+Instance instantiate(SampleFactory make, const Options& o) {
+    Instance out{make(), {}};
+    out.sample->declare(out.params);
     for (const std::string& assignment : o.sets)
-        params.set(assignment);
-    return sample;
+        out.params.set(assignment);
+    return out;
 }
 
 void run_headless(const Options& o, const SampleInfo& info, SampleFactory make) {
@@ -408,7 +412,8 @@ void run_headless(const Options& o, const SampleInfo& info, SampleFactory make) 
     Context ctx({.validation = o.validation});
     const VkFormat color_format = VK_FORMAT_R8G8B8A8_UNORM;
     Renderer renderer(ctx, {color_format, kDepthFormat});
-    std::unique_ptr<Sample> sample = instantiate(make, o);
+    Instance instance = instantiate(make, o);
+    Sample* sample = instance.sample.get();
     sample->setup(renderer);
 
     Image color = make_image(
@@ -436,6 +441,7 @@ void run_headless(const Options& o, const SampleInfo& info, SampleFactory make) 
 struct WindowInput {
     OrbitCamera* camera;
     OrbitCamera initial;
+    const std::vector<KeyBinding>* keys;
     double last_x = 0, last_y = 0;
     bool rotating = false, panning = false;
 };
@@ -471,6 +477,13 @@ void install_input(GLFWwindow* window, WindowInput& input) {
     });
     glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int, int action, int) {
         auto& in = *static_cast<WindowInput*>(glfwGetWindowUserPointer(w));
+        if (action == GLFW_RELEASE)
+            return;
+        for (const KeyBinding& binding : *in.keys)
+            if (binding.key == key) {
+                binding.action();
+                return;
+            }
         if (action != GLFW_PRESS)
             return;
         if (key == GLFW_KEY_ESCAPE)
@@ -492,12 +505,13 @@ void run_windowed(const Options& o, const SampleInfo& info, SampleFactory make) 
     Surface surface(ctx, window);
     Swapchain swapchain(ctx, surface, VK_PRESENT_MODE_FIFO_KHR);
     Renderer renderer(ctx, {swapchain.format(), kDepthFormat});
-    std::unique_ptr<Sample> sample = instantiate(make, o);
+    Instance instance = instantiate(make, o);
+    Sample* sample = instance.sample.get();
     sample->setup(renderer);
 
-    WindowInput input{&sample->camera, sample->camera};
+    WindowInput input{&sample->camera, sample->camera, &instance.params.key_bindings()};
     install_input(window.handle(), input);
-    std::fputs(kWindowKeys, stdout);
+    std::printf("%s%s", kWindowKeys, instance.params.describe_keys().c_str());
 
     Image depth;
     Buffer readback;
@@ -595,9 +609,9 @@ int run(int argc, char** argv, const SampleInfo& info, SampleFactory make) {
         return 2;
     }
     if (options.help) {
-        std::printf("%s - %s\nFrom the lecture slide: %s\n\nUsage: %s [options]\n%s\n%s\n%s",
+        std::printf("%s - %s\nFrom the lecture slide: %s\n\nUsage: %s [options]\n%s\n%s%s\n%s",
                     info.id, info.title, info.slide, info.id, kUsage, kWindowKeys,
-                    params.describe().c_str());
+                    params.describe_keys().c_str(), params.describe().c_str());
         return 0;
     }
 

@@ -134,6 +134,44 @@ void Params::set(const std::string& assignment) {
     }
 }
 
+void Params::key(int key, std::string help, std::function<void()> action) {
+    std::string label;
+    switch (key) {
+    case keys::Right:
+        label = "Right";
+        break;
+    case keys::Left:
+        label = "Left";
+        break;
+    case keys::Down:
+        label = "Down";
+        break;
+    case keys::Up:
+        label = "Up";
+        break;
+    case keys::PageUp:
+        label = "PageUp";
+        break;
+    case keys::PageDown:
+        label = "PageDown";
+        break;
+    default:
+        label = std::string(1, char(key));
+    }
+    keys_.push_back({key, std::move(label), std::move(help), std::move(action)});
+}
+
+std::string Params::describe_keys() const {
+    std::ostringstream s;
+    for (const KeyBinding& k : keys_) {
+        s << "  " << k.label;
+        for (size_t i = k.label.size(); i < 20; ++i)
+            s << ' ';
+        s << k.help << "\n";
+    }
+    return s.str();
+}
+
 std::string Params::describe() const {
     if (params_.empty())
         return "";

@@ -4,6 +4,7 @@
 // is declared once, next to the variable it drives.
 #pragma once
 
+#include <functional>
 #include <glm/glm.hpp>
 #include <string>
 #include <variant>
@@ -21,6 +22,20 @@ struct Param {
     std::string default_text;
 };
 
+// Key codes for Params::key: printable keys are their upper-case character ('A', '1', '+');
+// these name the others (the values are GLFW's).
+namespace keys {
+inline constexpr int Right = 262, Left = 263, Down = 264, Up = 265, PageUp = 266, PageDown = 267;
+} // namespace keys
+
+// A window key and what it does; held keys repeat.
+struct KeyBinding {
+    int key;
+    std::string label; // as --help shows it: "1", "Left", "PageUp"
+    std::string help;
+    std::function<void()> action;
+};
+
 class Params {
 public:
     void add(std::string name, float& value, float min, float max, std::string help);
@@ -29,16 +44,22 @@ public:
     void add(std::string name, glm::vec3& value, float min, float max, std::string help);
     void add_color(std::string name, glm::vec3& value, std::string help);
 
+    // Binds a window key, e.g. key('1', "toggle the ambient term", [&] { ambient = !ambient; }).
+    void key(int key, std::string help, std::function<void()> action);
+
     // Applies "name=value"; throws UsageError naming the parameter or the value.
     void set(const std::string& assignment);
 
     const std::vector<Param>& all() const { return params_; }
-    std::string describe() const; // the --help section
+    const std::vector<KeyBinding>& key_bindings() const { return keys_; }
+    std::string describe() const;      // the --help section on parameters
+    std::string describe_keys() const; // and on the sample's keys
     static std::string format(const Param& p);
 
 private:
     Param& push(Param p);
     std::vector<Param> params_;
+    std::vector<KeyBinding> keys_;
 };
 
 } // namespace lit
