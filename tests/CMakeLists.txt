@@ -48,6 +48,11 @@ else()
     message(WARNING "clang-format not found: the formatting test is skipped")
 endif()
 
+add_executable(validation_test validation_test.cpp)
+target_link_libraries(validation_test PRIVATE lit_framework GTest::gtest_main)
+gtest_discover_tests(validation_test DISCOVERY_MODE PRE_TEST
+    PROPERTIES ENVIRONMENT "${LIT_TEST_ENVIRONMENT}")
+
 add_executable(window_test window_test.cpp)
 target_link_libraries(window_test PRIVATE lit_harness GTest::gtest_main)
 add_dependencies(window_test 01_unlit 02_flat_shading 03_smooth_shading)

@@ -110,3 +110,16 @@ TEST(Determinism, TwoRunsAreBitIdentical) {
     ASSERT_FALSE(a.empty());
     EXPECT_TRUE(a.pixels == b.pixels) << img::diff(a, b, 0).describe();
 }
+
+TEST(RuntimeErrors, MissingShaderIsNamed) {
+    // A copy of the executable with no shaders/ beside its bin/ directory.
+    const fs::path root = fresh_dir("no-shaders");
+    fs::create_directories(root / "bin");
+    fs::copy_file(sample_path(kSample), root / "bin" / kSample);
+    const std::string exe = (root / "bin" / kSample).string();
+    const RunResult r = run_command(exe, {"--headless", "--output", (root / "x.png").string()});
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_NE(r.err.find("01_unlit.vert.spv not found"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
+    EXPECT_FALSE(fs::exists(root / "x.png"));
+}

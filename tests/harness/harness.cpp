@@ -36,8 +36,18 @@ fs::path artifact_dir(const std::string& id) {
 }
 
 RunResult run(const std::string& id, const std::vector<std::string>& args, const RunEnv& env) {
+    return run_command(sample_path(id).string(), args, env);
+}
+
+fs::path sample_path(const std::string& id) {
+    return fs::path(LIT_BIN_DIR) / id;
+}
+
+RunResult run_command(const std::string& executable, const std::vector<std::string>& args,
+                      const RunEnv& env) {
     RunResult r;
-    const fs::path err_file = artifact_dir(id) / ("stderr." + std::to_string(getpid()));
+    const fs::path err_file =
+        fs::temp_directory_path() / ("lit-stderr." + std::to_string(getpid()));
     r.command = "env";
     for (const auto& name : env.unset)
         r.command += " -u " + quote(name);
@@ -45,7 +55,7 @@ RunResult run(const std::string& id, const std::vector<std::string>& args, const
         r.command += " " + quote(assignment);
     if (!env.wrapper.empty())
         r.command += " " + env.wrapper;
-    r.command += " " + quote((fs::path(LIT_BIN_DIR) / id).string());
+    r.command += " " + quote(executable);
     for (const auto& a : args)
         r.command += " " + quote(a);
     std::string shell = r.command + " 2>" + quote(err_file.string()) + " </dev/null";

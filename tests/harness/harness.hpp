@@ -24,6 +24,10 @@ struct RunEnv {
     std::string wrapper;            // a command the sample runs under, e.g. "xvfb-run -a"
 };
 
+// Runs `executable` with `args` and captures its exit code and output.
+RunResult run_command(const std::string& executable, const std::vector<std::string>& args,
+                      const RunEnv& env = {});
+
 // Runs bin/<id> with `args` and captures its exit code and output. No options are added.
 RunResult run(const std::string& id, const std::vector<std::string>& args, const RunEnv& env = {});
 
@@ -32,6 +36,9 @@ RunResult run(const std::string& id, const std::vector<std::string>& args, const
 // or any validation message fails the calling test with the sample's stderr.
 img::Image render(const std::string& id, const std::string& tag,
                   const std::vector<std::string>& args = {}, const std::string& size = "160x120");
+
+// The executable of sample `id`: <build dir>/bin/<id>.
+std::filesystem::path sample_path(const std::string& id);
 
 // Where failing tests leave their images: <build dir>/test-output/<id>.
 std::filesystem::path artifact_dir(const std::string& id);

@@ -1,0 +1,26 @@
+// The validation-message counter that makes every sample run fail on any message: a deliberate
+// misuse must be counted, and a correct use must not.
+#include "context.hpp"
+#include "resources.hpp"
+
+#include <gtest/gtest.h>
+
+TEST(Validation, CorrectUseIsSilent) {
+    lit::Context ctx({.validation = true});
+    const int before = lit::Context::validation_messages();
+    lit::Buffer buffer = lit::make_host_buffer(ctx, 256, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
+    EXPECT_EQ(lit::Context::validation_messages(), before);
+}
+
+TEST(Validation, MisuseIsCounted) {
+    lit::Context ctx({.validation = true});
+    const int before = lit::Context::validation_messages();
+    // A buffer of size 0 breaks VUID-VkBufferCreateInfo-size-00912.
+    VkBufferCreateInfo info{.sType = VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO,
+                            .size = 0,
+                            .usage = VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT};
+    VkBuffer buffer = VK_NULL_HANDLE;
+    if (vkCreateBuffer(ctx.device(), &info, nullptr, &buffer) == VK_SUCCESS)
+        vkDestroyBuffer(ctx.device(), buffer, nullptr);
+    EXPECT_GT(lit::Context::validation_messages(), before);
+}
