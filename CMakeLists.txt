@@ -35,6 +35,7 @@ include(cmake/LitShaders.cmake)
 include(cmake/LitSample.cmake)
 
 add_subdirectory(framework)
+add_subdirectory(assets tools/asset-generator) # binary dir apart from <build>/assets
 lit_add_shaders()
 if(LIT_BUILD_TESTS)
     add_subdirectory(tests)

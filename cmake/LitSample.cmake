@@ -19,7 +19,7 @@ function(lit_sample number id title slide)
     target_link_libraries(${name} PRIVATE lit_framework)
     target_compile_definitions(${name} PRIVATE
         LIT_SAMPLE_ID="${name}" LIT_SAMPLE_TITLE="${title}" LIT_SAMPLE_SLIDE="${slide}")
-    add_dependencies(${name} shaders)
+    add_dependencies(${name} shaders asset_files)
 
     set(test_source ${PROJECT_SOURCE_DIR}/tests/samples/${name}_test.cpp)
     if(LIT_BUILD_TESTS AND EXISTS ${test_source})

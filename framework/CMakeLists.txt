@@ -3,18 +3,20 @@ add_library(lit_framework STATIC
     camera.cpp
     context.cpp
     descriptors.cpp
+    gltf.cpp
     image_io.cpp
     mesh.cpp
     params.cpp
     pipeline.cpp
     resources.cpp
+    texture.cpp
     window.cpp)
 target_include_directories(lit_framework PUBLIC
     ${CMAKE_CURRENT_SOURCE_DIR}
     ${PROJECT_SOURCE_DIR}/shaders/common)
 target_link_libraries(lit_framework
     PUBLIC Vulkan::Vulkan glm::glm
-    PRIVATE glfw OpenImageIO::OpenImageIO)
+    PRIVATE glfw OpenImageIO::OpenImageIO TinyGLTF::TinyGLTF)
 # Vulkan's clip-space depth is [0, 1], not OpenGL's [-1, 1].
 target_compile_definitions(lit_framework PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
 # Vulkan structs are filled with designated initializers on purpose: what is not named is zero.

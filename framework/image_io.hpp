@@ -3,9 +3,26 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <span>
+#include <string>
 #include <vector>
 
 namespace lit {
+
+// 8-bit RGBA pixels, row 0 at the top. Grey images are replicated into RGB, and images with more
+// bits per channel (16-bit PNG, EXR, ...) are converted, clamped to [0, 1].
+struct ImageData {
+    uint32_t width = 0, height = 0;
+    std::vector<uint8_t> rgba;
+};
+
+// Reads any format OpenImageIO reads; throws Error naming the file and what is wrong with it
+// (missing, empty, truncated, not an image).
+ImageData read_image(const std::filesystem::path& path);
+
+// Decodes an image file held in memory (a glTF's embedded image). `name` says what it is for
+// messages and, by its extension, which format to expect.
+ImageData decode_image(std::span<const uint8_t> bytes, const std::string& name);
 
 // Checks up front that `path` can be written (its directory exists, it is not a directory),
 // so a bad --output fails before any rendering; throws Error naming the problem.

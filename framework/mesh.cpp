@@ -22,7 +22,7 @@ MeshData make_cube(float half) {
             v.position = half * (f.n + c.x * f.u + c.y * f.v);
             v.normal = f.n;
             v.uv = {0.5f * (c.x + 1), 0.5f * (1 - c.y)};
-            v.tangent = {f.u, 1};
+            v.tangent = {f.u, -1}; // v runs against f.v, so the bitangent is flipped
             mesh.vertices.push_back(v);
         }
         mesh.indices.insert(mesh.indices.end(),
@@ -46,7 +46,7 @@ MeshData make_sphere(float radius, uint32_t segments, uint32_t rings) {
             vert.position = radius * n;
             vert.normal = n;
             vert.uv = {u, v};
-            vert.tangent = {std::cos(phi), 0, -std::sin(phi), 1};
+            vert.tangent = {std::cos(phi), 0, -std::sin(phi), -1}; // v runs north to south
             mesh.vertices.push_back(vert);
         }
     }
@@ -70,13 +70,39 @@ MeshData make_plane(float half, uint32_t cells) {
             v.uv = {float(x) / float(cells), float(z) / float(cells)};
             v.position = {half * (2 * v.uv.x - 1), 0, half * (2 * v.uv.y - 1)};
             v.normal = {0, 1, 0};
-            v.tangent = {1, 0, 0, 1};
+            v.tangent = {1, 0, 0, -1}; // cross(+Y, +X) = -Z, but v runs along +Z
             mesh.vertices.push_back(v);
         }
     const uint32_t row = cells + 1;
     for (uint32_t z = 0; z < cells; ++z)
         for (uint32_t x = 0; x < cells; ++x) {
             uint32_t a = z * row + x, b = a + row;
+            mesh.indices.insert(mesh.indices.end(), {a, b, b + 1, a, b + 1, a + 1});
+        }
+    return mesh;
+}
+
+MeshData make_torus(float major, float minor, uint32_t segments, uint32_t sides) {
+    MeshData mesh;
+    const float pi = glm::pi<float>();
+    for (uint32_t i = 0; i <= segments; ++i) {
+        const float u = float(i) / float(segments), phi = u * 2 * pi;
+        const glm::vec3 ring{std::sin(phi), 0, std::cos(phi)};
+        for (uint32_t j = 0; j <= sides; ++j) {
+            const float v = float(j) / float(sides), theta = v * 2 * pi;
+            const glm::vec3 n = std::cos(theta) * ring + std::sin(theta) * glm::vec3(0, 1, 0);
+            Vertex vert;
+            vert.position = major * ring + minor * n;
+            vert.normal = n;
+            vert.uv = {u, v};
+            vert.tangent = {std::cos(phi), 0, -std::sin(phi), 1}; // along increasing u
+            mesh.vertices.push_back(vert);
+        }
+    }
+    const uint32_t row = sides + 1;
+    for (uint32_t i = 0; i < segments; ++i)
+        for (uint32_t j = 0; j < sides; ++j) {
+            const uint32_t a = i * row + j, b = a + row;
             mesh.indices.insert(mesh.indices.end(), {a, b, b + 1, a, b + 1, a + 1});
         }
     return mesh;

@@ -14,7 +14,9 @@ struct Vertex {
     glm::vec3 position{};
     glm::vec3 normal{0, 0, 1};
     glm::vec2 uv{};
-    glm::vec4 tangent{1, 0, 0, 1}; // xyz: tangent, w: handedness of the bitangent (glTF)
+    // xyz: the direction of increasing u; w: the handedness, so that cross(normal, xyz) * w is the
+    // direction of increasing v (glTF's convention, and MikkTSpace's).
+    glm::vec4 tangent{1, 0, 0, 1};
     glm::vec4 color{1, 1, 1, 1};
 };
 
@@ -33,6 +35,9 @@ MeshData make_sphere(float radius, uint32_t segments, uint32_t rings);
 
 // A square in the XZ plane (normal +Y), side 2*half, split into `cells` x `cells` quads.
 MeshData make_plane(float half, uint32_t cells = 1);
+
+// A torus around +Y: ring radius `major`, tube radius `minor`.
+MeshData make_torus(float major, float minor, uint32_t segments, uint32_t sides);
 
 class Mesh {
 public:

@@ -8,10 +8,22 @@
 
 namespace lit {
 
-std::filesystem::path shader_dir() {
+namespace {
+
+std::filesystem::path build_dir() {
     static const std::filesystem::path dir =
-        std::filesystem::read_symlink("/proc/self/exe").parent_path().parent_path() / "shaders";
+        std::filesystem::read_symlink("/proc/self/exe").parent_path().parent_path();
     return dir;
+}
+
+} // namespace
+
+std::filesystem::path shader_dir() {
+    return build_dir() / "shaders";
+}
+
+std::filesystem::path asset_dir() {
+    return build_dir() / "assets";
 }
 
 namespace {

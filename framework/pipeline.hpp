@@ -13,6 +13,9 @@ namespace lit {
 // own location so a sample runs from any working directory.
 std::filesystem::path shader_dir();
 
+// Where the build put the assets: <build dir>/assets (textures/, meshes/, models/).
+std::filesystem::path asset_dir();
+
 UniqueShaderModule load_shader(const Context& ctx, const std::string& name);
 
 // The formats of the target a pipeline draws into (offscreen image or swapchain).

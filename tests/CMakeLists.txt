@@ -58,3 +58,10 @@ target_link_libraries(window_test PRIVATE lit_harness GTest::gtest_main)
 add_dependencies(window_test 01_unlit 02_flat_shading 03_smooth_shading)
 gtest_discover_tests(window_test DISCOVERY_MODE PRE_TEST
     PROPERTIES ENVIRONMENT "${LIT_TEST_ENVIRONMENT}" LABELS "window")
+
+add_executable(loaders_test loaders_test.cpp)
+target_link_libraries(loaders_test PRIVATE lit_framework GTest::gtest_main)
+target_compile_definitions(loaders_test PRIVATE
+    LIT_SOURCE_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets"
+    LIT_ARTIFACT_DIR="${CMAKE_BINARY_DIR}/test-output")
+gtest_discover_tests(loaders_test DISCOVERY_MODE PRE_TEST)

@@ -2,6 +2,7 @@
 // misuse must be counted, and a correct use must not.
 #include "context.hpp"
 #include "resources.hpp"
+#include "texture.hpp"
 
 #include <gtest/gtest.h>
 
@@ -23,4 +24,14 @@ TEST(Validation, MisuseIsCounted) {
     if (vkCreateBuffer(ctx.device(), &info, nullptr, &buffer) == VK_SUCCESS)
         vkDestroyBuffer(ctx.device(), buffer, nullptr);
     EXPECT_GT(lit::Context::validation_messages(), before);
+}
+
+TEST(Validation, TextureUploadWithMipsIsSilent) {
+    lit::Context ctx({.validation = true});
+    const int before = lit::Context::validation_messages();
+    lit::ImageData pixels{37, 20, std::vector<uint8_t>(37 * 20 * 4, 200)}; // odd sizes
+    lit::Image texture = lit::make_texture(ctx, pixels);
+    lit::UniqueSampler sampler = lit::make_sampler(ctx);
+    EXPECT_EQ(texture.desc.mip_levels, 6u); // 37x20, 18x10, 9x5, 4x2, 2x1, 1x1
+    EXPECT_EQ(lit::Context::validation_messages(), before);
 }

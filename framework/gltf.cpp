@@ -1,0 +1,470 @@
+#include "gltf.hpp"
+
+#include "vk.hpp"
+
+#include <cstring>
+#include <fstream>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <tiny_gltf.h>
+
+namespace lit {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kTriangles = 4; // glTF primitive mode
+
+// Decodes each image with OpenImageIO, so a glTF can reference any format it reads.
+bool decode(tinygltf::Image* image, const int index, std::string* err, std::string*, int, int,
+            const unsigned char* bytes, int size, void*) {
+    const std::string name = !image->uri.empty()               ? image->uri
+                             : image->mimeType == "image/jpeg" ? "image.jpg"
+                                                               : "image.png";
+    try {
+        ImageData pixels = decode_image({bytes, size_t(size)}, name);
+        image->width = int(pixels.width);
+        image->height = int(pixels.height);
+        image->component = 4;
+        image->bits = 8;
+        image->pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+        image->image = std::move(pixels.rgba);
+        return true;
+    } catch (const Error& e) {
+        *err += "image " + std::to_string(index) + ": " + e.what();
+        return false;
+    }
+}
+
+// Reads accessor `index` as `n`-component floats (normalised integers become [0, 1]).
+std::vector<float> read_floats(const tinygltf::Model& model, int index, int n) {
+    const tinygltf::Accessor& a = model.accessors.at(size_t(index));
+    const int components = tinygltf::GetNumComponentsInType(uint32_t(a.type));
+    if (components != n)
+        throw Error("accessor " + std::to_string(index) + " has " + std::to_string(components) +
+                    " components, expected " + std::to_string(n));
+    std::vector<float> out(a.count * size_t(n), 0.0f);
+    if (a.bufferView < 0)
+        return out; // all zero, as glTF defines for a sparse-only accessor without a view
+    const tinygltf::BufferView& view = model.bufferViews.at(size_t(a.bufferView));
+    const tinygltf::Buffer& buffer = model.buffers.at(size_t(view.buffer));
+    const int size = tinygltf::GetComponentSizeInBytes(uint32_t(a.componentType));
+    const size_t stride = view.byteStride ? view.byteStride : size_t(size) * n;
+    const size_t start = view.byteOffset + a.byteOffset;
+    if (a.count && start + stride * (a.count - 1) + size_t(size) * n > buffer.data.size())
+        throw Error("accessor " + std::to_string(index) + " reads past the end of its buffer");
+    for (size_t i = 0; i < a.count; ++i)
+        for (int c = 0; c < n; ++c) {
+            const unsigned char* p = buffer.data.data() + start + i * stride + size_t(c) * size;
+            float v = 0;
+            switch (a.componentType) {
+            case TINYGLTF_COMPONENT_TYPE_FLOAT:
+                std::memcpy(&v, p, 4);
+                break;
+            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+                v = *p / 255.0f;
+                break;
+            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+                uint16_t u;
+                std::memcpy(&u, p, 2);
+                v = u / 65535.0f;
+                break;
+            }
+            default:
+                throw Error("accessor " + std::to_string(index) + " has an unsupported type");
+            }
+            out[i * n + c] = v;
+        }
+    return out;
+}
+
+std::vector<uint32_t> read_indices(const tinygltf::Model& model, int index) {
+    const tinygltf::Accessor& a = model.accessors.at(size_t(index));
+    const tinygltf::BufferView& view = model.bufferViews.at(size_t(a.bufferView));
+    const tinygltf::Buffer& buffer = model.buffers.at(size_t(view.buffer));
+    const int size = tinygltf::GetComponentSizeInBytes(uint32_t(a.componentType));
+    const size_t stride = view.byteStride ? view.byteStride : size_t(size);
+    const size_t start = view.byteOffset + a.byteOffset;
+    if (size <= 0 ||
+        (a.count && start + stride * (a.count - 1) + size_t(size) > buffer.data.size()))
+        throw Error("index accessor " + std::to_string(index) + " reads past its buffer");
+    std::vector<uint32_t> out(a.count);
+    for (size_t i = 0; i < a.count; ++i) {
+        const unsigned char* p = buffer.data.data() + start + i * stride;
+        uint32_t v = 0;
+        std::memcpy(&v, p, size_t(size)); // little-endian, as glTF is
+        out[i] = v;
+    }
+    return out;
+}
+
+glm::mat4 node_matrix(const tinygltf::Node& node) {
+    if (node.matrix.size() == 16) {
+        glm::mat4 m;
+        for (int i = 0; i < 16; ++i)
+            glm::value_ptr(m)[i] = float(node.matrix[size_t(i)]);
+        return m;
+    }
+    glm::mat4 m(1.0f);
+    if (node.translation.size() == 3)
+        m = glm::translate(
+            m, glm::vec3(node.translation[0], node.translation[1], node.translation[2]));
+    if (node.rotation.size() == 4)
+        m *= glm::mat4_cast(glm::quat(float(node.rotation[3]), float(node.rotation[0]),
+                                      float(node.rotation[1]), float(node.rotation[2])));
+    if (node.scale.size() == 3)
+        m = glm::scale(m, glm::vec3(node.scale[0], node.scale[1], node.scale[2]));
+    return m;
+}
+
+// Without normals glTF asks for flat ones: each triangle gets its own three vertices.
+void make_flat_normals(MeshData& mesh) {
+    MeshData flat;
+    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+        Vertex v[3] = {mesh.vertices[mesh.indices[t]], mesh.vertices[mesh.indices[t + 1]],
+                       mesh.vertices[mesh.indices[t + 2]]};
+        glm::vec3 n = glm::cross(v[1].position - v[0].position, v[2].position - v[0].position);
+        n = glm::length(n) > 0 ? glm::normalize(n) : glm::vec3(0, 0, 1);
+        for (Vertex& vertex : v) {
+            vertex.normal = n;
+            flat.indices.push_back(uint32_t(flat.vertices.size()));
+            flat.vertices.push_back(vertex);
+        }
+    }
+    mesh = std::move(flat);
+}
+
+struct Loader {
+    const tinygltf::Model& model;
+    ModelData& out;
+    std::vector<bool> warned_material_uvs;
+
+    void primitive(const tinygltf::Primitive& p, const glm::mat4& transform) {
+        if (p.mode != kTriangles && p.mode != -1) {
+            out.warnings.push_back("a primitive that is not triangles was skipped");
+            return;
+        }
+        auto attribute = [&](const char* name) {
+            auto it = p.attributes.find(name);
+            return it == p.attributes.end() ? -1 : it->second;
+        };
+        const int position = attribute("POSITION");
+        if (position < 0) {
+            out.warnings.push_back("a primitive without positions was skipped");
+            return;
+        }
+        const std::vector<float> pos = read_floats(model, position, 3);
+        const size_t count = pos.size() / 3;
+        ModelPart part;
+        part.material = p.material;
+        part.mesh.vertices.resize(count);
+        const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(transform)));
+        for (size_t i = 0; i < count; ++i)
+            part.mesh.vertices[i].position =
+                glm::vec3(transform * glm::vec4(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2], 1));
+
+        const int normal = attribute("NORMAL");
+        if (normal >= 0) {
+            const std::vector<float> n = read_floats(model, normal, 3);
+            for (size_t i = 0; i < count; ++i)
+                part.mesh.vertices[i].normal =
+                    glm::normalize(normal_matrix * glm::vec3(n[3 * i], n[3 * i + 1], n[3 * i + 2]));
+        }
+        const int uv = attribute("TEXCOORD_0");
+        if (uv >= 0) {
+            const std::vector<float> t = read_floats(model, uv, 2);
+            for (size_t i = 0; i < count; ++i)
+                part.mesh.vertices[i].uv = {t[2 * i], t[2 * i + 1]};
+        } else {
+            out.warnings.push_back("a primitive has no texture coordinates: its textures are "
+                                   "ignored");
+            if (p.material >= 0 && size_t(p.material) < out.materials.size()) {
+                MaterialData& m = out.materials[size_t(p.material)];
+                m.base_color_texture = m.metallic_roughness_texture = m.normal_texture =
+                    m.occlusion_texture = -1;
+            }
+        }
+        const int tangent = normal >= 0 && uv >= 0 ? attribute("TANGENT") : -1;
+        if (tangent >= 0) {
+            const std::vector<float> t = read_floats(model, tangent, 4);
+            for (size_t i = 0; i < count; ++i)
+                part.mesh.vertices[i].tangent =
+                    glm::vec4(glm::normalize(glm::mat3(transform) *
+                                             glm::vec3(t[4 * i], t[4 * i + 1], t[4 * i + 2])),
+                              t[4 * i + 3] < 0 ? -1.0f : 1.0f);
+        }
+        const int color = attribute("COLOR_0");
+        if (color >= 0) {
+            const int n =
+                tinygltf::GetNumComponentsInType(uint32_t(model.accessors.at(size_t(color)).type));
+            const std::vector<float> c = read_floats(model, color, n);
+            for (size_t i = 0; i < count; ++i)
+                part.mesh.vertices[i].color = {c[n * i], c[n * i + 1], c[n * i + 2],
+                                               n == 4 ? c[n * i + 3] : 1.0f};
+        }
+
+        if (p.indices >= 0) {
+            part.mesh.indices = read_indices(model, p.indices);
+            for (uint32_t index : part.mesh.indices)
+                if (index >= count)
+                    throw Error("an index points past the vertices");
+        } else {
+            for (uint32_t i = 0; i < count; ++i)
+                part.mesh.indices.push_back(i);
+        }
+        part.mesh.indices.resize(part.mesh.indices.size() / 3 * 3);
+        // A mirroring transform turns the winding around; undo it so front faces stay CCW.
+        if (glm::determinant(glm::mat3(transform)) < 0)
+            for (size_t t = 0; t < part.mesh.indices.size(); t += 3)
+                std::swap(part.mesh.indices[t + 1], part.mesh.indices[t + 2]);
+
+        if (normal < 0) {
+            make_flat_normals(part.mesh);
+            out.warnings.push_back("a primitive has no normals: flat normals were computed");
+        }
+        if (tangent < 0 && uv >= 0) {
+            generate_tangents(part.mesh);
+            out.warnings.push_back("a primitive has no tangents: they were generated");
+        }
+        if (!part.mesh.indices.empty())
+            out.parts.push_back(std::move(part));
+    }
+
+    void node(int index, const glm::mat4& parent, int depth) {
+        if (depth > 64)
+            throw Error("the node hierarchy is cyclic or too deep");
+        const tinygltf::Node& n = model.nodes.at(size_t(index));
+        const glm::mat4 transform = parent * node_matrix(n);
+        if (n.mesh >= 0)
+            for (const tinygltf::Primitive& p : model.meshes.at(size_t(n.mesh)).primitives)
+                primitive(p, transform);
+        for (int child : n.children)
+            node(child, transform, depth + 1);
+    }
+};
+
+} // namespace
+
+void generate_tangents(MeshData& mesh) {
+    std::vector<glm::vec3> tan(mesh.vertices.size(), glm::vec3(0));
+    std::vector<glm::vec3> bitan(mesh.vertices.size(), glm::vec3(0));
+    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+        const uint32_t i[3] = {mesh.indices[t], mesh.indices[t + 1], mesh.indices[t + 2]};
+        const Vertex &a = mesh.vertices[i[0]], &b = mesh.vertices[i[1]], &c = mesh.vertices[i[2]];
+        const glm::vec3 e1 = b.position - a.position, e2 = c.position - a.position;
+        const glm::vec2 d1 = b.uv - a.uv, d2 = c.uv - a.uv;
+        const float det = d1.x * d2.y - d2.x * d1.y;
+        if (std::abs(det) < 1e-12f)
+            continue; // degenerate in UV space: contributes nothing
+        const float r = 1.0f / det;
+        const glm::vec3 sdir = (e1 * d2.y - e2 * d1.y) * r; // direction of increasing u
+        const glm::vec3 tdir = (e2 * d1.x - e1 * d2.x) * r; // direction of increasing v
+        for (uint32_t k : i) {
+            tan[k] += sdir;
+            bitan[k] += tdir;
+        }
+    }
+    for (size_t k = 0; k < mesh.vertices.size(); ++k) {
+        Vertex& v = mesh.vertices[k];
+        glm::vec3 t = tan[k] - v.normal * glm::dot(v.normal, tan[k]);
+        if (glm::length(t) < 1e-12f) { // no UV gradient: any vector perpendicular to the normal
+            const glm::vec3 axis =
+                std::abs(v.normal.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+            t = glm::cross(axis, v.normal);
+        }
+        t = glm::normalize(t);
+        const float w = glm::dot(glm::cross(v.normal, t), bitan[k]) < 0 ? -1.0f : 1.0f;
+        v.tangent = glm::vec4(t, w);
+    }
+}
+
+ModelData load_gltf(const fs::path& path) {
+    const std::string what = path.string();
+    std::error_code ec;
+    if (!fs::exists(path, ec))
+        throw Error("cannot read model " + what + ": no such file");
+    if (fs::file_size(path, ec) == 0)
+        throw Error("cannot read model " + what + ": the file is empty");
+
+    tinygltf::TinyGLTF gltf;
+    gltf.SetImageLoader(decode, nullptr);
+    tinygltf::Model model;
+    std::string err, warn;
+    std::ifstream probe(path, std::ios::binary);
+    char magic[4] = {};
+    probe.read(magic, 4);
+    const bool binary = std::memcmp(magic, "glTF", 4) == 0;
+    const bool ok = binary ? gltf.LoadBinaryFromFile(&model, &err, &warn, what)
+                           : gltf.LoadASCIIFromFile(&model, &err, &warn, what);
+    if (!ok) {
+        std::string why = err.empty() ? warn : err;
+        while (!why.empty() && (why.back() == '\n' || why.back() == ' '))
+            why.pop_back();
+        for (char& c : why)
+            if (c == '\n')
+                c = ';';
+        throw Error("cannot read model " + what + ": " + (why.empty() ? "not glTF" : why));
+    }
+
+    ModelData out;
+    for (const tinygltf::Image& image : model.images) {
+        if (image.image.empty()) {
+            out.images.emplace_back();
+            out.warnings.push_back("texture " + image.uri +
+                                   " is missing: its map is replaced "
+                                   "by its material factor");
+        } else {
+            out.images.push_back(
+                ImageData{uint32_t(image.width), uint32_t(image.height), image.image});
+        }
+    }
+    auto texture_image = [&](int texture) {
+        if (texture < 0 || size_t(texture) >= model.textures.size())
+            return -1;
+        const int source = model.textures[size_t(texture)].source;
+        if (source < 0 || size_t(source) >= out.images.size() || !out.images[size_t(source)])
+            return -1;
+        return source;
+    };
+    for (const tinygltf::Material& m : model.materials) {
+        MaterialData mat;
+        mat.name = m.name;
+        const auto& pbr = m.pbrMetallicRoughness;
+        mat.base_color = {pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2],
+                          pbr.baseColorFactor[3]};
+        mat.metallic = float(pbr.metallicFactor);
+        mat.roughness = float(pbr.roughnessFactor);
+        mat.normal_scale = float(m.normalTexture.scale);
+        mat.occlusion_strength = float(m.occlusionTexture.strength);
+        mat.base_color_texture = texture_image(pbr.baseColorTexture.index);
+        mat.metallic_roughness_texture = texture_image(pbr.metallicRoughnessTexture.index);
+        mat.normal_texture = texture_image(m.normalTexture.index);
+        mat.occlusion_texture = texture_image(m.occlusionTexture.index);
+        out.materials.push_back(mat);
+    }
+
+    Loader loader{model, out, {}};
+    try {
+        const int scene = model.defaultScene >= 0 ? model.defaultScene : 0;
+        if (size_t(scene) < model.scenes.size()) {
+            for (int node : model.scenes[size_t(scene)].nodes)
+                loader.node(node, glm::mat4(1.0f), 0);
+        } else { // no scene: every mesh as it is
+            for (const tinygltf::Mesh& mesh : model.meshes)
+                for (const tinygltf::Primitive& p : mesh.primitives)
+                    loader.primitive(p, glm::mat4(1.0f));
+        }
+    } catch (const std::out_of_range&) {
+        throw Error("cannot read model " + what + ": an index points past the end of a list");
+    } catch (const Error& e) {
+        throw Error("cannot read model " + what + ": " + e.what());
+    }
+    if (out.parts.empty())
+        throw Error("cannot read model " + what + ": it has no triangles");
+
+    out.bounds_min = glm::vec3(std::numeric_limits<float>::max());
+    out.bounds_max = glm::vec3(std::numeric_limits<float>::lowest());
+    for (const ModelPart& part : out.parts)
+        for (const Vertex& v : part.mesh.vertices) {
+            out.bounds_min = glm::min(out.bounds_min, v.position);
+            out.bounds_max = glm::max(out.bounds_max, v.position);
+        }
+    return out;
+}
+
+void save_gltf(const fs::path& path, const MeshData& mesh, const std::string& name) {
+    tinygltf::Model model;
+    tinygltf::Buffer buffer;
+    auto append = [&](const void* data, size_t bytes) {
+        const size_t offset = buffer.data.size();
+        buffer.data.resize(offset + bytes);
+        std::memcpy(buffer.data.data() + offset, data, bytes);
+        return offset;
+    };
+    auto add_accessor = [&](const std::vector<float>& values, int type, int components,
+                            int target) {
+        tinygltf::BufferView view;
+        view.buffer = 0;
+        view.byteOffset = append(values.data(), values.size() * 4);
+        view.byteLength = values.size() * 4;
+        view.target = target;
+        model.bufferViews.push_back(view);
+        tinygltf::Accessor a;
+        a.bufferView = int(model.bufferViews.size() - 1);
+        a.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+        a.count = values.size() / size_t(components);
+        a.type = type;
+        if (type == TINYGLTF_TYPE_VEC3) { // glTF requires bounds on positions
+            a.minValues = {1e30, 1e30, 1e30};
+            a.maxValues = {-1e30, -1e30, -1e30};
+            for (size_t i = 0; i < a.count; ++i)
+                for (int c = 0; c < 3; ++c) {
+                    a.minValues[size_t(c)] =
+                        std::min(a.minValues[size_t(c)], double(values[3 * i + c]));
+                    a.maxValues[size_t(c)] =
+                        std::max(a.maxValues[size_t(c)], double(values[3 * i + c]));
+                }
+        }
+        model.accessors.push_back(a);
+        return int(model.accessors.size() - 1);
+    };
+    std::vector<float> pos, nrm, uv, tan;
+    for (const Vertex& v : mesh.vertices) {
+        pos.insert(pos.end(), {v.position.x, v.position.y, v.position.z});
+        nrm.insert(nrm.end(), {v.normal.x, v.normal.y, v.normal.z});
+        uv.insert(uv.end(), {v.uv.x, v.uv.y});
+        tan.insert(tan.end(), {v.tangent.x, v.tangent.y, v.tangent.z, v.tangent.w});
+    }
+    tinygltf::Primitive prim;
+    prim.mode = kTriangles;
+    prim.attributes["POSITION"] =
+        add_accessor(pos, TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER);
+    // Only positions carry min/max; the normals' accessor must not, so clear it.
+    prim.attributes["NORMAL"] =
+        add_accessor(nrm, TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER);
+    model.accessors.back().minValues.clear();
+    model.accessors.back().maxValues.clear();
+    prim.attributes["TEXCOORD_0"] =
+        add_accessor(uv, TINYGLTF_TYPE_VEC2, 2, TINYGLTF_TARGET_ARRAY_BUFFER);
+    prim.attributes["TANGENT"] =
+        add_accessor(tan, TINYGLTF_TYPE_VEC4, 4, TINYGLTF_TARGET_ARRAY_BUFFER);
+
+    tinygltf::BufferView index_view;
+    index_view.buffer = 0;
+    index_view.byteOffset = append(mesh.indices.data(), mesh.indices.size() * 4);
+    index_view.byteLength = mesh.indices.size() * 4;
+    index_view.target = TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER;
+    model.bufferViews.push_back(index_view);
+    tinygltf::Accessor indices;
+    indices.bufferView = int(model.bufferViews.size() - 1);
+    indices.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
+    indices.count = mesh.indices.size();
+    indices.type = TINYGLTF_TYPE_SCALAR;
+    model.accessors.push_back(indices);
+    prim.indices = int(model.accessors.size() - 1);
+
+    model.buffers.push_back(std::move(buffer));
+    tinygltf::Mesh m;
+    m.name = name;
+    m.primitives.push_back(prim);
+    model.meshes.push_back(m);
+    tinygltf::Node node;
+    node.mesh = 0;
+    node.name = name;
+    model.nodes.push_back(node);
+    tinygltf::Scene scene;
+    scene.nodes = {0};
+    model.scenes.push_back(scene);
+    model.defaultScene = 0;
+    model.asset.version = "2.0";
+    model.asset.generator = "lit asset generator";
+
+    const bool binary = path.extension() == ".glb";
+    tinygltf::TinyGLTF gltf;
+    if (!gltf.WriteGltfSceneToFile(&model, path.string(), true, true, !binary, binary))
+        throw Error("cannot write model " + path.string());
+}
+
+} // namespace lit

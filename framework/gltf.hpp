@@ -1,0 +1,60 @@
+// glTF 2.0 models (.gltf with external or embedded buffers, and .glb) as the suite's meshes,
+// with their materials' texture references. tinygltf is confined to gltf.cpp.
+#pragma once
+
+#include "image_io.hpp"
+#include "mesh.hpp"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace lit {
+
+// A glTF metallic-roughness material. Texture fields index ModelData::images; -1 means none,
+// and the factor alone applies.
+struct MaterialData {
+    std::string name;
+    glm::vec4 base_color{1.0f};
+    float metallic = 1.0f;
+    float roughness = 1.0f;
+    float normal_scale = 1.0f;
+    float occlusion_strength = 1.0f;
+    int base_color_texture = -1;
+    int metallic_roughness_texture = -1;
+    int normal_texture = -1;
+    int occlusion_texture = -1;
+};
+
+// One triangle primitive with its node transforms applied: positions and normals in model space.
+struct ModelPart {
+    MeshData mesh;
+    int material = -1; // index into ModelData::materials, -1: the default material
+};
+
+struct ModelData {
+    std::vector<ModelPart> parts;
+    std::vector<MaterialData> materials;
+    // Decoded images; empty where the file an image refers to is missing (its maps then fall
+    // back to their factors, and `warnings` says so).
+    std::vector<std::optional<ImageData>> images;
+    glm::vec3 bounds_min{0.0f}, bounds_max{0.0f};
+    // What the file lacked and the loader made up: flat normals where normals were missing,
+    // generated tangents, zero texture coordinates; missing textures; skipped primitives.
+    std::vector<std::string> warnings;
+};
+
+// Loads the default scene of a .gltf or .glb file. Throws Error naming the file and the problem
+// (missing, truncated, malformed JSON, a missing buffer, no triangles at all).
+ModelData load_gltf(const std::filesystem::path& path);
+
+// Writes `mesh` as a .gltf (buffers embedded) or .glb, by extension: positions, normals, UVs,
+// tangents and indices. Used by the asset generator.
+void save_gltf(const std::filesystem::path& path, const MeshData& mesh, const std::string& name);
+
+// Per-vertex tangents from UV derivatives, orthogonalised against the normal (Gram-Schmidt), with
+// the bitangent's handedness in w as glTF defines it: bitangent = cross(normal, tangent.xyz) * w.
+void generate_tangents(MeshData& mesh);
+
+} // namespace lit

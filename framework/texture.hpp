@@ -1,0 +1,30 @@
+// Sampled textures: an image file (or generated pixels) uploaded with its full mip chain.
+#pragma once
+
+#include "image_io.hpp"
+#include "resources.hpp"
+
+namespace lit {
+
+struct SamplerDesc {
+    VkFilter filter = VK_FILTER_LINEAR; // magnification and minification
+    VkSamplerMipmapMode mipmap = VK_SAMPLER_MIPMAP_MODE_LINEAR;
+    VkSamplerAddressMode address = VK_SAMPLER_ADDRESS_MODE_REPEAT;
+    bool use_mipmaps = true; // false: always sample level 0
+};
+
+UniqueSampler make_sampler(const Context& ctx, const SamplerDesc& desc = {});
+
+// Level 0 is `base`; each next level halves each side (down to 1) and averages 2x2 texels.
+// Built on the CPU, so a test's reference can sample exactly the texels the GPU samples.
+std::vector<ImageData> mip_chain(const ImageData& base);
+
+struct TextureDesc {
+    bool mipmaps = true;
+    bool srgb = false; // colour maps authored in sRGB; data maps (normal, height, masks) are not
+};
+
+// A shader-readable image in SHADER_READ_ONLY_OPTIMAL layout.
+Image make_texture(const Context& ctx, const ImageData& pixels, const TextureDesc& desc = {});
+
+} // namespace lit

@@ -1,0 +1,309 @@
+// The image and glTF loaders, the mip chain and the tangent generator, on the bundled assets
+// and on small files made here, including every bad-file case the loaders must name.
+#include "gltf.hpp"
+#include "image_io.hpp"
+#include "texture.hpp"
+#include "vk.hpp"
+
+#include <fstream>
+#include <gtest/gtest.h>
+
+using namespace lit;
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kAssets = LIT_SOURCE_ASSET_DIR;
+
+fs::path scratch(const std::string& name) {
+    const fs::path dir = fs::path(LIT_ARTIFACT_DIR) / "loaders";
+    fs::create_directories(dir);
+    return dir / name;
+}
+
+void write_file(const fs::path& path, const std::string& bytes) {
+    std::ofstream(path, std::ios::binary) << bytes;
+}
+
+std::string read_file(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), {}};
+}
+
+// The message of the Error `f` throws ("" when it does not throw).
+template <typename F>
+std::string error_of(F f) {
+    try {
+        f();
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "";
+}
+
+std::string base64(const std::string& in) {
+    static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    for (size_t i = 0; i < in.size(); i += 3) {
+        uint32_t n = uint8_t(in[i]) << 16;
+        if (i + 1 < in.size())
+            n |= uint8_t(in[i + 1]) << 8;
+        if (i + 2 < in.size())
+            n |= uint8_t(in[i + 2]);
+        out += table[(n >> 18) & 63];
+        out += table[(n >> 12) & 63];
+        out += i + 1 < in.size() ? table[(n >> 6) & 63] : '=';
+        out += i + 2 < in.size() ? table[n & 63] : '=';
+    }
+    return out;
+}
+
+// One triangle's positions (and, optionally, UVs) as a .gltf with an embedded buffer; `extra`
+// is spliced into the root object (materials, images).
+std::string triangle_gltf(bool with_uvs, const std::string& primitive_extra = "",
+                          const std::string& extra = "") {
+    const float pos[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+    const float uv[6] = {0, 0, 1, 0, 0, 1};
+    std::string data(reinterpret_cast<const char*>(pos), sizeof pos);
+    if (with_uvs)
+        data += std::string(reinterpret_cast<const char*>(uv), sizeof uv);
+    std::string attributes = R"("POSITION": 0)";
+    std::string accessors =
+        R"({"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
+            "min": [0, 0, 0], "max": [1, 1, 0]})";
+    std::string views = R"({"buffer": 0, "byteOffset": 0, "byteLength": 36})";
+    if (with_uvs) {
+        attributes += R"(, "TEXCOORD_0": 1)";
+        accessors += R"(, {"bufferView": 1, "componentType": 5126, "count": 3, "type": "VEC2"})";
+        views += R"(, {"buffer": 0, "byteOffset": 36, "byteLength": 24})";
+    }
+    return R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
+              "nodes": [{"mesh": 0}],
+              "meshes": [{"primitives": [{"attributes": {)" +
+           attributes + "}" + primitive_extra + R"(}]}],
+              "accessors": [)" +
+           accessors + R"(], "bufferViews": [)" + views + R"(], "buffers": [{"byteLength": )" +
+           std::to_string(data.size()) + R"(, "uri": "data:application/octet-stream;base64,)" +
+           base64(data) + R"("}])" + extra + "}";
+}
+
+} // namespace
+
+TEST(ImageLoader, ReadsTheBundledTextures) {
+    for (const char* name : {"tiles_color.png", "tiles_height.png", "tiles_specular.png",
+                             "tiles_ambient.png", "uv_checker.png", "floor_baked_shadow.png"}) {
+        const ImageData image = read_image(kAssets / "textures" / name);
+        EXPECT_EQ(image.width, 256u) << name;
+        EXPECT_EQ(image.height, 256u) << name;
+        EXPECT_EQ(image.rgba.size(), 256u * 256u * 4u) << name;
+    }
+}
+
+TEST(ImageLoader, OtherFormatsRoundTrip) {
+    ImageData image{4, 2, {}};
+    for (int i = 0; i < 8; ++i)
+        image.rgba.insert(image.rgba.end(), {uint8_t(i * 30), uint8_t(255 - i * 30), 128, 255});
+    for (const char* ext : {".tif", ".exr", ".png"}) {
+        const fs::path path = scratch(std::string("roundtrip") + ext);
+        write_image(path, image.width, image.height, image.rgba);
+        const ImageData back = read_image(path);
+        ASSERT_EQ(back.width, 4u) << ext;
+        ASSERT_EQ(back.height, 2u) << ext;
+        for (size_t i = 0; i < image.rgba.size(); ++i)
+            EXPECT_NEAR(int(back.rgba[i]), int(image.rgba[i]), 1) << ext << " byte " << i;
+    }
+    // JPEG is lossy: close, not equal.
+    const fs::path jpg = scratch("roundtrip.jpg");
+    write_image(jpg, image.width, image.height, image.rgba);
+    EXPECT_EQ(read_image(jpg).width, 4u);
+}
+
+TEST(ImageLoader, BadFilesAreNamed) {
+    const fs::path missing = scratch("missing.png");
+    fs::remove(missing);
+    EXPECT_NE(error_of([&] { read_image(missing); }).find(missing.string() + ": no such file"),
+              std::string::npos);
+
+    const fs::path empty = scratch("empty.png");
+    write_file(empty, "");
+    EXPECT_NE(error_of([&] { read_image(empty); }).find("empty.png: the file is empty"),
+              std::string::npos);
+
+    const fs::path truncated = scratch("truncated.png");
+    write_file(truncated, read_file(kAssets / "textures" / "tiles_color.png").substr(0, 200));
+    const std::string why = error_of([&] { read_image(truncated); });
+    EXPECT_NE(why.find("truncated.png"), std::string::npos) << why;
+
+    const fs::path text = scratch("notes.txt");
+    write_file(text, "not an image at all\n");
+    EXPECT_NE(error_of([&] { read_image(text); }).find("notes.txt"), std::string::npos);
+}
+
+TEST(ImageLoader, DecodesFromMemory) {
+    const std::string png = read_file(kAssets / "textures" / "uv_checker.png");
+    const ImageData a =
+        decode_image({reinterpret_cast<const uint8_t*>(png.data()), png.size()}, "uv_checker.png");
+    const ImageData b = read_image(kAssets / "textures" / "uv_checker.png");
+    EXPECT_EQ(a.rgba, b.rgba);
+    EXPECT_FALSE(error_of([] { decode_image({}, "nothing.png"); }).empty());
+}
+
+TEST(MipChain, HalvesDownToOneTexelAveragingBlocks) {
+    ImageData base{4, 2, {}};
+    // Level 1 texel 0 averages texels (0,0) (1,0) (0,1) (1,1): red 0, 10, 20, 31 -> 15.25 -> 15.
+    const uint8_t red[8] = {0, 10, 100, 200, 20, 31, 50, 50};
+    for (uint8_t r : red)
+        base.rgba.insert(base.rgba.end(), {r, 0, 0, 255});
+    const std::vector<ImageData> levels = mip_chain(base);
+    ASSERT_EQ(levels.size(), 3u); // 4x2, 2x1, 1x1
+    EXPECT_EQ(levels[1].width, 2u);
+    EXPECT_EQ(levels[1].height, 1u);
+    EXPECT_EQ(levels[1].rgba[0], 15);
+    EXPECT_EQ(levels[1].rgba[4], 100); // (100 + 200 + 50 + 50) / 4
+    EXPECT_EQ(levels[2].rgba[0], 58);  // (15 + 100 + 15 + 100 + 2) / 4, a side of 1 read twice
+    EXPECT_EQ(mip_chain(read_image(kAssets / "textures" / "uv_checker.png")).size(), 9u);
+}
+
+TEST(GltfLoader, BundledMeshesMatchTheirGenerators) {
+    struct Case {
+        const char* file;
+        MeshData expected;
+    };
+    const Case cases[] = {{"sphere.glb", make_sphere(1.0f, 48, 24)},
+                          {"cube.glb", make_cube(1.0f)},
+                          {"plane.glb", make_plane(1.0f, 1)},
+                          {"torus.glb", make_torus(0.7f, 0.3f, 48, 24)}};
+    for (const Case& c : cases) {
+        const ModelData model = load_gltf(kAssets / "meshes" / c.file);
+        ASSERT_EQ(model.parts.size(), 1u) << c.file;
+        const MeshData& mesh = model.parts[0].mesh;
+        ASSERT_EQ(mesh.vertices.size(), c.expected.vertices.size()) << c.file;
+        EXPECT_EQ(mesh.indices, c.expected.indices) << c.file;
+        for (size_t i = 0; i < mesh.vertices.size(); ++i) {
+            EXPECT_EQ(mesh.vertices[i].position, c.expected.vertices[i].position) << c.file << i;
+            const glm::vec4 got = mesh.vertices[i].tangent, want = c.expected.vertices[i].tangent;
+            EXPECT_LT(glm::length(got - want), 1e-5f) << c.file << " vertex " << i;
+        }
+        EXPECT_TRUE(model.warnings.empty()) << c.file << ": " << model.warnings[0];
+    }
+}
+
+TEST(GltfLoader, TextFormatRoundTrips) {
+    const fs::path path = scratch("torus.gltf");
+    const MeshData torus = make_torus(0.7f, 0.3f, 12, 8); // sides at 0, 90, 180, 270 degrees
+    save_gltf(path, torus, "torus");
+    const ModelData model = load_gltf(path);
+    ASSERT_EQ(model.parts.size(), 1u);
+    EXPECT_EQ(model.parts[0].mesh.indices, torus.indices);
+    EXPECT_NEAR(model.bounds_max.x, 1.0f, 1e-5f);
+    EXPECT_NEAR(model.bounds_min.y, -0.3f, 1e-5f);
+}
+
+TEST(GltfLoader, MissingAttributesAreMadeUpAndReported) {
+    const fs::path path = scratch("bare.gltf");
+    write_file(path, triangle_gltf(false));
+    const ModelData model = load_gltf(path);
+    ASSERT_EQ(model.parts.size(), 1u);
+    const MeshData& mesh = model.parts[0].mesh;
+    ASSERT_EQ(mesh.vertices.size(), 3u);
+    for (const Vertex& v : mesh.vertices) // the triangle lies in z = 0, wound towards +Z
+        EXPECT_EQ(v.normal, glm::vec3(0, 0, 1));
+    auto warned = [&](const std::string& what) {
+        for (const std::string& w : model.warnings)
+            if (w.find(what) != std::string::npos)
+                return true;
+        return false;
+    };
+    EXPECT_TRUE(warned("no normals"));
+    EXPECT_TRUE(warned("no texture coordinates"));
+}
+
+TEST(GltfLoader, MissingTextureFallsBackToTheFactor) {
+    const fs::path path = scratch("missing_texture.gltf");
+    fs::remove(scratch("nowhere.png"));
+    write_file(path, triangle_gltf(true, R"(, "material": 0)",
+                                   R"(, "materials": [{"pbrMetallicRoughness":
+                                          {"baseColorFactor": [0.5, 0.25, 1, 1],
+                                           "baseColorTexture": {"index": 0}}}],
+                                      "textures": [{"source": 0}],
+                                      "images": [{"uri": "nowhere.png"}])"));
+    const ModelData model = load_gltf(path);
+    ASSERT_EQ(model.materials.size(), 1u);
+    EXPECT_EQ(model.materials[0].base_color_texture, -1);
+    EXPECT_EQ(model.materials[0].base_color, glm::vec4(0.5f, 0.25f, 1, 1));
+    ASSERT_EQ(model.images.size(), 1u);
+    EXPECT_FALSE(model.images[0].has_value());
+    ASSERT_FALSE(model.warnings.empty());
+    EXPECT_NE(model.warnings[0].find("nowhere.png"), std::string::npos) << model.warnings[0];
+}
+
+TEST(GltfLoader, EmbeddedAndExternalTexturesLoad) {
+    const std::string png = read_file(kAssets / "textures" / "uv_checker.png");
+    fs::copy_file(kAssets / "textures" / "uv_checker.png", scratch("checker.png"),
+                  fs::copy_options::overwrite_existing);
+    for (const std::string& uri :
+         {std::string("checker.png"), "data:image/png;base64," + base64(png)}) {
+        const fs::path path = scratch("textured.gltf");
+        write_file(path, triangle_gltf(true, R"(, "material": 0)",
+                                       R"(, "materials": [{"pbrMetallicRoughness":
+                                              {"baseColorTexture": {"index": 0}}}],
+                                          "textures": [{"source": 0}],
+                                          "images": [{"uri": ")" +
+                                           uri + R"("}])"));
+        const ModelData model = load_gltf(path);
+        ASSERT_EQ(model.images.size(), 1u);
+        ASSERT_TRUE(model.images[0].has_value()) << uri.substr(0, 20);
+        EXPECT_EQ(model.images[0]->width, 256u);
+        EXPECT_EQ(model.materials[0].base_color_texture, 0);
+        EXPECT_FALSE(model.parts[0].mesh.vertices[0].tangent == glm::vec4(0));
+    }
+}
+
+TEST(GltfLoader, BadFilesAreNamed) {
+    const fs::path missing = scratch("missing.glb");
+    fs::remove(missing);
+    EXPECT_NE(error_of([&] { load_gltf(missing); }).find("missing.glb: no such file"),
+              std::string::npos);
+
+    const fs::path truncated = scratch("truncated.glb");
+    const std::string glb = read_file(kAssets / "meshes" / "sphere.glb");
+    write_file(truncated, glb.substr(0, glb.size() / 2));
+    std::string why = error_of([&] { load_gltf(truncated); });
+    EXPECT_NE(why.find("truncated.glb"), std::string::npos) << why;
+
+    const fs::path malformed = scratch("malformed.gltf");
+    write_file(malformed, R"({"asset": {"version": "2.0"}, "meshes": [)");
+    why = error_of([&] { load_gltf(malformed); });
+    EXPECT_NE(why.find("malformed.gltf"), std::string::npos) << why;
+
+    const fs::path no_bin = scratch("no_bin.gltf");
+    fs::remove(scratch("absent.bin"));
+    write_file(no_bin, R"({"asset": {"version": "2.0"}, "buffers": [{"byteLength": 36,
+                           "uri": "absent.bin"}]})");
+    why = error_of([&] { load_gltf(no_bin); });
+    EXPECT_NE(why.find("no_bin.gltf"), std::string::npos) << why;
+    EXPECT_NE(why.find("absent.bin"), std::string::npos) << why;
+
+    const fs::path empty = scratch("empty.glb");
+    write_file(empty, "");
+    EXPECT_NE(error_of([&] { load_gltf(empty); }).find("empty"), std::string::npos);
+}
+
+TEST(Tangents, GeneratedTangentsMatchTheGeneratorsOwn) {
+    for (const MeshData& original : {make_sphere(1.0f, 16, 8), make_cube(1.0f), make_plane(1.0f, 2),
+                                     make_torus(1, 0.3f, 16, 8)}) {
+        MeshData mesh = original;
+        generate_tangents(mesh);
+        size_t compared = 0;
+        for (size_t i = 0; i < mesh.vertices.size(); ++i) {
+            const glm::vec3 n = original.vertices[i].normal;
+            if (std::abs(n.y) > 0.99f && original.vertices.size() > 100)
+                continue; // the sphere's poles: u is undefined there
+            const glm::vec4 want = original.vertices[i].tangent, got = mesh.vertices[i].tangent;
+            EXPECT_GT(glm::dot(glm::vec3(want), glm::vec3(got)), 0.95f) << i;
+            EXPECT_EQ(want.w, got.w) << i;
+            ++compared;
+        }
+        EXPECT_GT(compared, 4u);
+    }
+}
