@@ -275,7 +275,8 @@ void generate_tangents(MeshData& mesh) {
             t = glm::cross(axis, v.normal);
         }
         t = glm::normalize(t);
-        const float w = glm::dot(glm::cross(v.normal, t), bitan[k]) < 0 ? -1.0f : 1.0f;
+        // The bitangent must point up the image, against increasing v (see Vertex::tangent).
+        const float w = glm::dot(glm::cross(v.normal, t), bitan[k]) > 0 ? -1.0f : 1.0f;
         v.tangent = glm::vec4(t, w);
     }
 }

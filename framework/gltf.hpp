@@ -54,7 +54,7 @@ ModelData load_gltf(const std::filesystem::path& path);
 void save_gltf(const std::filesystem::path& path, const MeshData& mesh, const std::string& name);
 
 // Per-vertex tangents from UV derivatives, orthogonalised against the normal (Gram-Schmidt), with
-// the bitangent's handedness in w as glTF defines it: bitangent = cross(normal, tangent.xyz) * w.
+// the handedness in w as lit::Vertex::tangent defines it.
 void generate_tangents(MeshData& mesh);
 
 } // namespace lit

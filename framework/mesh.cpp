@@ -22,7 +22,7 @@ MeshData make_cube(float half) {
             v.position = half * (f.n + c.x * f.u + c.y * f.v);
             v.normal = f.n;
             v.uv = {0.5f * (c.x + 1), 0.5f * (1 - c.y)};
-            v.tangent = {f.u, -1}; // v runs against f.v, so the bitangent is flipped
+            v.tangent = {f.u, 1};
             mesh.vertices.push_back(v);
         }
         mesh.indices.insert(mesh.indices.end(),
@@ -46,7 +46,7 @@ MeshData make_sphere(float radius, uint32_t segments, uint32_t rings) {
             vert.position = radius * n;
             vert.normal = n;
             vert.uv = {u, v};
-            vert.tangent = {std::cos(phi), 0, -std::sin(phi), -1}; // v runs north to south
+            vert.tangent = {std::cos(phi), 0, -std::sin(phi), 1};
             mesh.vertices.push_back(vert);
         }
     }
@@ -70,7 +70,7 @@ MeshData make_plane(float half, uint32_t cells) {
             v.uv = {float(x) / float(cells), float(z) / float(cells)};
             v.position = {half * (2 * v.uv.x - 1), 0, half * (2 * v.uv.y - 1)};
             v.normal = {0, 1, 0};
-            v.tangent = {1, 0, 0, -1}; // cross(+Y, +X) = -Z, but v runs along +Z
+            v.tangent = {1, 0, 0, 1};
             mesh.vertices.push_back(v);
         }
     const uint32_t row = cells + 1;
@@ -95,7 +95,8 @@ MeshData make_torus(float major, float minor, uint32_t segments, uint32_t sides)
             vert.position = major * ring + minor * n;
             vert.normal = n;
             vert.uv = {u, v};
-            vert.tangent = {std::cos(phi), 0, -std::sin(phi), 1}; // along increasing u
+            // cross(n, t) points along increasing v (towards +Y outside): mirrored, so w = -1.
+            vert.tangent = {std::cos(phi), 0, -std::sin(phi), -1};
             mesh.vertices.push_back(vert);
         }
     }

@@ -14,8 +14,9 @@ struct Vertex {
     glm::vec3 position{};
     glm::vec3 normal{0, 0, 1};
     glm::vec2 uv{};
-    // xyz: the direction of increasing u; w: the handedness, so that cross(normal, xyz) * w is the
-    // direction of increasing v (glTF's convention, and MikkTSpace's).
+    // xyz: the direction of increasing u. w: the handedness, so that the bitangent
+    // cross(normal, xyz) * w points "up" in the texture image, towards decreasing v (v runs down
+    // the image, as in glTF). That is the frame glTF's normal maps, green = up, are made for.
     glm::vec4 tangent{1, 0, 0, 1};
     glm::vec4 color{1, 1, 1, 1};
 };
