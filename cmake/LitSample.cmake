@@ -27,7 +27,8 @@ function(lit_sample number id title slide)
         set_target_properties(${name}_test PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
         target_include_directories(${name}_test PRIVATE ${dir})
         target_link_libraries(${name}_test PRIVATE lit_harness GTest::gtest_main)
-        target_compile_definitions(${name}_test PRIVATE LIT_SAMPLE_ID="${name}")
+        target_compile_definitions(${name}_test PRIVATE LIT_SAMPLE_ID="${name}"
+            LIT_SOURCE_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
         add_dependencies(${name}_test ${name})
         gtest_discover_tests(${name}_test
             TEST_PREFIX "${name}."

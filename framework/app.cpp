@@ -75,6 +75,7 @@ struct Options {
     std::optional<uint64_t> frames;
     std::optional<float> time;
     std::vector<std::string> sets; // already validated against the sample's parameters
+    std::vector<std::pair<std::string, std::string>> sample_options; // (flag, value)
 };
 
 constexpr uint32_t kMaxSide = 16384;
@@ -161,6 +162,9 @@ Options parse(int argc, char** argv, Params& params, VkExtent2D default_size) {
         } else if (arg == "--set") {
             o.sets.push_back(value());
             params.set(o.sets.back());
+        } else if (const SampleOption* option = params.find_option(arg)) {
+            *option->value = value();
+            o.sample_options.emplace_back(arg, *option->value);
         } else {
             throw UsageError("unknown option '" + arg + "'");
         }
@@ -402,6 +406,8 @@ Instance instantiate(SampleFactory make, const Options& o) {
     out.sample->declare(out.params);
     for (const std::string& assignment : o.sets)
         out.params.set(assignment);
+    for (const auto& [flag, value] : o.sample_options)
+        *out.params.find_option(flag)->value = value;
     return out;
 }
 
@@ -434,8 +440,10 @@ void run_headless(const Options& o, const SampleInfo& info, SampleFactory make) 
         loop.submit(slot, VK_NULL_HANDLE, VK_NULL_HANDLE);
     }
     check(vkDeviceWaitIdle(ctx.device()), "vkDeviceWaitIdle");
-    if (loop.frames() == frames)
+    if (loop.frames() == frames) {
         save(output, readback, o.size, color_format);
+        sample->finish(ctx);
+    }
 }
 
 struct WindowInput {
@@ -590,6 +598,8 @@ void run_windowed(const Options& o, const SampleInfo& info, SampleFactory make) 
         }
     }
     check(vkDeviceWaitIdle(ctx.device()), "vkDeviceWaitIdle");
+    if (loop.frames() > 0)
+        sample->finish(ctx);
     if (o.output && !saved && o.frames && loop.frames() == *o.frames)
         throw Error("cannot write " + o.output->string() +
                     ": this window's swapchain images cannot be read back");
@@ -610,7 +620,8 @@ int run(int argc, char** argv, const SampleInfo& info, SampleFactory make) {
     }
     if (options.help) {
         std::printf("%s - %s\nFrom the lecture slide: %s\n\nUsage: %s [options]\n%s\n%s%s\n%s",
-                    info.id, info.title, info.slide, info.id, kUsage, kWindowKeys,
+                    info.id, info.title, info.slide, info.id,
+                    (kUsage + std::string("\n") + params.describe_options()).c_str(), kWindowKeys,
                     params.describe_keys().c_str(), params.describe().c_str());
         return 0;
     }

@@ -31,6 +31,9 @@ public:
 
     const Context& context() const { return ctx_; }
     Pipeline pipeline(const PipelineDesc& desc) const;
+    Pipeline compute_pipeline(const ComputeDesc& desc) const {
+        return make_compute_pipeline(ctx_, desc);
+    }
     Mesh mesh(const MeshData& data) const { return Mesh(ctx_, data); }
     DescriptorSets descriptors(std::vector<BindingDesc> bindings) const {
         return DescriptorSets(ctx_, std::move(bindings));
@@ -82,6 +85,9 @@ public:
     virtual void prepare(Frame&) {}
     // Records the main pass.
     virtual void draw(Frame&) = 0;
+    // Called once after the last frame, with the device idle: for results the sample writes
+    // out itself (a computed texture, say).
+    virtual void finish(const Context&) {}
 
     OrbitCamera camera;                        // as set by the constructor: what R resets to
     glm::vec3 background{0.08f, 0.08f, 0.10f}; // the target's clear colour

@@ -165,7 +165,9 @@ Context::Context(const ContextOptions& options) {
         VkPhysicalDeviceVulkan13Features v13{
             .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES,
             .synchronization2 = VK_TRUE,
-            .dynamicRendering = VK_TRUE};
+            .dynamicRendering = VK_TRUE,
+            // glslang's Vulkan 1.3 SPIR-V declares compute workgroup sizes with LocalSizeId.
+            .maintenance4 = VK_TRUE};
         VkPhysicalDeviceFeatures2 features2{
             .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2,
             .pNext = &v13,

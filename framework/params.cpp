@@ -161,6 +161,32 @@ void Params::key(int key, std::string help, std::function<void()> action) {
     keys_.push_back({key, std::move(label), std::move(help), std::move(action)});
 }
 
+void Params::option(std::string flag, std::string metavar, std::string& value, std::string help) {
+    options_.push_back({std::move(flag), std::move(metavar), std::move(help), &value});
+}
+
+const SampleOption* Params::find_option(const std::string& flag) const {
+    for (const SampleOption& o : options_)
+        if (o.flag == flag)
+            return &o;
+    return nullptr;
+}
+
+std::string Params::describe_options() const {
+    if (options_.empty())
+        return "";
+    std::ostringstream s;
+    s << "Options of this sample:\n";
+    for (const SampleOption& o : options_) {
+        const std::string usage = o.flag + " " + o.metavar;
+        s << "  " << usage;
+        for (size_t i = usage.size(); i < 20; ++i)
+            s << ' ';
+        s << o.help << "\n";
+    }
+    return s.str() + "\n";
+}
+
 std::string Params::describe_keys() const {
     std::ostringstream s;
     for (const KeyBinding& k : keys_) {

@@ -36,6 +36,14 @@ struct KeyBinding {
     std::function<void()> action;
 };
 
+// A command-line option of one sample, taking a value: `--height-map PATH`.
+struct SampleOption {
+    std::string flag; // "--height-map"
+    std::string metavar;
+    std::string help;
+    std::string* value;
+};
+
 class Params {
 public:
     void add(std::string name, float& value, float min, float max, std::string help);
@@ -47,19 +55,27 @@ public:
     // Binds a window key, e.g. key('1', "toggle the ambient term", [&] { ambient = !ambient; }).
     void key(int key, std::string help, std::function<void()> action);
 
+    // Declares a sample-specific option, e.g. option("--height-map", "PATH", path, "...").
+    void option(std::string flag, std::string metavar, std::string& value, std::string help);
+    // The option with this flag, or nullptr.
+    const SampleOption* find_option(const std::string& flag) const;
+
     // Applies "name=value"; throws UsageError naming the parameter or the value.
     void set(const std::string& assignment);
 
     const std::vector<Param>& all() const { return params_; }
     const std::vector<KeyBinding>& key_bindings() const { return keys_; }
-    std::string describe() const;      // the --help section on parameters
-    std::string describe_keys() const; // and on the sample's keys
+    const std::vector<SampleOption>& options() const { return options_; }
+    std::string describe() const;         // the --help section on parameters
+    std::string describe_keys() const;    // and on the sample's keys
+    std::string describe_options() const; // and on its own options
     static std::string format(const Param& p);
 
 private:
     Param& push(Param p);
     std::vector<Param> params_;
     std::vector<KeyBinding> keys_;
+    std::vector<SampleOption> options_;
 };
 
 } // namespace lit

@@ -194,4 +194,33 @@ Pipeline make_pipeline(const Context& ctx, const TargetFormats& formats,
     return out;
 }
 
+Pipeline make_compute_pipeline(const Context& ctx, const ComputeDesc& desc) {
+    Pipeline out;
+    VkPushConstantRange push{
+        .stageFlags = VK_SHADER_STAGE_COMPUTE_BIT, .offset = 0, .size = desc.push_constant_size};
+    VkPipelineLayoutCreateInfo layout_info{
+        .sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO,
+        .setLayoutCount = static_cast<uint32_t>(desc.sets.size()),
+        .pSetLayouts = desc.sets.data(),
+        .pushConstantRangeCount = desc.push_constant_size ? 1u : 0u,
+        .pPushConstantRanges = &push};
+    VkPipelineLayout layout;
+    check(vkCreatePipelineLayout(ctx.device(), &layout_info, nullptr, &layout),
+          "vkCreatePipelineLayout");
+    out.layout = {ctx.device(), layout};
+    UniqueShaderModule module = load_shader(ctx, desc.shader);
+    VkComputePipelineCreateInfo info{
+        .sType = VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO,
+        .stage = {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
+                  .stage = VK_SHADER_STAGE_COMPUTE_BIT,
+                  .module = module,
+                  .pName = "main"},
+        .layout = layout};
+    VkPipeline pipeline;
+    check(vkCreateComputePipelines(ctx.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline),
+          "vkCreateComputePipelines");
+    out.pipeline = {ctx.device(), pipeline};
+    return out;
+}
+
 } // namespace lit

@@ -42,4 +42,12 @@ struct Pipeline {
 Pipeline make_pipeline(const Context& ctx, const TargetFormats& formats,
                        VkDescriptorSetLayout scene_set, const PipelineDesc& desc);
 
+struct ComputeDesc {
+    std::string shader;                      // e.g. "15_bump_to_normal.comp"
+    std::vector<VkDescriptorSetLayout> sets; // from set 0 on: compute has no Scene block
+    uint32_t push_constant_size = 0;         // bytes, pushed to the compute stage
+};
+
+Pipeline make_compute_pipeline(const Context& ctx, const ComputeDesc& desc);
+
 } // namespace lit

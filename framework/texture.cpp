@@ -91,4 +91,45 @@ Image make_texture(const Context& ctx, const ImageData& pixels, const TextureDes
     return image;
 }
 
+ImageData download(const Context& ctx, const Image& image, VkImageLayout layout) {
+    const VkExtent2D extent = image.desc.extent;
+    ImageData out{extent.width, extent.height, {}};
+    Buffer buffer = make_host_buffer(ctx, VkDeviceSize(extent.width) * extent.height * 4,
+                                     VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+    ctx.submit_now([&](VkCommandBuffer cmd) {
+        // Whatever wrote the image before (any stage), the copy comes after it.
+        barrier(cmd, {.image = image,
+                      .src_stage = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
+                      .src_access = VK_ACCESS_2_MEMORY_WRITE_BIT,
+                      .dst_stage = VK_PIPELINE_STAGE_2_COPY_BIT,
+                      .dst_access = VK_ACCESS_2_TRANSFER_READ_BIT,
+                      .old_layout = layout,
+                      .new_layout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                      .mip_count = 1});
+        VkBufferImageCopy region{.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1},
+                                 .imageExtent = {extent.width, extent.height, 1}};
+        vkCmdCopyImageToBuffer(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buffer, 1,
+                               &region);
+        barrier(cmd, {.image = image,
+                      .src_stage = VK_PIPELINE_STAGE_2_COPY_BIT,
+                      .dst_stage = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
+                      .dst_access = VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT,
+                      .old_layout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                      .new_layout = layout,
+                      .mip_count = 1});
+        VkMemoryBarrier2 to_host{.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER_2,
+                                 .srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT,
+                                 .srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                                 .dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT,
+                                 .dstAccessMask = VK_ACCESS_2_HOST_READ_BIT};
+        VkDependencyInfo dep{.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO,
+                             .memoryBarrierCount = 1,
+                             .pMemoryBarriers = &to_host};
+        vkCmdPipelineBarrier2(cmd, &dep);
+    });
+    const auto* bytes = static_cast<const uint8_t*>(buffer.mapped);
+    out.rgba.assign(bytes, bytes + buffer.size);
+    return out;
+}
+
 } // namespace lit

@@ -27,4 +27,9 @@ struct TextureDesc {
 // A shader-readable image in SHADER_READ_ONLY_OPTIMAL layout.
 Image make_texture(const Context& ctx, const ImageData& pixels, const TextureDesc& desc = {});
 
+// Copies mip level 0 of an RGBA8 image back to the CPU, for a sample that writes a computed
+// texture out. One-off work after the frames: it waits for the device. `layout` is the image's
+// layout now, and it is left in it.
+ImageData download(const Context& ctx, const Image& image, VkImageLayout layout);
+
 } // namespace lit

@@ -1,0 +1,139 @@
+// 15_bump_to_normal: the compute shader's normal map equals a CPU reference computed from the
+// same height map with the same central differences and clamp-to-edge rule, texel for texel.
+#include "harness.hpp"
+#include "scene.hpp"
+
+#include <glm/glm.hpp>
+#include <gtest/gtest.h>
+
+using namespace lit;
+using namespace lit::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kHeightMap = fs::path(LIT_SOURCE_ASSET_DIR) / bump_to_normal::kDefaultHeightMap;
+
+// The normal of the height field h(u, v) * strength, from the formula: central differences
+// (h[x+1] - h[x-1]) / 2 with coordinates clamped at the edges, n = (-s du, s dv, 1) normalised
+// (y flips because rows run down the image while the map's +y points up).
+img::Image reference(const img::Image& heights, float strength) {
+    img::Image out = img::Image::filled(heights.width, heights.height, {});
+    auto h = [&](int x, int y) {
+        x = std::clamp(x, 0, heights.width - 1);
+        y = std::clamp(y, 0, heights.height - 1);
+        return heights.at(x, y).r / 255.0f;
+    };
+    for (int y = 0; y < heights.height; ++y)
+        for (int x = 0; x < heights.width; ++x) {
+            const float du = (h(x + 1, y) - h(x - 1, y)) / 2;
+            const float dv = (h(x, y + 1) - h(x, y - 1)) / 2;
+            const glm::vec3 n = glm::normalize(glm::vec3(-strength * du, strength * dv, 1));
+            const glm::vec3 e = n * 0.5f + 0.5f;
+            out.at(x, y) = {uint8_t(std::lround(e.x * 255)), uint8_t(std::lround(e.y * 255)),
+                            uint8_t(std::lround(e.z * 255)), 255};
+        }
+    return out;
+}
+
+// Runs the sample on `height_map` and returns the normal map it wrote.
+img::Image normal_map(const std::string& tag, const fs::path& height_map,
+                      const std::vector<std::string>& extra = {}) {
+    const fs::path out = artifact_dir(LIT_SAMPLE_ID) / (tag + "-normals.png");
+    fs::remove(out);
+    std::vector<std::string> args{"--height-map", height_map.string(), "--output-normal-map",
+                                  out.string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const img::Image frame = render(LIT_SAMPLE_ID, tag, args, "128x64");
+    EXPECT_FALSE(frame.empty());
+    if (!fs::exists(out)) {
+        ADD_FAILURE() << "no normal map at " << out;
+        return {};
+    }
+    return img::load_png(out);
+}
+
+void expect_matches_reference(const std::string& tag, const fs::path& height_map, float strength) {
+    const img::Image gpu =
+        normal_map(tag, height_map, {"--set", "strength=" + std::to_string(strength)});
+    ASSERT_FALSE(gpu.empty());
+    const img::Image cpu = reference(img::load_png(height_map), strength);
+    const img::DiffReport d = img::diff(gpu, cpu, 1);
+    EXPECT_EQ(d.over_tolerance, 0u) << tag << ": " << d.describe();
+    // Every decoded normal is a unit vector pointing out of the surface (z > 0): the blue tint.
+    for (const img::Rgba& t : gpu.pixels) {
+        const glm::vec3 n = glm::vec3(t.r, t.g, t.b) / 255.0f * 2.0f - 1.0f;
+        ASSERT_NEAR(glm::length(n), 1.0f, 0.02f) << tag << ": " << img::to_string(t);
+        ASSERT_GT(n.z, 0.0f) << tag << ": " << img::to_string(t);
+    }
+}
+
+fs::path write_height_map(const std::string& name, int w, int h,
+                          const std::function<uint8_t(int, int)>& f) {
+    img::Image image = img::Image::filled(w, h, {});
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const uint8_t v = f(x, y);
+            image.at(x, y) = {v, v, v, 255};
+        }
+    const fs::path path = artifact_dir(LIT_SAMPLE_ID) / name;
+    img::save_png(image, path);
+    return path;
+}
+
+} // namespace
+
+TEST(BumpToNormal, BundledHeightMapMatchesTheReference) {
+    expect_matches_reference("default", kHeightMap, bump_to_normal::kDefaultStrength);
+    expect_matches_reference("steep", kHeightMap, 12.0f);
+    expect_matches_reference("gentle", kHeightMap, 0.75f);
+}
+
+TEST(BumpToNormal, EdgesClampAndOddSizesWork) {
+    // A diagonal ramp on a 37x23 map: every texel slopes, and the borders use the clamp rule.
+    const fs::path ramp = write_height_map("height-ramp.png", 37, 23, [](int x, int y) {
+        return uint8_t(std::min(255, 3 * x + 5 * y));
+    });
+    expect_matches_reference("ramp", ramp, 6.0f);
+}
+
+TEST(BumpToNormal, ConstantHeightGivesStraightUpNormals) {
+    const fs::path flat = write_height_map("height-flat.png", 16, 16, [](int, int) { return 77; });
+    const img::Image gpu = normal_map("flat", flat);
+    ASSERT_FALSE(gpu.empty());
+    // (0, 0, 1) encodes as (0.5, 0.5, 1.0): 0.5 * 255 = 127.5 rounds to 128 either side.
+    const auto histogram = img::histogram(gpu);
+    ASSERT_EQ(histogram.size(), 1u);
+    const img::Rgba t = histogram.begin()->first;
+    EXPECT_NEAR(t.r, 127.5, 0.5);
+    EXPECT_NEAR(t.g, 127.5, 0.5);
+    EXPECT_EQ(t.b, 255);
+}
+
+TEST(BumpToNormal, ThePanelsShowTheHeightAndTheNormalMap) {
+    const img::Image frame = render(LIT_SAMPLE_ID, "panels", {}, "512x256");
+    ASSERT_FALSE(frame.empty());
+    const img::Image heights = img::load_png(kHeightMap);
+    const img::Image normals = reference(heights, bump_to_normal::kDefaultStrength);
+    // Panel i shows its 256x256 texture on a 256x256 viewport: texel (x, y) at pixel (x, y).
+    for (int y = 8; y < 256; y += 37)
+        for (int x = 8; x < 256; x += 41) {
+            EXPECT_LE(std::abs(frame.at(x, y).r - heights.at(x, y).r), 1) << x << "," << y;
+            EXPECT_LE(std::abs(frame.at(256 + x, y).g - normals.at(x, y).g), 1) << x << "," << y;
+        }
+}
+
+TEST(BumpToNormal, BadPathsAreNamed) {
+    const fs::path missing = artifact_dir(LIT_SAMPLE_ID) / "no-such-height.png";
+    RunResult r = run(LIT_SAMPLE_ID, {"--headless", "--height-map", missing.string(), "--output",
+                                      (artifact_dir(LIT_SAMPLE_ID) / "x.png").string()});
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_NE(r.err.find("no-such-height.png: no such file"), std::string::npos) << r.err;
+
+    r = run(LIT_SAMPLE_ID, {"--headless", "--output-normal-map", "/nonexistent/dir/n.png"});
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_NE(r.err.find("/nonexistent/dir"), std::string::npos) << r.err;
+
+    r = run(LIT_SAMPLE_ID, {"--height-map"});
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+}
