@@ -1,9 +1,14 @@
 #include "image_io.hpp"
 
+#include "oiio_module.h"
+#include "paths.hpp"
 #include "vk.hpp"
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
+#include <cstdio>
+#include <cstring>
+#include <dlfcn.h>
+#include <fstream>
+#include <mutex>
 #include <unistd.h>
 
 namespace lit {
@@ -12,30 +17,78 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Reads the open image `in` into 8-bit RGBA.
-ImageData read_open(OIIO::ImageInput& in, const std::string& what) {
-    const OIIO::ImageSpec& spec = in.spec();
-    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
-        throw Error("cannot read " + what + ": it has no pixels");
-    const int channels = spec.nchannels;
-    std::vector<uint8_t> raw(size_t(spec.width) * spec.height * channels);
-    if (!in.read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, raw.data()))
-        throw Error("cannot read " + what + ": " + in.geterror());
-    ImageData out{uint32_t(spec.width), uint32_t(spec.height), {}};
-    out.rgba.resize(size_t(out.width) * out.height * 4);
-    for (size_t i = 0, n = size_t(out.width) * out.height; i < n; ++i) {
-        const uint8_t* p = &raw[i * channels];
-        uint8_t* q = &out.rgba[i * 4];
-        if (channels < 3) { // grey, or grey + alpha
-            q[0] = q[1] = q[2] = p[0];
-            q[3] = channels == 2 ? p[1] : 255;
-        } else {
-            q[0] = p[0];
-            q[1] = p[1];
-            q[2] = p[2];
-            q[3] = channels >= 4 ? p[3] : 255;
+// OpenImageIO, loaded on first use (see oiio_module.cpp for why it is a module).
+struct Oiio {
+    decltype(&lit_oiio_read) read;
+    decltype(&lit_oiio_can_write) can_write;
+    decltype(&lit_oiio_write) write;
+    decltype(&lit_oiio_free) free;
+};
+
+const Oiio& oiio() {
+    static Oiio api{};
+    static std::string failure;
+    static std::once_flag once;
+    std::call_once(once, [] {
+        const fs::path path = module_dir() / "liblit_oiio.so";
+        void* module = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL); // stays loaded until exit
+        if (!module) {
+            failure = "cannot load image support: " + std::string(dlerror());
+            return;
         }
-    }
+        api.read = reinterpret_cast<decltype(api.read)>(dlsym(module, "lit_oiio_read"));
+        api.can_write =
+            reinterpret_cast<decltype(api.can_write)>(dlsym(module, "lit_oiio_can_write"));
+        api.write = reinterpret_cast<decltype(api.write)>(dlsym(module, "lit_oiio_write"));
+        api.free = reinterpret_cast<decltype(api.free)>(dlsym(module, "lit_oiio_free"));
+        if (!api.read || !api.can_write || !api.write || !api.free)
+            failure = "cannot load image support: " + path.string() + " is incomplete";
+    });
+    if (!failure.empty())
+        throw Error(failure);
+    return api;
+}
+
+// Binary PPM (P6) is read and written here without OpenImageIO: it is how the test harness
+// exchanges frames with the samples, fast.
+bool is_ppm(const fs::path& path) {
+    return path.extension() == ".ppm";
+}
+
+void write_ppm(const fs::path& path, uint32_t width, uint32_t height,
+               const std::vector<uint8_t>& rgba) {
+    std::ofstream out(path, std::ios::binary);
+    out << "P6\n" << width << ' ' << height << "\n255\n";
+    std::vector<char> rgb(size_t(width) * height * 3);
+    for (size_t i = 0, n = size_t(width) * height; i < n; ++i)
+        std::memcpy(&rgb[i * 3], &rgba[i * 4], 3);
+    out.write(rgb.data(), std::streamsize(rgb.size()));
+    if (!out.flush())
+        throw Error("cannot write " + path.string() + ": write failed");
+}
+
+ImageData read_ppm(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::string magic;
+    uint32_t width = 0, height = 0, maxval = 0;
+    in >> magic >> width >> height >> maxval;
+    in.get(); // the one whitespace byte before the pixels
+    if (!in || magic != "P6" || maxval != 255 || width == 0 || height == 0 || width > 65536 ||
+        height > 65536)
+        throw Error("cannot read " + path.string() + ": not an 8-bit binary PPM");
+    std::vector<char> rgb(size_t(width) * height * 3);
+    if (!in.read(rgb.data(), std::streamsize(rgb.size())))
+        throw Error("cannot read " + path.string() + ": the file is truncated");
+    ImageData out{width, height, std::vector<uint8_t>(size_t(width) * height * 4, 255)};
+    for (size_t i = 0, n = size_t(width) * height; i < n; ++i)
+        std::memcpy(&out.rgba[i * 4], &rgb[i * 3], 3);
+    return out;
+}
+
+ImageData take(const LitPixels& pixels) {
+    ImageData out{pixels.width, pixels.height, {}};
+    out.rgba.assign(pixels.rgba, pixels.rgba + size_t(pixels.width) * pixels.height * 4);
+    oiio().free(pixels.rgba);
     return out;
 }
 
@@ -50,27 +103,23 @@ ImageData read_image(const fs::path& path) {
         throw Error("cannot read " + what + ": it is a directory");
     if (fs::file_size(path, ec) == 0)
         throw Error("cannot read " + what + ": the file is empty");
-    // Unassociated alpha: colour maps keep their colour where alpha is partial.
-    OIIO::ImageSpec config;
-    config.attribute("oiio:UnassociatedAlpha", 1);
-    auto in = OIIO::ImageInput::open(what, &config);
-    if (!in)
-        throw Error("cannot read " + what + ": " + OIIO::geterror());
-    return read_open(*in, what);
+    if (is_ppm(path))
+        return read_ppm(path);
+    LitPixels pixels{};
+    char err[512];
+    if (oiio().read(what.c_str(), nullptr, 0, &pixels, err, sizeof err))
+        throw Error("cannot read " + what + ": " + err);
+    return take(pixels);
 }
 
 ImageData decode_image(std::span<const uint8_t> bytes, const std::string& name) {
     if (bytes.empty())
         throw Error("cannot read " + name + ": no data");
-    OIIO::Filesystem::IOMemReader memory(bytes.data(), bytes.size());
-    OIIO::Filesystem::IOProxy* proxy = &memory;
-    OIIO::ImageSpec config;
-    config.attribute("oiio:UnassociatedAlpha", 1);
-    config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
-    auto in = OIIO::ImageInput::open(name, &config, proxy);
-    if (!in)
-        throw Error("cannot read " + name + ": " + OIIO::geterror());
-    return read_open(*in, name);
+    LitPixels pixels{};
+    char err[512];
+    if (oiio().read(name.c_str(), bytes.data(), bytes.size(), &pixels, err, sizeof err))
+        throw Error("cannot read " + name + ": " + err);
+    return take(pixels);
 }
 
 void check_writable(const fs::path& path) {
@@ -84,32 +133,29 @@ void check_writable(const fs::path& path) {
     if (access(dir.c_str(), W_OK) != 0)
         throw Error("cannot write " + path.string() + ": directory " + dir.string() +
                     " is not writable");
-    auto out = OIIO::ImageOutput::create(path.string());
-    if (!out)
-        throw Error("cannot write " + path.string() + ": no image format for its extension");
+    char err[512];
+    if (!is_ppm(path) && oiio().can_write(path.c_str(), err, sizeof err))
+        throw Error("cannot write " + path.string() + ": " + err);
 }
 
 void write_image(const fs::path& path, uint32_t width, uint32_t height,
                  const std::vector<uint8_t>& rgba) {
     check_writable(path);
-    // The temporary keeps the real extension, which is how OpenImageIO picks the format.
-    const fs::path temp =
-        path.parent_path() / ("." + path.stem().string() + ".partial" + path.extension().string());
-    auto out = OIIO::ImageOutput::create(path.string());
-    OIIO::ImageSpec spec(int(width), int(height), 4, OIIO::TypeDesc::UINT8);
-    bool ok = out && out->open(temp.string(), spec) &&
-              out->write_image(OIIO::TypeDesc::UINT8, rgba.data()) && out->close();
-    if (!ok) {
-        std::string why = out ? out->geterror() : OIIO::geterror();
+    const fs::path temp = path.parent_path() / ("." + path.filename().string() + ".partial");
+    try {
+        char err[512];
+        if (is_ppm(path))
+            write_ppm(temp, width, height, rgba);
+        else if (oiio().write(temp.c_str(), path.c_str(), width, height, rgba.data(), err,
+                              sizeof err))
+            throw Error("cannot write " + path.string() + ": " + err);
+        fs::rename(temp, path);
+    } catch (const std::exception& e) {
         std::error_code ec;
         fs::remove(temp, ec);
-        throw Error("cannot write " + path.string() + ": " + why);
-    }
-    std::error_code ec;
-    fs::rename(temp, path, ec);
-    if (ec) {
-        fs::remove(temp, ec);
-        throw Error("cannot write " + path.string() + ": " + ec.message());
+        if (dynamic_cast<const Error*>(&e))
+            throw;
+        throw Error("cannot write " + path.string() + ": " + e.what());
     }
 }
 

@@ -10,24 +10,6 @@ namespace lit {
 
 namespace {
 
-std::filesystem::path build_dir() {
-    static const std::filesystem::path dir =
-        std::filesystem::read_symlink("/proc/self/exe").parent_path().parent_path();
-    return dir;
-}
-
-} // namespace
-
-std::filesystem::path shader_dir() {
-    return build_dir() / "shaders";
-}
-
-std::filesystem::path asset_dir() {
-    return build_dir() / "assets";
-}
-
-namespace {
-
 std::vector<uint32_t> read_spirv(const std::string& name) {
     const auto path = shader_dir() / (name + ".spv");
     std::ifstream file(path, std::ios::binary | std::ios::ate);

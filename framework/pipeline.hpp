@@ -2,19 +2,13 @@
 #pragma once
 
 #include "context.hpp"
+#include "paths.hpp"
 
 #include <filesystem>
 #include <string>
 #include <vector>
 
 namespace lit {
-
-// Where the build put the compiled shaders: <build dir>/shaders, found from the executable's
-// own location so a sample runs from any working directory.
-std::filesystem::path shader_dir();
-
-// Where the build put the assets: <build dir>/assets (textures/, meshes/, models/).
-std::filesystem::path asset_dir();
 
 UniqueShaderModule load_shader(const Context& ctx, const std::string& name);
 

@@ -24,7 +24,7 @@ target_compile_definitions(lit_harness PRIVATE
 
 add_executable(harness_test harness/harness_test.cpp)
 target_link_libraries(harness_test PRIVATE lit_harness GTest::gtest_main)
-gtest_discover_tests(harness_test DISCOVERY_MODE PRE_TEST)
+add_test(NAME harness_test COMMAND harness_test) # fast unit tests: one process
 
 add_executable(cli_test cli_test.cpp)
 target_link_libraries(cli_test PRIVATE lit_harness GTest::gtest_main)
@@ -64,4 +64,4 @@ target_link_libraries(loaders_test PRIVATE lit_framework GTest::gtest_main)
 target_compile_definitions(loaders_test PRIVATE
     LIT_SOURCE_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets"
     LIT_ARTIFACT_DIR="${CMAKE_BINARY_DIR}/test-output")
-gtest_discover_tests(loaders_test DISCOVERY_MODE PRE_TEST)
+add_test(NAME loaders_test COMMAND loaders_test)

@@ -70,7 +70,7 @@ TEST(CommandLine, WithoutADisplayItRendersHeadlessIntoTheWorkingDirectory) {
     const fs::path png = dir / (kSample + ".png");
     ASSERT_TRUE(fs::exists(png));
     EXPECT_NE(r.out.find(png.string()), std::string::npos) << "says where: " << r.out;
-    const img::Image image = img::load_png(png);
+    const img::Image image = img::load(png);
     EXPECT_EQ(image.width, 64);
     EXPECT_EQ(image.height, 48);
 }
@@ -117,9 +117,9 @@ TEST(RuntimeErrors, MissingShaderIsNamed) {
     fs::create_directories(root / "bin");
     fs::copy_file(sample_path(kSample), root / "bin" / kSample);
     const std::string exe = (root / "bin" / kSample).string();
-    const RunResult r = run_command(exe, {"--headless", "--output", (root / "x.png").string()});
+    const RunResult r = run_command(exe, {"--headless", "--output", (root / "x.ppm").string()});
     EXPECT_EQ(r.exit_code, 1) << r.err;
     EXPECT_NE(r.err.find("01_unlit.vert.spv not found"), std::string::npos) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
-    EXPECT_FALSE(fs::exists(root / "x.png"));
+    EXPECT_FALSE(fs::exists(root / "x.ppm"));
 }

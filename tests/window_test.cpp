@@ -36,7 +36,7 @@ TEST_P(Window, PresentedFrameEqualsHeadlessFrame) {
     ASSERT_EQ(r.exit_code, 0) << r.command << "\n" << r.err;
     EXPECT_EQ(r.err.find("validation"), std::string::npos) << r.err;
     ASSERT_TRUE(fs::exists(output)) << r.out;
-    const img::Image windowed = img::load_png(output);
+    const img::Image windowed = img::load(output);
     ASSERT_EQ(windowed.width, headless.width);
     ASSERT_EQ(windowed.height, headless.height);
     const img::DiffReport d = img::diff(windowed, headless, 1);

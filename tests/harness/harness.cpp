@@ -77,7 +77,8 @@ RunResult run_command(const std::string& executable, const std::vector<std::stri
 
 img::Image render(const std::string& id, const std::string& tag,
                   const std::vector<std::string>& args, const std::string& size) {
-    const fs::path output = artifact_dir(id) / (tag + ".png");
+    // PPM: the sample writes it without loading OpenImageIO, which keeps each run fast.
+    const fs::path output = artifact_dir(id) / (tag + ".ppm");
     fs::remove(output);
     std::vector<std::string> full{"--headless", "--validation", "--size",
                                   size,         "--output",     output.string()};
@@ -87,7 +88,7 @@ img::Image render(const std::string& id, const std::string& tag,
     EXPECT_EQ(r.err.find("validation"), std::string::npos) << r.command << "\n" << r.err;
     if (r.exit_code != 0 || !fs::exists(output))
         return {};
-    return img::load_png(output);
+    return img::load(output);
 }
 
 } // namespace lit::test

@@ -32,7 +32,7 @@ RunResult run_command(const std::string& executable, const std::vector<std::stri
 RunResult run(const std::string& id, const std::vector<std::string>& args, const RunEnv& env = {});
 
 // Renders one headless frame of `id` at `size` with validation on, into
-// <build dir>/test-output/<id>/<tag>.png (kept for inspection), and loads it. A non-zero exit
+// <build dir>/test-output/<id>/<tag>.ppm (kept for inspection), and loads it. A non-zero exit
 // or any validation message fails the calling test with the sample's stderr.
 img::Image render(const std::string& id, const std::string& tag,
                   const std::vector<std::string>& args = {}, const std::string& size = "160x120");

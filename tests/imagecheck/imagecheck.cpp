@@ -1,6 +1,8 @@
 #include "imagecheck.hpp"
 
-#include <OpenImageIO/imageio.h>
+#include "image_io.hpp"
+
+#include <cstring>
 
 #include <algorithm>
 #include <cstdio>
@@ -75,51 +77,30 @@ std::string to_string(Rgba c) {
     return buf;
 }
 
-Image load_png(const fs::path& file) {
-    // Raw stored bytes: by default OIIO would premultiply PNG's unassociated alpha on read.
-    OIIO::ImageSpec config;
-    config.attribute("oiio:UnassociatedAlpha", 1);
-    auto in = OIIO::ImageInput::open(file.string(), &config);
-    if (!in)
-        io_fail("load_png", file, OIIO::geterror());
-    const OIIO::ImageSpec& spec = in->spec();
-    const int nch = spec.nchannels;
-    if (spec.width <= 0 || spec.height <= 0 || nch <= 0)
-        io_fail("load_png", file, "empty image");
-
-    std::vector<uint8_t> raw(static_cast<size_t>(spec.width) * spec.height * nch);
-    // Converts 16-bit / float sources to 8 bits, the precision the frames are judged at.
-    if (!in->read_image(0, 0, 0, nch, OIIO::TypeDesc::UINT8, raw.data()))
-        io_fail("load_png", file, in->geterror());
-    in->close();
-
-    Image image = Image::filled(spec.width, spec.height, {0, 0, 0, 255});
-    for (size_t i = 0; i < image.pixels.size(); ++i) {
-        const uint8_t* s = &raw[i * nch];
-        Rgba& d = image.pixels[i];
-        if (nch <= 2) {
-            d = {s[0], s[0], s[0], nch == 2 ? s[1] : uint8_t(255)};
-        } else {
-            d = {s[0], s[1], s[2], nch >= 4 ? s[3] : uint8_t(255)};
-        }
+Image load(const fs::path& file) {
+    lit::ImageData data;
+    try {
+        data = lit::read_image(file);
+    } catch (const std::exception& e) {
+        io_fail("load", file, e.what());
     }
+    Image image = Image::filled(int(data.width), int(data.height), {0, 0, 0, 255});
+    static_assert(sizeof(Rgba) == 4);
+    std::memcpy(image.pixels.data(), data.rgba.data(), data.rgba.size());
     return image;
 }
 
-void save_png(const Image& image, const fs::path& file) {
+void save(const Image& image, const fs::path& file) {
     if (image.empty())
-        io_fail("save_png", file, "empty image");
-    require_size(image.pixels.size(), image.width, image.height, "save_png");
-    // Always PNG regardless of extension: lossless output keeps round trips bit-exact.
-    auto out = OIIO::ImageOutput::create("png");
-    if (!out)
-        io_fail("save_png", file, OIIO::geterror());
-    OIIO::ImageSpec spec(image.width, image.height, 4, OIIO::TypeDesc::UINT8);
-    spec.attribute("oiio:UnassociatedAlpha", 1); // pixels are stored as-is, not un-premultiplied
-    static_assert(sizeof(Rgba) == 4);
-    if (!out->open(file.string(), spec) ||
-        !out->write_image(OIIO::TypeDesc::UINT8, image.pixels.data()) || !out->close())
-        io_fail("save_png", file, out->geterror());
+        io_fail("save", file, "empty image");
+    require_size(image.pixels.size(), image.width, image.height, "save");
+    std::vector<uint8_t> rgba(image.pixels.size() * 4);
+    std::memcpy(rgba.data(), image.pixels.data(), rgba.size());
+    try {
+        lit::write_image(file, uint32_t(image.width), uint32_t(image.height), rgba);
+    } catch (const std::exception& e) {
+        io_fail("save", file, e.what());
+    }
 }
 
 Rgba probe(const Image& image, int x, int y) {

@@ -41,11 +41,13 @@ using Mask = std::function<bool(int x, int y)>;
 // "(r, g, b, a)" for readable assertion messages.
 std::string to_string(Rgba c);
 
-// Reads any 8/16-bit image OIIO understands; 1 ch = grey, 2 = grey+alpha, 3 = opaque RGB.
+// Reads an image file through the framework (lit::read_image): PPM directly, any other format
+// through OpenImageIO; grey becomes RGB, 16-bit and float become 8-bit.
 // Throws std::runtime_error naming the file and the OIIO error.
-Image load_png(const std::filesystem::path& file);
-// Writes an RGBA8 PNG; throws std::runtime_error naming the file and the OIIO error.
-void save_png(const Image& image, const std::filesystem::path& file);
+Image load(const std::filesystem::path& file);
+// Writes RGBA8 pixels in the format the extension names; throws std::runtime_error naming
+// the file and the problem.
+void save(const Image& image, const std::filesystem::path& file);
 
 // Bounds-checked pixel read; throws std::out_of_range naming the coordinates.
 Rgba probe(const Image& image, int x, int y);

@@ -69,7 +69,7 @@ protected:
     }
     void TearDown() override { fs::remove_all(dir); }
 
-    // Writes raw pixels with OIIO directly, to feed load_png layouts save_png never makes.
+    // Writes raw pixels with OIIO directly, to feed load layouts save never makes.
     template <class T>
     void write_raw(const fs::path& file, int w, int h, int nch, OIIO::TypeDesc type,
                    const std::vector<T>& data) {
@@ -336,8 +336,8 @@ TEST_F(TempDir, PngRoundTripIsBitExact) {
             img.at(x, y) = {uint8_t(x * 50 + y), uint8_t(255 - x * 17 * y), uint8_t(x * y * 13),
                             uint8_t(y == 1 ? x * 60 : 255)}; // includes alpha 0 and partial alpha
     const fs::path file = dir / "round.png";
-    save_png(img, file);
-    const Image back = load_png(file);
+    save(img, file);
+    const Image back = load(file);
     EXPECT_EQ(back.width, 5);
     EXPECT_EQ(back.height, 3);
     EXPECT_EQ(back.pixels, img.pixels);
@@ -345,15 +345,15 @@ TEST_F(TempDir, PngRoundTripIsBitExact) {
 
 TEST_F(TempDir, LoadExpandsGreyGreyAlphaRgbAnd16Bit) {
     write_raw(dir / "grey.png", 2, 1, 1, OIIO::TypeDesc::UINT8, std::vector<uint8_t>{0, 200});
-    EXPECT_EQ(load_png(dir / "grey.png").pixels,
+    EXPECT_EQ(load(dir / "grey.png").pixels,
               (std::vector<Rgba>{{0, 0, 0, 255}, {200, 200, 200, 255}}));
 
     write_raw(dir / "ga.png", 1, 1, 2, OIIO::TypeDesc::UINT8, std::vector<uint8_t>{50, 128});
-    EXPECT_EQ(load_png(dir / "ga.png").pixels, (std::vector<Rgba>{{50, 50, 50, 128}}));
+    EXPECT_EQ(load(dir / "ga.png").pixels, (std::vector<Rgba>{{50, 50, 50, 128}}));
 
     write_raw(dir / "rgb.png", 1, 2, 3, OIIO::TypeDesc::UINT8,
               std::vector<uint8_t>{1, 2, 3, 4, 5, 6});
-    const Image rgb = load_png(dir / "rgb.png");
+    const Image rgb = load(dir / "rgb.png");
     EXPECT_EQ(rgb.width, 1);
     EXPECT_EQ(rgb.height, 2);
     EXPECT_EQ(rgb.at(0, 0), (Rgba{1, 2, 3, 255}));
@@ -361,12 +361,12 @@ TEST_F(TempDir, LoadExpandsGreyGreyAlphaRgbAnd16Bit) {
 
     write_raw(dir / "deep.png", 1, 1, 3, OIIO::TypeDesc::UINT16,
               std::vector<uint16_t>{65535, 0, 257 * 128});
-    EXPECT_EQ(load_png(dir / "deep.png").at(0, 0), (Rgba{255, 0, 128, 255}));
+    EXPECT_EQ(load(dir / "deep.png").at(0, 0), (Rgba{255, 0, 128, 255}));
 }
 
 TEST_F(TempDir, LoadMissingFileNamesIt) {
     const fs::path file = dir / "no_such_frame.png";
-    expect_throw_containing<std::runtime_error>([&] { load_png(file); }, file.string());
+    expect_throw_containing<std::runtime_error>([&] { load(file); }, file.string());
 }
 
 TEST_F(TempDir, LoadZeroByteFileNamesIt) {
@@ -374,13 +374,13 @@ TEST_F(TempDir, LoadZeroByteFileNamesIt) {
     std::ofstream(file).close();
     ASSERT_TRUE(fs::exists(file));
     ASSERT_EQ(fs::file_size(file), 0u);
-    expect_throw_containing<std::runtime_error>([&] { load_png(file); }, file.string());
+    expect_throw_containing<std::runtime_error>([&] { load(file); }, file.string());
 }
 
 TEST_F(TempDir, SaveFailuresNameTheFile) {
     const fs::path bad = dir / "missing_dir" / "out.png";
-    expect_throw_containing<std::runtime_error>([&] { save_png(fixture(), bad); }, bad.string());
+    expect_throw_containing<std::runtime_error>([&] { save(fixture(), bad); }, bad.string());
     const fs::path empty = dir / "empty.png";
-    expect_throw_containing<std::runtime_error>([&] { save_png(Image{}, empty); }, empty.string());
+    expect_throw_containing<std::runtime_error>([&] { save(Image{}, empty); }, empty.string());
     EXPECT_FALSE(fs::exists(empty));
 }

@@ -50,14 +50,14 @@ img::Image normal_map(const std::string& tag, const fs::path& height_map,
         ADD_FAILURE() << "no normal map at " << out;
         return {};
     }
-    return img::load_png(out);
+    return img::load(out);
 }
 
 void expect_matches_reference(const std::string& tag, const fs::path& height_map, float strength) {
     const img::Image gpu =
         normal_map(tag, height_map, {"--set", "strength=" + std::to_string(strength)});
     ASSERT_FALSE(gpu.empty());
-    const img::Image cpu = reference(img::load_png(height_map), strength);
+    const img::Image cpu = reference(img::load(height_map), strength);
     const img::DiffReport d = img::diff(gpu, cpu, 1);
     EXPECT_EQ(d.over_tolerance, 0u) << tag << ": " << d.describe();
     // Every decoded normal is a unit vector pointing out of the surface (z > 0): the blue tint.
@@ -77,7 +77,7 @@ fs::path write_height_map(const std::string& name, int w, int h,
             image.at(x, y) = {v, v, v, 255};
         }
     const fs::path path = artifact_dir(LIT_SAMPLE_ID) / name;
-    img::save_png(image, path);
+    img::save(image, path);
     return path;
 }
 
@@ -113,7 +113,7 @@ TEST(BumpToNormal, ConstantHeightGivesStraightUpNormals) {
 TEST(BumpToNormal, ThePanelsShowTheHeightAndTheNormalMap) {
     const img::Image frame = render(LIT_SAMPLE_ID, "panels", {}, "512x256");
     ASSERT_FALSE(frame.empty());
-    const img::Image heights = img::load_png(kHeightMap);
+    const img::Image heights = img::load(kHeightMap);
     const img::Image normals = reference(heights, bump_to_normal::kDefaultStrength);
     // Panel i shows its 256x256 texture on a 256x256 viewport: texel (x, y) at pixel (x, y).
     for (int y = 8; y < 256; y += 37)

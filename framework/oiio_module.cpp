@@ -1,0 +1,88 @@
+// The only code that touches OpenImageIO, built as a module (lib/liblit_oiio.so) that
+// image_io.cpp loads on first use. Debian's OpenImageIO pulls in OpenCV's video I/O and OpenVDB,
+// which cost half a second and over 100 MB at load, so a sample that reads and writes no image
+// file, or only the built-in PPM, never loads it.
+#include "oiio_module.h"
+
+#include <OpenImageIO/filesystem.h>
+#include <OpenImageIO/imageio.h>
+#include <cstdlib>
+#include <cstring>
+
+namespace {
+
+int fail(char* err, size_t size, const std::string& why) {
+    std::snprintf(err, size, "%s", why.empty() ? "unknown OpenImageIO error" : why.c_str());
+    return 1;
+}
+
+// Reads the open image into 8-bit RGBA; grey is replicated into RGB.
+int read_open(OIIO::ImageInput& in, LitPixels* out, char* err, size_t err_size) {
+    const OIIO::ImageSpec& spec = in.spec();
+    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
+        return fail(err, err_size, "it has no pixels");
+    const int channels = spec.nchannels;
+    const size_t count = size_t(spec.width) * size_t(spec.height);
+    std::vector<uint8_t> raw(count * size_t(channels));
+    if (!in.read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, raw.data()))
+        return fail(err, err_size, in.geterror());
+    auto* rgba = static_cast<uint8_t*>(std::malloc(count * 4));
+    if (!rgba)
+        return fail(err, err_size, "out of memory");
+    for (size_t i = 0; i < count; ++i) {
+        const uint8_t* p = &raw[i * size_t(channels)];
+        uint8_t* q = &rgba[i * 4];
+        if (channels < 3) { // grey, or grey + alpha
+            q[0] = q[1] = q[2] = p[0];
+            q[3] = channels == 2 ? p[1] : 255;
+        } else {
+            std::memcpy(q, p, 3);
+            q[3] = channels >= 4 ? p[3] : 255;
+        }
+    }
+    *out = {uint32_t(spec.width), uint32_t(spec.height), rgba};
+    return 0;
+}
+
+} // namespace
+
+extern "C" {
+
+int lit_oiio_read(const char* name, const uint8_t* bytes, size_t size, LitPixels* out, char* err,
+                  size_t err_size) {
+    OIIO::Filesystem::IOMemReader memory(bytes, size);
+    OIIO::Filesystem::IOProxy* proxy = &memory;
+    // Unassociated alpha: a colour map keeps its colour where its alpha is partial.
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    if (bytes)
+        config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
+    auto in = OIIO::ImageInput::open(name, &config, bytes ? proxy : nullptr);
+    if (!in)
+        return fail(err, err_size, OIIO::geterror());
+    return read_open(*in, out, err, err_size);
+}
+
+int lit_oiio_can_write(const char* format_name, char* err, size_t err_size) {
+    if (!OIIO::ImageOutput::create(format_name))
+        return fail(err, err_size, "no image format for its extension");
+    return 0;
+}
+
+int lit_oiio_write(const char* path, const char* format_name, uint32_t width, uint32_t height,
+                   const uint8_t* rgba, char* err, size_t err_size) {
+    auto out = OIIO::ImageOutput::create(format_name);
+    if (!out)
+        return fail(err, err_size, "no image format for its extension");
+    OIIO::ImageSpec spec(int(width), int(height), 4, OIIO::TypeDesc::UINT8);
+    spec.attribute("oiio:UnassociatedAlpha", 1); // store the pixels as they are
+    if (!out->open(path, spec) || !out->write_image(OIIO::TypeDesc::UINT8, rgba) || !out->close())
+        return fail(err, err_size, out->geterror());
+    return 0;
+}
+
+void lit_oiio_free(uint8_t* pixels) {
+    std::free(pixels);
+}
+
+} // extern "C"

@@ -1,0 +1,24 @@
+// The interface of the OpenImageIO module (oiio_module.cpp), loaded with dlopen by image_io.cpp.
+// Each function returns 0 on success, or writes a one-line reason into `err` and returns 1.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+extern "C" {
+
+struct LitPixels {
+    uint32_t width, height;
+    uint8_t* rgba; // 8-bit RGBA, row 0 at the top; release with lit_oiio_free
+};
+
+// Reads the file `name`, or, when `bytes` is not null, the image held there (`name` then only
+// names its format by extension).
+int lit_oiio_read(const char* name, const uint8_t* bytes, size_t size, LitPixels* out, char* err,
+                  size_t err_size);
+int lit_oiio_can_write(const char* format_name, char* err, size_t err_size);
+// Writes RGBA8 pixels to `path` in the format `format_name`'s extension names.
+int lit_oiio_write(const char* path, const char* format_name, uint32_t width, uint32_t height,
+                   const uint8_t* rgba, char* err, size_t err_size);
+void lit_oiio_free(uint8_t* pixels);
+}
