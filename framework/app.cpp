@@ -14,6 +14,7 @@
 #include <cstdlib>
 #include <glm/gtc/matrix_transform.hpp>
 #include <optional>
+#include <unistd.h>
 
 namespace lit {
 
@@ -70,6 +71,7 @@ struct Options {
     bool help = false;
     bool headless = false;
     bool validation = false;
+    bool stats = false;
     std::optional<fs::path> output;
     VkExtent2D size{}; // the sample's own unless --size
     std::optional<uint64_t> frames;
@@ -91,6 +93,8 @@ const char* kUsage = R"(Options:
   --set NAME=VALUE    set a parameter (repeatable; see Parameters below)
   --validation        enable VK_LAYER_KHRONOS_validation with synchronization validation;
                       any message makes the sample exit with status 3
+  --stats             after the last frame, print resident memory and live Vulkan objects,
+                      after warm-up (a tenth of the frames) and at the end
   --help              show this help
 Exit status: 0 success, 1 runtime failure, 2 bad command line, 3 validation messages.
 )";
@@ -139,6 +143,8 @@ Options parse(int argc, char** argv, Params& params, VkExtent2D default_size) {
             o.headless = true;
         } else if (arg == "--validation") {
             o.validation = true;
+        } else if (arg == "--stats") {
+            o.stats = true;
         } else if (arg == "--output") {
             const std::string path = value();
             if (path.empty())
@@ -396,6 +402,28 @@ Image make_depth(const Context& ctx, VkExtent2D extent) {
 // ---------------------------------------------------------------------------------------------
 // The two ways to run
 
+// Resident memory and live Vulkan objects, after warm-up and at the end: what a soak test
+// watches for growth.
+struct Usage {
+    int64_t rss_kib = 0, objects = 0;
+    static Usage now() {
+        long pages = 0, resident = 0;
+        if (FILE* f = std::fopen("/proc/self/statm", "r")) {
+            if (std::fscanf(f, "%ld %ld", &pages, &resident) != 2)
+                resident = 0;
+            std::fclose(f);
+        }
+        return {resident * (sysconf(_SC_PAGESIZE) / 1024), g_live_objects.load()};
+    }
+};
+
+void print_stats(uint64_t frames, const Usage& warm, const Usage& end) {
+    std::printf("stats: frames %llu, rss_kib %lld -> %lld, vulkan_objects %lld -> %lld\n",
+                static_cast<unsigned long long>(frames), static_cast<long long>(warm.rss_kib),
+                static_cast<long long>(end.rss_kib), static_cast<long long>(warm.objects),
+                static_cast<long long>(end.objects));
+}
+
 struct Instance {
     std::unique_ptr<Sample> sample;
     Params params; // points into *sample
@@ -433,7 +461,10 @@ void run_headless(const Options& o, const SampleInfo& info, SampleFactory make) 
 
     Loop loop(ctx, renderer, *sample, o.time.value_or(0.0f));
     const uint64_t frames = o.frames.value_or(1);
+    Usage warm = Usage::now();
     while (loop.frames() < frames && !g_stop) {
+        if (loop.frames() == frames / 10)
+            warm = Usage::now();
         FrameSlot& slot = loop.begin_slot();
         const bool last = loop.frames() + 1 == frames;
         loop.record(slot, target, last ? &readback : nullptr, false);
@@ -444,6 +475,8 @@ void run_headless(const Options& o, const SampleInfo& info, SampleFactory make) 
         save(output, readback, o.size, color_format);
         sample->finish(ctx);
     }
+    if (o.stats)
+        print_stats(loop.frames(), warm, Usage::now());
 }
 
 struct WindowInput {

@@ -7,6 +7,8 @@
 
 #include <vulkan/vulkan.h>
 
+#include <atomic>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -30,12 +32,19 @@ inline void check(VkResult result, const char* what) {
         throw Error(std::string(what) + " failed: " + to_string(result));
 }
 
+// How many Vulkan objects the DeviceHandles below own right now: a count that must not grow while
+// a sample renders frame after frame (see --stats).
+inline std::atomic<int64_t> g_live_objects{0};
+
 // Owns one handle created from a VkDevice and destroys it with `Destroy(device, handle, nullptr)`.
 template <typename Handle, auto Destroy>
 class DeviceHandle {
 public:
     DeviceHandle() = default;
-    DeviceHandle(VkDevice device, Handle handle) : device_(device), handle_(handle) {}
+    DeviceHandle(VkDevice device, Handle handle) : device_(device), handle_(handle) {
+        if (handle_ != VK_NULL_HANDLE)
+            ++g_live_objects;
+    }
     DeviceHandle(DeviceHandle&& other) noexcept
         : device_(other.device_), handle_(std::exchange(other.handle_, VK_NULL_HANDLE)) {}
     DeviceHandle& operator=(DeviceHandle&& other) noexcept {
@@ -51,8 +60,10 @@ public:
     ~DeviceHandle() { reset(); }
 
     void reset() {
-        if (handle_ != VK_NULL_HANDLE)
+        if (handle_ != VK_NULL_HANDLE) {
             Destroy(device_, std::exchange(handle_, VK_NULL_HANDLE), nullptr);
+            --g_live_objects;
+        }
     }
     Handle get() const { return handle_; }
     operator Handle() const { return handle_; }

@@ -65,3 +65,10 @@ target_compile_definitions(loaders_test PRIVATE
     LIT_SOURCE_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets"
     LIT_ARTIFACT_DIR="${CMAKE_BINARY_DIR}/test-output")
 add_test(NAME loaders_test COMMAND loaders_test)
+
+add_executable(soak_test soak_test.cpp)
+target_link_libraries(soak_test PRIVATE lit_harness GTest::gtest_main)
+add_dependencies(soak_test 15_bump_to_normal)
+add_test(NAME soak_test COMMAND soak_test)
+set_tests_properties(soak_test PROPERTIES ENVIRONMENT "${LIT_TEST_ENVIRONMENT}" LABELS "soak"
+    TIMEOUT 600)

@@ -104,6 +104,25 @@ TEST(RuntimeErrors, DisplaySetButNoXServer) {
     EXPECT_NE(r.err.find("cannot open a window"), std::string::npos) << r.err;
 }
 
+TEST(Determinism, IdenticalAcrossRenderingThreadCounts) {
+    // lavapipe splits the frame into tiles rendered by LP_NUM_THREADS threads; the result must
+    // not depend on how many.
+    std::vector<img::Image> frames;
+    for (const char* threads : {"1", "2", "8"}) {
+        const std::string out =
+            (artifact_dir("cli") / (std::string("threads-") + threads + ".ppm")).string();
+        const RunResult r = run(
+            "03_smooth_shading",
+            {"--headless", "--validation", "--size", "240x80", "--time", "0.8", "--output", out},
+            {.set = {std::string("LP_NUM_THREADS=") + threads}});
+        ASSERT_EQ(r.exit_code, 0) << r.err;
+        frames.push_back(img::load(out));
+    }
+    for (size_t i = 1; i < frames.size(); ++i)
+        EXPECT_TRUE(frames[i].pixels == frames[0].pixels)
+            << img::diff(frames[i], frames[0], 0).describe();
+}
+
 TEST(Determinism, TwoRunsAreBitIdentical) {
     const img::Image a = render("03_smooth_shading", "run-a", {"--time", "0.8"}, "240x80");
     const img::Image b = render("03_smooth_shading", "run-b", {"--time", "0.8"}, "240x80");
