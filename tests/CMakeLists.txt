@@ -72,3 +72,7 @@ add_dependencies(soak_test 15_bump_to_normal)
 add_test(NAME soak_test COMMAND soak_test)
 set_tests_properties(soak_test PROPERTIES ENVIRONMENT "${LIT_TEST_ENVIRONMENT}" LABELS "soak"
     TIMEOUT 600)
+
+# For the asan preset (see tests/sanitizer/no_dlclose.cpp).
+add_library(lit_no_dlclose SHARED sanitizer/no_dlclose.cpp)
+set_target_properties(lit_no_dlclose PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
