@@ -1,6 +1,8 @@
 #include "app.hpp"
 
 #include "image_io.hpp"
+#include "overlay.hpp"
+#include "script.hpp"
 #include "window.hpp"
 
 #define GLFW_INCLUDE_NONE
@@ -12,6 +14,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <glm/gtc/matrix_transform.hpp>
 #include <optional>
 
@@ -38,10 +41,12 @@ VkRect2D Frame::column(uint32_t i, uint32_t n) const {
 }
 
 void Frame::viewport(VkRect2D area) const {
+    // A window can be narrower than it has panels: an empty area gets an empty scissor, so its
+    // draws draw nothing, and a viewport of one pixel, as a viewport cannot be empty.
     VkViewport vp{.x = float(area.offset.x),
-                  .y = float(area.offset.y + int32_t(area.extent.height)),
-                  .width = float(area.extent.width),
-                  .height = -float(area.extent.height),
+                  .y = float(area.offset.y + int32_t(std::max(area.extent.height, 1u))),
+                  .width = float(std::max(area.extent.width, 1u)),
+                  .height = -float(std::max(area.extent.height, 1u)),
                   .minDepth = 0,
                   .maxDepth = 1};
     vkCmdSetViewport(cmd, 0, 1, &vp);
@@ -75,23 +80,38 @@ struct Options {
     std::optional<uint64_t> frames;
     std::optional<float> time;
     std::vector<std::string> sets; // already validated against the sample's parameters
+    VkPresentModeKHR present_mode = VK_PRESENT_MODE_FIFO_KHR;
+    bool no_ui = false;
+    std::optional<uint64_t> screenshot_at;
+    std::vector<ScriptStep> script;
 };
 
 constexpr uint32_t kMaxSide = 16384;
 
 const char* kUsage = R"(Options:
   --headless          render offscreen, without a window (the default when there is no display)
-  --output PATH       write the last frame to PATH (PNG, or any format OpenImageIO writes);
-                      headless default: ./<sample>.png
+  --output PATH       write a frame to PATH (PNG, or any format OpenImageIO writes): headless,
+                      the last frame (default ./<sample>.png); in a window, frame N of
+                      --frames N or --screenshot-at N, else the last frame before it closes
   --size WxH          frame size in pixels (default 800x600 or the sample's own; 1..16384)
-  --frames N          render N frames, keep the last (headless default 1; a window closes
-                      after N frames)
+  --frames N          render N frames, keep the last (headless default 1); a window closes
+                      by itself after N frames
   --time SECONDS      fixed animation time, so a frame is reproducible (headless default 0)
-  --set NAME=VALUE    set a parameter (repeatable; see Parameters below)
+  --set NAME=VALUE    set a parameter (repeatable; see Parameters below); the window's
+                      overlay shows it, and lists the --set options for what it changed
+  --present-mode MODE how a window presents: fifo (the default, vsync), fifo-relaxed,
+                      mailbox or immediate; fifo when the window cannot do MODE
+  --no-ui             start the window with the parameter overlay hidden (H or F1 shows it)
+  --screenshot-at N   save frame N (counted from 1) as shown: to --output when given, else
+                      ./<sample>-<k>.png in a window (as F12 does) or ./<sample>.png headless,
+                      which then renders N frames unless --frames says more
+  --script STEPS      drive the window, for tests: steps separated by ';' from frames N,
+                      size WxH, hide, show, key NAME, ui NAME=VALUE, ui-state, close
   --validation        enable VK_LAYER_KHRONOS_validation with synchronization validation;
                       any message makes the sample exit with status 3
   --help              show this help
-Exit status: 0 success, 1 runtime failure, 2 bad command line, 3 validation messages.
+Exit status: 0 success (also when the window is closed, Esc is pressed, or on SIGINT or
+SIGTERM), 1 runtime failure, 2 bad command line, 3 validation messages.
 )";
 
 const char* kWindowKeys = R"(Window controls:
@@ -99,6 +119,8 @@ const char* kWindowKeys = R"(Window controls:
   right or shift drag pan
   scroll              zoom
   R                   reset the camera
+  H or F1             hide or show the parameter overlay
+  F12                 save the frame as shown, overlay included, to ./<sample>-<k>.png
   Esc                 quit
 )";
 
@@ -120,6 +142,32 @@ VkExtent2D parse_size(const std::string& text) {
     if (w < 1 || h < 1 || w > kMaxSide || h > kMaxSide)
         throw UsageError("--size " + text + ": each side must be 1.." + std::to_string(kMaxSide));
     return {uint32_t(w), uint32_t(h)};
+}
+
+VkPresentModeKHR parse_present_mode(const std::string& text) {
+    if (text == "fifo")
+        return VK_PRESENT_MODE_FIFO_KHR;
+    if (text == "fifo-relaxed")
+        return VK_PRESENT_MODE_FIFO_RELAXED_KHR;
+    if (text == "mailbox")
+        return VK_PRESENT_MODE_MAILBOX_KHR;
+    if (text == "immediate")
+        return VK_PRESENT_MODE_IMMEDIATE_KHR;
+    throw UsageError("--present-mode " + text +
+                     ": expected fifo, fifo-relaxed, mailbox or immediate");
+}
+
+const char* present_mode_name(VkPresentModeKHR mode) {
+    switch (mode) {
+    case VK_PRESENT_MODE_FIFO_RELAXED_KHR:
+        return "fifo-relaxed";
+    case VK_PRESENT_MODE_MAILBOX_KHR:
+        return "mailbox";
+    case VK_PRESENT_MODE_IMMEDIATE_KHR:
+        return "immediate";
+    default:
+        return "fifo";
+    }
 }
 
 Options parse(int argc, char** argv, Params& params, VkExtent2D default_size) {
@@ -161,10 +209,35 @@ Options parse(int argc, char** argv, Params& params, VkExtent2D default_size) {
         } else if (arg == "--set") {
             o.sets.push_back(value());
             params.set(o.sets.back());
+        } else if (arg == "--present-mode") {
+            o.present_mode = parse_present_mode(value());
+        } else if (arg == "--no-ui") {
+            o.no_ui = true;
+        } else if (arg == "--screenshot-at") {
+            const std::string text = value();
+            const auto n = parse_number<int64_t>(arg, text);
+            if (n < 1)
+                throw UsageError("--screenshot-at " + text + ": frames count from 1");
+            o.screenshot_at = uint64_t(n);
+        } else if (arg == "--script") {
+            for (ScriptStep& step : parse_script(value())) {
+                // Checked against the parameters now, so a bad value fails before any window.
+                if (step.kind == ScriptStep::Kind::Ui) {
+                    try {
+                        params.set(step.assignment);
+                    } catch (const UsageError& e) {
+                        throw UsageError("--script step '" + step.text + "': " + e.what());
+                    }
+                }
+                o.script.push_back(std::move(step));
+            }
         } else {
             throw UsageError("unknown option '" + arg + "'");
         }
     }
+    if (o.screenshot_at && o.frames && *o.screenshot_at > *o.frames)
+        throw UsageError("--screenshot-at " + std::to_string(*o.screenshot_at) +
+                         ": after the last frame (--frames " + std::to_string(*o.frames) + ")");
     return o;
 }
 
@@ -174,10 +247,12 @@ bool has_display() {
     return (x11 && *x11) || (wayland && *wayland);
 }
 
-// SIGINT/SIGTERM end the frame loop, so the sample still exits through its destructors.
+// SIGINT/SIGTERM end the frame loop, so the sample still exits through its destructors, with
+// status 0. A second signal gets the default action: a stuck sample can still be stopped.
 std::atomic<bool> g_stop{false};
-extern "C" void on_signal(int) {
+extern "C" void on_signal(int signal) {
     g_stop = true;
+    std::signal(signal, SIG_DFL);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -224,9 +299,17 @@ public:
         return slot;
     }
 
-    // Records one frame into `slot.cmd`. With `readback`, the finished colour image is copied
-    // into it; `present` leaves the image ready for presentation.
-    void record(FrameSlot& slot, const Target& target, const Buffer* readback, bool present) {
+    // Waits until the frame last recorded in `slot` has finished on the GPU.
+    void wait(FrameSlot& slot) {
+        VkFence fence = slot.done;
+        check(vkWaitForFences(ctx_.device(), 1, &fence, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+    }
+
+    // Records one frame into `slot.cmd`. `overlay` draws over the sample's main pass (the
+    // window's parameter panel); with `readback`, the finished colour image is copied into it;
+    // `present` leaves the image ready for presentation.
+    void record(FrameSlot& slot, const Target& target, const Buffer* readback, bool present,
+                const std::function<void(VkCommandBuffer)>& overlay = {}) {
         const uint32_t index = uint32_t(number_ % kFramesInFlight);
         VkCommandBuffer cmd = slot.cmd;
         vkResetCommandBuffer(cmd, 0);
@@ -285,6 +368,10 @@ public:
         frame.viewport({{0, 0}, target.extent});
         sample_.draw(frame);
         vkCmdEndRendering(cmd);
+        // Leaves the image as the main pass did: COLOR_ATTACHMENT_OPTIMAL, written at
+        // COLOR_ATTACHMENT_OUTPUT, which is what the barriers below start from.
+        if (overlay)
+            overlay(cmd);
 
         VkImageLayout layout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
         VkPipelineStageFlags2 stage = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
@@ -426,135 +513,298 @@ void run_headless(const Options& o, const SampleInfo& info, SampleFactory make) 
     const Target target{color, color.view, depth, depth.view, o.size};
 
     Loop loop(ctx, renderer, *sample, o.time.value_or(0.0f));
-    const uint64_t frames = o.frames.value_or(1);
+    const uint64_t frames = o.frames.value_or(o.screenshot_at.value_or(1));
+    const uint64_t kept = o.screenshot_at.value_or(frames); // the frame written
     while (loop.frames() < frames && !g_stop) {
         FrameSlot& slot = loop.begin_slot();
-        const bool last = loop.frames() + 1 == frames;
-        loop.record(slot, target, last ? &readback : nullptr, false);
+        const bool keep = loop.frames() + 1 == kept;
+        loop.record(slot, target, keep ? &readback : nullptr, false);
         loop.submit(slot, VK_NULL_HANDLE, VK_NULL_HANDLE);
     }
     check(vkDeviceWaitIdle(ctx.device()), "vkDeviceWaitIdle");
-    if (loop.frames() == frames)
+    if (loop.frames() >= kept)
         save(output, readback, o.size, color_format);
 }
 
+// ---------------------------------------------------------------------------------------------
+// The window
+
+// Mouse and keys. Input the overlay's panel takes (a click on it, typing into a slider) does not
+// also move the camera or trigger a key.
 struct WindowInput {
-    OrbitCamera* camera;
-    OrbitCamera initial;
-    const std::vector<KeyBinding>* keys;
+    Window& window;
+    Overlay& overlay;
+    OrbitCamera& camera;
+    const OrbitCamera initial; // what R resets to
+    const std::vector<KeyBinding>& bindings;
+    bool screenshot = false; // F12: save the next frame
     double last_x = 0, last_y = 0;
     bool rotating = false, panning = false;
+    int drag_button = -1;
+
+    // The framework's keys act once per press; a sample's held keys repeat.
+    void press(int key, bool repeat) {
+        if (!repeat) {
+            if (key == keys::Escape)
+                return window.request_close();
+            if (key == 'R') {
+                camera = initial;
+                return;
+            }
+            if (key == 'H' || key == keys::F1)
+                return overlay.toggle();
+            if (key == keys::F12) {
+                screenshot = true;
+                return;
+            }
+        }
+        for (const KeyBinding& binding : bindings)
+            if (binding.key == key)
+                return binding.action();
+    }
 };
+
+WindowInput& input_of(GLFWwindow* window) {
+    return *static_cast<WindowInput*>(glfwGetWindowUserPointer(window));
+}
 
 void install_input(GLFWwindow* window, WindowInput& input) {
     glfwSetWindowUserPointer(window, &input);
     glfwSetMouseButtonCallback(window, [](GLFWwindow* w, int button, int action, int mods) {
-        auto& in = *static_cast<WindowInput*>(glfwGetWindowUserPointer(w));
-        const bool down = action == GLFW_PRESS;
-        const bool pan = button == GLFW_MOUSE_BUTTON_RIGHT ||
-                         (button == GLFW_MOUSE_BUTTON_LEFT && (mods & GLFW_MOD_SHIFT));
-        if (pan)
-            in.panning = down;
-        else if (button == GLFW_MOUSE_BUTTON_LEFT)
-            in.rotating = down;
-        if (!down)
-            in.rotating = in.panning = false;
+        Overlay::mouse_button(w, button, action, mods);
+        WindowInput& in = input_of(w);
         glfwGetCursorPos(w, &in.last_x, &in.last_y);
+        if (action == GLFW_RELEASE) {
+            if (button == in.drag_button) {
+                in.rotating = in.panning = false;
+                in.drag_button = -1;
+            }
+            return;
+        }
+        if (in.overlay.wants_mouse() || in.drag_button != -1)
+            return;
+        if (button == GLFW_MOUSE_BUTTON_RIGHT ||
+            (button == GLFW_MOUSE_BUTTON_LEFT && (mods & GLFW_MOD_SHIFT)))
+            in.panning = true;
+        else if (button == GLFW_MOUSE_BUTTON_LEFT)
+            in.rotating = true;
+        else
+            return;
+        in.drag_button = button;
     });
     glfwSetCursorPosCallback(window, [](GLFWwindow* w, double x, double y) {
-        auto& in = *static_cast<WindowInput*>(glfwGetWindowUserPointer(w));
+        WindowInput& in = input_of(w);
         const float dx = float(x - in.last_x), dy = float(y - in.last_y);
         in.last_x = x;
         in.last_y = y;
-        if (in.rotating)
-            in.camera->orbit(-dx * 0.01f, dy * 0.01f);
-        else if (in.panning)
-            in.camera->pan(-dx * 0.002f, dy * 0.002f);
+        if (in.rotating) {
+            in.camera.orbit(-dx * 0.01f, dy * 0.01f);
+        } else if (in.panning) {
+            // The point at the target's depth follows the pointer: the view is
+            // 2 tan(fov / 2) distances high, spread over the window's height in pixels.
+            int width = 0, height = 0;
+            glfwGetWindowSize(w, &width, &height);
+            const float per_pixel =
+                2.0f * std::tan(in.camera.fov_y / 2) / float(std::max(height, 1));
+            in.camera.pan(-dx * per_pixel, dy * per_pixel);
+        }
     });
-    glfwSetScrollCallback(window, [](GLFWwindow* w, double, double dy) {
-        auto& in = *static_cast<WindowInput*>(glfwGetWindowUserPointer(w));
-        in.camera->zoom(std::pow(0.9f, float(dy)));
+    glfwSetScrollCallback(window, [](GLFWwindow* w, double dx, double dy) {
+        Overlay::scroll(w, dx, dy);
+        WindowInput& in = input_of(w);
+        if (!in.overlay.wants_mouse())
+            in.camera.zoom(std::pow(0.9f, float(dy)));
     });
-    glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int, int action, int) {
-        auto& in = *static_cast<WindowInput*>(glfwGetWindowUserPointer(w));
-        if (action == GLFW_RELEASE)
-            return;
-        for (const KeyBinding& binding : *in.keys)
-            if (binding.key == key) {
-                binding.action();
-                return;
-            }
-        if (action != GLFW_PRESS)
-            return;
-        if (key == GLFW_KEY_ESCAPE)
-            glfwSetWindowShouldClose(w, GLFW_TRUE);
-        else if (key == GLFW_KEY_R)
-            *in.camera = in.initial;
+    glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int scancode, int action, int mods) {
+        Overlay::key(w, key, scancode, action, mods);
+        WindowInput& in = input_of(w);
+        if (action != GLFW_RELEASE && !in.overlay.wants_keyboard())
+            in.press(key, action == GLFW_REPEAT);
     });
+    glfwSetCharCallback(window, Overlay::character);
+    glfwSetWindowFocusCallback(window, Overlay::focus);
+    glfwSetCursorEnterCallback(window, Overlay::cursor_enter);
 }
+
+// Milliseconds per frame, averaged over about half a second, for the title and the overlay.
+class FrameTimer {
+public:
+    // Counts a presented frame; true when the average has just been updated.
+    bool frame() {
+        ++frames_;
+        const auto now = std::chrono::steady_clock::now();
+        const double elapsed = std::chrono::duration<double>(now - since_).count();
+        if (elapsed < 0.5)
+            return false;
+        ms_ = float(1000.0 * elapsed / double(frames_));
+        since_ = now;
+        frames_ = 0;
+        return true;
+    }
+    // Time without frames (a minimised window) is not frame time.
+    void pause() {
+        since_ = std::chrono::steady_clock::now();
+        frames_ = 0;
+    }
+    float ms() const { return ms_; }
+
+private:
+    std::chrono::steady_clock::time_point since_ = std::chrono::steady_clock::now();
+    uint64_t frames_ = 0;
+    float ms_ = 0;
+};
+
+// One frame copied out of the swapchain, for --output, --screenshot-at and F12. There is one per
+// frame in flight, so a copy stays readable until its slot records again, across a resize.
+struct Capture {
+    Buffer buffer;
+    VkExtent2D extent{};
+    uint64_t frame = 0; // the 1-based number of the frame it holds; 0 for none
+};
+
+// ./<sample>-<k>.png with the first k not taken, so no screenshot replaces an earlier one.
+fs::path next_screenshot_path(const SampleInfo& info) {
+    for (uint64_t k = 1;; ++k) {
+        fs::path path = std::string(info.id) + "-" + std::to_string(k) + ".png";
+        if (!fs::exists(path))
+            return path;
+    }
+}
+
+// What --script acts on: the window, its swapchain and the overlay.
+struct WindowHost : ScriptHost {
+    Window& window;
+    Overlay& overlay;
+    WindowInput& input;
+    const Swapchain& swapchain;
+    const bool& ready;
+    const Loop& loop;
+    uint64_t undrawable = 0;
+
+    WindowHost(Window& w, Overlay& o, WindowInput& i, const Swapchain& s, const bool& r,
+               const Loop& l)
+        : window(w), overlay(o), input(i), swapchain(s), ready(r), loop(l) {}
+
+    uint64_t frames_presented() const override { return loop.frames(); }
+    bool drawable() const override { return window.drawable(); }
+    uint64_t undrawable_turns() const override { return undrawable; }
+    VkExtent2D swapchain_extent() const override {
+        return ready ? swapchain.extent() : VkExtent2D{0, 0};
+    }
+    void resize(VkExtent2D size) override { window.set_size(size); }
+    void hide() override { window.hide(); }
+    void show() override { window.show(); }
+    void press(int key) override { input.press(key, false); }
+    bool ui_visible() const override { return overlay.visible(); }
+    void ui_inject(const std::string& assignment) override { overlay.inject(assignment); }
+    bool ui_injecting() const override { return overlay.injecting(); }
+    std::string ui_state() const override { return overlay.state(); }
+    void close() override { window.request_close(); }
+};
 
 void run_windowed(const Options& o, const SampleInfo& info, SampleFactory make) {
     if (o.output)
         check_writable(*o.output);
-    const std::string title = std::string(info.id).substr(0, 2) + " " + info.title;
+    const std::string title = std::string(info.id) + " - " + info.title;
     Window window(title, o.size);
     ContextOptions context_options{.validation = o.validation,
                                    .instance_extensions = Window::instance_extensions(),
                                    .need_swapchain = true};
     Context ctx(context_options);
     Surface surface(ctx, window);
-    Swapchain swapchain(ctx, surface, VK_PRESENT_MODE_FIFO_KHR);
+    Swapchain swapchain(ctx, surface, o.present_mode);
+    if (swapchain.present_mode() != o.present_mode)
+        std::printf("this window cannot present with %s; using fifo\n",
+                    present_mode_name(o.present_mode));
     Renderer renderer(ctx, {swapchain.format(), kDepthFormat});
     Instance instance = instantiate(make, o);
-    Sample* sample = instance.sample.get();
-    sample->setup(renderer);
+    Sample& sample = *instance.sample;
+    sample.setup(renderer);
 
-    WindowInput input{&sample->camera, sample->camera, &instance.params.key_bindings()};
+    Overlay overlay(ctx, window.handle(), swapchain.format(), instance.params,
+                    std::string(info.id).substr(0, 2) + " " + info.title, !o.no_ui);
+    WindowInput input{window, overlay, sample.camera, sample.camera,
+                      instance.params.key_bindings()};
     install_input(window.handle(), input);
     std::printf("%s%s", kWindowKeys, instance.params.describe_keys().c_str());
+    std::fflush(stdout);
 
     Image depth;
-    Buffer readback;
+    bool ready = false; // the swapchain, depth buffer and overlay targets match the window
     auto rebuild = [&]() {
         check(vkDeviceWaitIdle(ctx.device()), "vkDeviceWaitIdle");
         if (!swapchain.resize(window.framebuffer_size()))
             return false;
         depth = make_depth(ctx, swapchain.extent());
-        if (o.output && swapchain.can_read_back())
-            readback = make_host_buffer(
-                ctx, VkDeviceSize(swapchain.extent().width) * swapchain.extent().height * 4,
-                VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+        std::vector<VkImageView> views;
+        for (uint32_t i = 0; i < swapchain.image_count(); ++i)
+            views.push_back(swapchain.view(i));
+        overlay.set_targets(views, swapchain.extent());
         return true;
     };
-    bool ready = rebuild();
 
-    Loop loop(ctx, renderer, *sample, o.time);
-    auto last_title = std::chrono::steady_clock::now();
-    uint64_t title_frames = 0;
-    bool saved = false;
+    // The frame --output or --screenshot-at names; --output alone keeps every frame's copy and
+    // writes the last one when the window closes.
+    const uint64_t wanted = o.screenshot_at.value_or(o.output ? o.frames.value_or(0) : 0);
+    const bool keep_last = o.output && !wanted;
+    bool wrote_wanted = false;
+    Capture captures[kFramesInFlight];
+
+    Loop loop(ctx, renderer, sample, o.time);
+    WindowHost host(window, overlay, input, swapchain, ready, loop);
+    Script script(o.script);
+    FrameTimer timer;
     while (!window.should_close() && !g_stop && (!o.frames || loop.frames() < *o.frames)) {
         glfwPollEvents();
-        if (!ready) {
-            glfwWaitEventsTimeout(0.1); // minimised: nothing to draw into until restored
-            ready = rebuild();
+        script.advance(host);
+        if (window.should_close())
+            break;
+        // Minimised or hidden: nothing to draw into, or nothing anyone would see.
+        if (!window.drawable() || (!ready && !(ready = rebuild()))) {
+            ready = false;
+            ++host.undrawable;
+            timer.pause();
+            glfwWaitEventsTimeout(0.05);
             continue;
         }
+
+        const uint32_t slot_index = uint32_t(loop.frames() % kFramesInFlight);
         FrameSlot& slot = loop.begin_slot();
         uint32_t image = 0;
-        VkResult acquired = vkAcquireNextImageKHR(ctx.device(), swapchain.handle(), UINT64_MAX,
-                                                  slot.acquired, VK_NULL_HANDLE, &image);
+        const VkResult acquired = vkAcquireNextImageKHR(
+            ctx.device(), swapchain.handle(), UINT64_MAX, slot.acquired, VK_NULL_HANDLE, &image);
         if (acquired == VK_ERROR_OUT_OF_DATE_KHR) {
-            ready = rebuild();
+            ready = false;
             continue;
         }
         if (acquired != VK_SUBOPTIMAL_KHR)
             check(acquired, "vkAcquireNextImageKHR");
 
-        const bool last = o.frames && loop.frames() + 1 == *o.frames;
-        const bool capture = last && o.output && readback.mapped;
+        const Overlay::Requests requests = overlay.build(timer.ms());
+        if (requests.reset_camera)
+            sample.camera = input.initial;
+
+        // Which copies this frame makes, and where they go.
+        const uint64_t number = loop.frames() + 1;
+        const bool to_wanted = number == wanted;
+        const bool to_next = (to_wanted && !o.output) || input.screenshot || requests.screenshot;
+        input.screenshot = false;
+        const bool copy = swapchain.can_read_back() && (keep_last || to_wanted || to_next);
+        Capture& capture = captures[slot_index];
+        if (copy) {
+            // This slot's previous frame has finished (begin_slot), so its copy can go.
+            const VkExtent2D e = swapchain.extent();
+            const VkDeviceSize bytes = VkDeviceSize(e.width) * e.height * 4;
+            if (capture.buffer.size < bytes)
+                capture.buffer = make_host_buffer(ctx, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+            capture.extent = e;
+            capture.frame = number;
+        }
+
         const Target target{swapchain.image(image), swapchain.view(image), depth, depth.view,
                             swapchain.extent()};
-        loop.record(slot, target, capture ? &readback : nullptr, true);
+        loop.record(slot, target, copy ? &capture.buffer : nullptr, true,
+                    [&](VkCommandBuffer cmd) { overlay.record(cmd, image); });
         loop.submit(slot, slot.acquired, swapchain.render_done(image));
 
         VkSemaphore wait = swapchain.render_done(image);
@@ -565,34 +815,59 @@ void run_windowed(const Options& o, const SampleInfo& info, SampleFactory make) 
                                  .swapchainCount = 1,
                                  .pSwapchains = &handle,
                                  .pImageIndices = &image};
-        VkResult presented = vkQueuePresentKHR(ctx.queue(), &present);
-        if (capture) {
-            check(vkDeviceWaitIdle(ctx.device()), "vkDeviceWaitIdle");
-            save(*o.output, readback, swapchain.extent(), swapchain.format());
-            saved = true;
-        }
-        const VkExtent2D size = window.framebuffer_size();
-        if (presented == VK_ERROR_OUT_OF_DATE_KHR || presented == VK_SUBOPTIMAL_KHR ||
-            size.width != swapchain.extent().width || size.height != swapchain.extent().height)
-            ready = rebuild();
+        const VkResult presented = vkQueuePresentKHR(ctx.queue(), &present);
+        if (presented == VK_ERROR_OUT_OF_DATE_KHR || presented == VK_SUBOPTIMAL_KHR)
+            ready = false;
         else
             check(presented, "vkQueuePresentKHR");
+        const VkExtent2D size = window.framebuffer_size();
+        if (size.width != swapchain.extent().width || size.height != swapchain.extent().height)
+            ready = false;
 
-        ++title_frames;
-        const auto now = std::chrono::steady_clock::now();
-        const double elapsed = std::chrono::duration<double>(now - last_title).count();
-        if (elapsed > 0.5) {
-            char text[64];
-            std::snprintf(text, sizeof text, " - %.1f ms", 1000.0 * elapsed / title_frames);
+        if (copy && (to_wanted || to_next)) {
+            loop.wait(slot);
+            if (to_wanted && o.output) {
+                save(*o.output, capture.buffer, capture.extent, swapchain.format());
+                wrote_wanted = true;
+            }
+            if (to_next) {
+                save(next_screenshot_path(info), capture.buffer, capture.extent,
+                     swapchain.format());
+                wrote_wanted = wrote_wanted || to_wanted;
+            }
+            std::fflush(stdout);
+        } else if (to_next) {
+            std::fprintf(stderr,
+                         "%s: cannot save the frame: this window's images cannot be read "
+                         "back\n",
+                         info.id);
+        }
+
+        if (timer.frame()) {
+            char text[32];
+            std::snprintf(text, sizeof text, " - %.1f ms", timer.ms());
             window.set_title(title + text);
-            last_title = now;
-            title_frames = 0;
         }
     }
     check(vkDeviceWaitIdle(ctx.device()), "vkDeviceWaitIdle");
-    if (o.output && !saved && o.frames && loop.frames() == *o.frames)
-        throw Error("cannot write " + o.output->string() +
-                    ": this window's swapchain images cannot be read back");
+
+    if (keep_last) {
+        const Capture* last = nullptr;
+        for (const Capture& c : captures)
+            if (c.frame && c.frame == loop.frames())
+                last = &c;
+        if (last)
+            save(*o.output, last->buffer, last->extent, swapchain.format());
+        else if (loop.frames() > 0)
+            throw Error("cannot write " + o.output->string() +
+                        ": this window's images cannot be read back");
+    } else if (wanted && !wrote_wanted) {
+        if (loop.frames() >= wanted)
+            throw Error("cannot save frame " + std::to_string(wanted) +
+                        ": this window's images cannot be read back");
+        std::fprintf(stderr, "%s: the window closed before frame %llu; no screenshot written\n",
+                     info.id, static_cast<unsigned long long>(wanted));
+    }
 }
 
 } // namespace
@@ -600,10 +875,17 @@ void run_windowed(const Options& o, const SampleInfo& info, SampleFactory make) 
 int run(int argc, char** argv, const SampleInfo& info, SampleFactory make) {
     Params params;
     std::unique_ptr<Sample> probe = make();
-    probe->declare(params);
+    try {
+        probe->declare(params);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "%s: error: %s\n", info.id, e.what());
+        return 1;
+    }
     Options options;
     try {
         options = parse(argc, argv, params, probe->size);
+        if (!options.help && !options.script.empty() && (options.headless || !has_display()))
+            throw UsageError("--script drives a window: it needs a display, and no --headless");
     } catch (const UsageError& e) {
         std::fprintf(stderr, "%s: %s\nUsage: %s [options]\n%s", info.id, e.what(), info.id, kUsage);
         return 2;

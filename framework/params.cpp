@@ -2,8 +2,10 @@
 
 #include "vk.hpp"
 
+#include <cctype>
 #include <charconv>
 #include <sstream>
+#include <stdexcept>
 
 namespace lit {
 
@@ -48,26 +50,42 @@ void Params::add_color(std::string name, glm::vec3& value, std::string help) {
     push({std::move(name), std::move(help), Param::Kind::Color, &value, 0, 1, {}});
 }
 
+namespace {
+
+// Shortest text that parses back to the same float, so a value read off the overlay and given
+// to --set reproduces the frame exactly.
+void put(std::string& out, float v) {
+    char buf[32];
+    auto [end, err] = std::to_chars(buf, buf + sizeof buf, v);
+    out.append(buf, err == std::errc() ? end : buf);
+}
+
+} // namespace
+
 std::string Params::format(const Param& p) {
-    std::ostringstream s;
+    std::string s;
     switch (p.kind) {
     case Param::Kind::Float:
-        s << *std::get<float*>(p.value);
+        put(s, *std::get<float*>(p.value));
         break;
     case Param::Kind::Int:
-        s << *std::get<int*>(p.value);
+        s = std::to_string(*std::get<int*>(p.value));
         break;
     case Param::Kind::Bool:
-        s << (*std::get<bool*>(p.value) ? "on" : "off");
+        s = *std::get<bool*>(p.value) ? "on" : "off";
         break;
     case Param::Kind::Vec3:
     case Param::Kind::Color: {
         const glm::vec3& v = *std::get<glm::vec3*>(p.value);
-        s << v.x << ',' << v.y << ',' << v.z;
+        for (int i = 0; i < 3; ++i) {
+            if (i)
+                s += ',';
+            put(s, v[i]);
+        }
         break;
     }
     }
-    return s.str();
+    return s;
 }
 
 void Params::set(const std::string& assignment) {
@@ -134,31 +152,52 @@ void Params::set(const std::string& assignment) {
     }
 }
 
+namespace keys {
+
+namespace {
+constexpr std::pair<int, const char*> kNamed[] = {
+    {Right, "Right"},       {Left, "Left"},     {Down, "Down"}, {Up, "Up"},   {PageUp, "PageUp"},
+    {PageDown, "PageDown"}, {Escape, "Escape"}, {F1, "F1"},     {F12, "F12"},
+};
+} // namespace
+
+bool reserved(int key) {
+    return key == 'R' || key == 'H' || key == Escape || key == F1 || key == F12;
+}
+
+std::string label(int key) {
+    for (const auto& [code, name] : kNamed)
+        if (code == key)
+            return name;
+    return std::string(1, char(key));
+}
+
+int from_label(std::string_view name) {
+    for (const auto& [code, label] : kNamed)
+        if (name == label)
+            return code;
+    if (name == "Esc")
+        return Escape;
+    // Printable keys: GLFW's codes for them are their upper-case ASCII characters.
+    if (name.size() == 1 && name[0] > ' ' && name[0] < 127)
+        return std::toupper(static_cast<unsigned char>(name[0]));
+    return -1;
+}
+
+} // namespace keys
+
 void Params::key(int key, std::string help, std::function<void()> action) {
-    std::string label;
-    switch (key) {
-    case keys::Right:
-        label = "Right";
-        break;
-    case keys::Left:
-        label = "Left";
-        break;
-    case keys::Down:
-        label = "Down";
-        break;
-    case keys::Up:
-        label = "Up";
-        break;
-    case keys::PageUp:
-        label = "PageUp";
-        break;
-    case keys::PageDown:
-        label = "PageDown";
-        break;
-    default:
-        label = std::string(1, char(key));
-    }
-    keys_.push_back({key, std::move(label), std::move(help), std::move(action)});
+    if (keys::reserved(key))
+        throw std::logic_error("Params::key: '" + keys::label(key) +
+                               "' is one of the framework's window keys (R, H, Esc, F1, F12)");
+    keys_.push_back({key, keys::label(key), std::move(help), std::move(action)});
+}
+
+const Param* Params::find(std::string_view name) const {
+    for (const Param& p : params_)
+        if (p.name == name)
+            return &p;
+    return nullptr;
 }
 
 std::string Params::describe_keys() const {

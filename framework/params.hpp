@@ -7,6 +7,7 @@
 #include <functional>
 #include <glm/glm.hpp>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -26,6 +27,13 @@ struct Param {
 // these name the others (the values are GLFW's).
 namespace keys {
 inline constexpr int Right = 262, Left = 263, Down = 264, Up = 265, PageUp = 266, PageDown = 267;
+inline constexpr int Escape = 256, F1 = 290, F12 = 301;
+
+// The framework's own window keys (R, H, Esc, F1, F12), which a sample cannot rebind.
+bool reserved(int key);
+// "Left", "F12", "R": the label --help shows, and back (-1 when `name` is no key).
+std::string label(int key);
+int from_label(std::string_view name);
 } // namespace keys
 
 // A window key and what it does; held keys repeat.
@@ -45,15 +53,18 @@ public:
     void add_color(std::string name, glm::vec3& value, std::string help);
 
     // Binds a window key, e.g. key('1', "toggle the ambient term", [&] { ambient = !ambient; }).
+    // Throws std::logic_error for a key the framework reserves (keys::reserved).
     void key(int key, std::string help, std::function<void()> action);
 
     // Applies "name=value"; throws UsageError naming the parameter or the value.
     void set(const std::string& assignment);
 
     const std::vector<Param>& all() const { return params_; }
+    const Param* find(std::string_view name) const;
     const std::vector<KeyBinding>& key_bindings() const { return keys_; }
     std::string describe() const;      // the --help section on parameters
     std::string describe_keys() const; // and on the sample's keys
+    // The value as --set takes it; floats in the shortest text that reads back exactly.
     static std::string format(const Param& p);
 
 private:

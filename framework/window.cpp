@@ -44,8 +44,30 @@ VkExtent2D Window::framebuffer_size() const {
     return {uint32_t(std::max(w, 0)), uint32_t(std::max(h, 0))};
 }
 
+bool Window::drawable() const {
+    const VkExtent2D size = framebuffer_size();
+    return size.width > 0 && size.height > 0 && glfwGetWindowAttrib(window_, GLFW_VISIBLE) &&
+           !glfwGetWindowAttrib(window_, GLFW_ICONIFIED);
+}
+
 bool Window::should_close() const {
     return glfwWindowShouldClose(window_);
+}
+
+void Window::request_close() {
+    glfwSetWindowShouldClose(window_, GLFW_TRUE);
+}
+
+void Window::set_size(VkExtent2D size) {
+    glfwSetWindowSize(window_, int(size.width), int(size.height));
+}
+
+void Window::hide() {
+    glfwHideWindow(window_);
+}
+
+void Window::show() {
+    glfwShowWindow(window_);
 }
 
 void Window::set_title(const std::string& title) {

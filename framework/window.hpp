@@ -19,8 +19,15 @@ public:
 
     GLFWwindow* handle() const { return window_; }
     VkExtent2D framebuffer_size() const;
+    // False while there is nothing to draw into or nothing would be seen: minimised (iconified,
+    // which on X11 also unmaps the window), hidden, or a zero-size framebuffer.
+    bool drawable() const;
     bool should_close() const;
+    void request_close(); // what the window manager's close button does
     void set_title(const std::string& title);
+    void set_size(VkExtent2D size);
+    void hide();
+    void show();
 
     static std::vector<const char*> instance_extensions();
 
@@ -51,10 +58,13 @@ public:
     bool resize(VkExtent2D size);
 
     VkSwapchainKHR handle() const { return swapchain_; }
+    // The mode asked for, or FIFO when the surface does not offer it.
+    VkPresentModeKHR present_mode() const { return mode_; }
     VkFormat format() const { return format_; }
     VkExtent2D extent() const { return extent_; }
     VkImage image(uint32_t i) const { return images_[i]; }
     VkImageView view(uint32_t i) const { return views_[i]; }
+    uint32_t image_count() const { return uint32_t(images_.size()); }
     VkSemaphore render_done(uint32_t i) const { return render_done_[i]; }
     bool can_read_back() const { return readable_; }
 

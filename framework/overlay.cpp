@@ -1,0 +1,343 @@
+#include "overlay.hpp"
+
+#include "descriptors.hpp"
+
+#include <cstdio>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_vulkan.h>
+#include <sstream>
+
+namespace lit {
+
+namespace {
+
+void check_backend(VkResult result) {
+    if (result < 0)
+        throw Error(std::string("imgui Vulkan backend: ") + to_string(result));
+}
+
+// LOAD keeps the main pass's picture underneath the panel. The dependency orders the panel's
+// load and blending after the main pass's colour writes; the frame loop's own barrier after
+// the pass orders whatever follows (readback, presentation).
+UniqueRenderPass make_render_pass(VkDevice device, VkFormat format) {
+    VkAttachmentDescription color{.format = format,
+                                  .samples = VK_SAMPLE_COUNT_1_BIT,
+                                  .loadOp = VK_ATTACHMENT_LOAD_OP_LOAD,
+                                  .storeOp = VK_ATTACHMENT_STORE_OP_STORE,
+                                  .stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE,
+                                  .stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE,
+                                  .initialLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                                  .finalLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+    VkAttachmentReference ref{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+    VkSubpassDescription subpass{.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS,
+                                 .colorAttachmentCount = 1,
+                                 .pColorAttachments = &ref};
+    VkSubpassDependency after_main{.srcSubpass = VK_SUBPASS_EXTERNAL,
+                                   .dstSubpass = 0,
+                                   .srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
+                                   .dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
+                                   .srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT,
+                                   .dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_READ_BIT |
+                                                    VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT};
+    VkRenderPassCreateInfo info{.sType = VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO,
+                                .attachmentCount = 1,
+                                .pAttachments = &color,
+                                .subpassCount = 1,
+                                .pSubpasses = &subpass,
+                                .dependencyCount = 1,
+                                .pDependencies = &after_main};
+    VkRenderPass pass;
+    check(vkCreateRenderPass(device, &info, nullptr, &pass), "vkCreateRenderPass");
+    return {device, pass};
+}
+
+// The backend needs one combined image sampler, for its font texture.
+UniqueDescriptorPool make_pool(VkDevice device) {
+    VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1};
+    VkDescriptorPoolCreateInfo info{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
+                                    .maxSets = 1,
+                                    .poolSizeCount = 1,
+                                    .pPoolSizes = &size};
+    VkDescriptorPool pool;
+    check(vkCreateDescriptorPool(device, &info, nullptr, &pool), "vkCreateDescriptorPool");
+    return {device, pool};
+}
+
+} // namespace
+
+Overlay::Overlay(const Context& ctx, GLFWwindow* window, VkFormat format, Params& params,
+                 std::string title, bool visible)
+    : ctx_(ctx), params_(params), title_(std::move(title)), visible_(visible),
+      render_pass_(make_render_pass(ctx.device(), format)), pool_(make_pool(ctx.device())) {
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr; // no imgui.ini left in the learner's working directory
+    io.LogFilename = nullptr;
+    ImGui::StyleColorsDark();
+
+    // The window's callbacks forward to the backend themselves (see the static members), so
+    // they can keep input the panel takes away from the camera.
+    ImGui_ImplGlfw_InitForVulkan(window, false);
+    ImGui_ImplVulkan_InitInfo info{};
+    info.Instance = ctx.instance();
+    info.PhysicalDevice = ctx.physical_device();
+    info.Device = ctx.device();
+    info.QueueFamily = ctx.queue_family();
+    info.Queue = ctx.queue();
+    info.DescriptorPool = pool_;
+    // The backend keeps one vertex/index buffer pair per count and cycles through them once
+    // per drawn panel; with one per frame in flight, a pair is reused only after the frame
+    // that read it has signalled its fence.
+    info.MinImageCount = kFramesInFlight;
+    info.ImageCount = kFramesInFlight;
+    info.MSAASamples = VK_SAMPLE_COUNT_1_BIT;
+    info.CheckVkResultFn = check_backend;
+    ImGui_ImplVulkan_Init(&info, render_pass_);
+    ctx.submit_now([](VkCommandBuffer cmd) { ImGui_ImplVulkan_CreateFontsTexture(cmd); });
+    ImGui_ImplVulkan_DestroyFontUploadObjects();
+}
+
+Overlay::~Overlay() {
+    vkDeviceWaitIdle(ctx_.device()); // the backend's buffers may still be read by a frame
+    ImGui_ImplVulkan_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+}
+
+void Overlay::set_targets(const std::vector<VkImageView>& views, VkExtent2D extent) {
+    framebuffers_.clear();
+    extent_ = extent;
+    for (VkImageView view : views) {
+        VkFramebufferCreateInfo info{.sType = VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO,
+                                     .renderPass = render_pass_,
+                                     .attachmentCount = 1,
+                                     .pAttachments = &view,
+                                     .width = extent.width,
+                                     .height = extent.height,
+                                     .layers = 1};
+        VkFramebuffer framebuffer;
+        check(vkCreateFramebuffer(ctx_.device(), &info, nullptr, &framebuffer),
+              "vkCreateFramebuffer");
+        framebuffers_.emplace_back(ctx_.device(), framebuffer);
+    }
+}
+
+bool Overlay::wants_mouse() const {
+    return ImGui::GetIO().WantCaptureMouse;
+}
+
+bool Overlay::wants_keyboard() const {
+    return ImGui::GetIO().WantCaptureKeyboard;
+}
+
+Overlay::Requests Overlay::build(float frame_ms) {
+    ImGui_ImplVulkan_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    // Draw to the swapchain's size exactly: during a resize the window (which the GLFW backend
+    // reads) can already be larger than the images this frame draws into.
+    ImGuiIO& io = ImGui::GetIO();
+    if (io.DisplaySize.x > 0 && io.DisplaySize.y > 0)
+        io.DisplayFramebufferScale = {float(extent_.width) / io.DisplaySize.x,
+                                      float(extent_.height) / io.DisplaySize.y};
+    ImGui::NewFrame();
+    shown_.clear();
+    Requests requests;
+    drawn_ = visible_;
+    if (drawn_)
+        panel(frame_ms, requests);
+    ImGui::Render();
+    return requests;
+}
+
+void Overlay::panel(float frame_ms, Requests& requests) {
+    ImGui::SetNextWindowPos({10, 10}, ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowBgAlpha(0.85f);
+    const bool open = ImGui::Begin(title_.c_str(), nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+    const ImVec2 pos = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+    rect_[0] = pos.x, rect_[1] = pos.y, rect_[2] = size.x, rect_[3] = size.y;
+    if (open) {
+        if (frame_ms > 0)
+            ImGui::Text("%.2f ms per frame (%.0f fps)", frame_ms, 1000.0f / frame_ms);
+        ImGui::TextDisabled("H or F1 hides this panel");
+        if (!params_.all().empty()) {
+            ImGui::Separator();
+            for (const Param& p : params_.all())
+                widget(p);
+        }
+        if (!params_.key_bindings().empty()) {
+            ImGui::Separator();
+            int id = 0;
+            for (const KeyBinding& k : params_.key_bindings()) {
+                ImGui::PushID(id++);
+                if (ImGui::Button(k.label.c_str()))
+                    k.action();
+                ImGui::PopID();
+                ImGui::SameLine();
+                ImGui::TextUnformatted(k.help.c_str());
+            }
+        }
+        ImGui::Separator();
+        requests.reset_camera = ImGui::Button("Reset camera (R)");
+        ImGui::SameLine();
+        requests.screenshot = ImGui::Button("Save PNG (F12)");
+
+        // The way back to the command line: these options reproduce the current parameters,
+        // headless or in a window.
+        const std::string line = set_line();
+        if (line.empty()) {
+            ImGui::TextDisabled("all parameters at their defaults");
+        } else {
+            ImGui::PushTextWrapPos(ImGui::GetFontSize() * 24);
+            ImGui::TextUnformatted(line.c_str());
+            ImGui::PopTextWrapPos();
+            if (ImGui::Button("Copy options")) {
+                ImGui::SetClipboardText(line.c_str());
+                std::printf("%s\n", line.c_str());
+                std::fflush(stdout);
+            }
+        }
+        if (!error_.empty())
+            ImGui::TextColored({1.0f, 0.4f, 0.4f, 1.0f}, "%s", error_.c_str());
+    }
+    ImGui::End();
+}
+
+void Overlay::widget(const Param& p) {
+    const std::string shown = Params::format(p);
+    const char* label = p.name.c_str();
+    // The widget edits a copy; an edited copy goes back as text (below).
+    Param copy = p;
+    float f = 0;
+    int i = 0;
+    bool b = false;
+    glm::vec3 v{};
+    bool changed = false;
+    const char* kind = "";
+    switch (p.kind) {
+    case Param::Kind::Float:
+        kind = "slider";
+        f = *std::get<float*>(p.value);
+        copy.value = &f;
+        changed = ImGui::SliderFloat(label, &f, p.min, p.max, "%.3f", ImGuiSliderFlags_AlwaysClamp);
+        break;
+    case Param::Kind::Int:
+        kind = "int-slider";
+        i = *std::get<int*>(p.value);
+        copy.value = &i;
+        changed =
+            ImGui::SliderInt(label, &i, int(p.min), int(p.max), "%d", ImGuiSliderFlags_AlwaysClamp);
+        break;
+    case Param::Kind::Bool:
+        kind = "toggle";
+        b = *std::get<bool*>(p.value);
+        copy.value = &b;
+        changed = ImGui::Checkbox(label, &b);
+        break;
+    case Param::Kind::Vec3:
+        kind = "vec3-slider";
+        v = *std::get<glm::vec3*>(p.value);
+        copy.value = &v;
+        changed =
+            ImGui::SliderFloat3(label, &v.x, p.min, p.max, "%.3f", ImGuiSliderFlags_AlwaysClamp);
+        break;
+    case Param::Kind::Color:
+        kind = "colour-picker";
+        v = *std::get<glm::vec3*>(p.value);
+        copy.value = &v;
+        changed = ImGui::ColorEdit3(label, &v.x, ImGuiColorEditFlags_Float);
+        break;
+    }
+    if (!p.help.empty() && ImGui::IsItemHovered())
+        ImGui::SetTooltip("%s", p.help.c_str());
+    shown_.push_back({p.name, kind, shown});
+
+    // One path for every edit, the mouse's and a test's injected one: the value as text,
+    // through the same parse and range check as --set.
+    std::string edit;
+    if (changed)
+        edit = Params::format(copy);
+    if (auto it = injected_.find(p.name); it != injected_.end()) {
+        edit = it->second;
+        changed = true;
+        injected_.erase(it);
+    }
+    if (changed) {
+        try {
+            params_.set(p.name + "=" + edit);
+            error_.clear();
+        } catch (const UsageError& e) {
+            error_ = e.what();
+        }
+    }
+}
+
+void Overlay::record(VkCommandBuffer cmd, uint32_t image) const {
+    ImDrawData* data = ImGui::GetDrawData();
+    if (!drawn_ || !data || image >= framebuffers_.size())
+        return;
+    VkRenderPassBeginInfo begin{.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO,
+                                .renderPass = render_pass_,
+                                .framebuffer = framebuffers_[image],
+                                .renderArea = {{0, 0}, extent_}};
+    vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+    ImGui_ImplVulkan_RenderDrawData(data, cmd);
+    vkCmdEndRenderPass(cmd);
+}
+
+void Overlay::inject(const std::string& assignment) {
+    const auto eq = assignment.find('=');
+    injected_[assignment.substr(0, eq)] =
+        eq == std::string::npos ? std::string() : assignment.substr(eq + 1);
+}
+
+std::string Overlay::state() const {
+    std::ostringstream s;
+    if (!drawn_)
+        s << "ui hidden\n";
+    else
+        s << "ui window " << rect_[0] << ' ' << rect_[1] << ' ' << rect_[2] << ' ' << rect_[3]
+          << "\n";
+    for (const Shown& w : shown_)
+        s << "ui param " << w.name << ' ' << w.kind << ' ' << w.value << "\n";
+    if (!error_.empty())
+        s << "ui error " << error_ << "\n";
+    return s.str();
+}
+
+std::string Overlay::set_line() const {
+    std::string line;
+    for (const Param& p : params_.all()) {
+        const std::string value = Params::format(p);
+        if (value != p.default_text)
+            line += (line.empty() ? "--set " : " --set ") + p.name + "=" + value;
+    }
+    return line;
+}
+
+void Overlay::mouse_button(GLFWwindow* window, int button, int action, int mods) {
+    ImGui_ImplGlfw_MouseButtonCallback(window, button, action, mods);
+}
+
+void Overlay::scroll(GLFWwindow* window, double dx, double dy) {
+    ImGui_ImplGlfw_ScrollCallback(window, dx, dy);
+}
+
+void Overlay::key(GLFWwindow* window, int key, int scancode, int action, int mods) {
+    ImGui_ImplGlfw_KeyCallback(window, key, scancode, action, mods);
+}
+
+void Overlay::character(GLFWwindow* window, unsigned int c) {
+    ImGui_ImplGlfw_CharCallback(window, c);
+}
+
+void Overlay::focus(GLFWwindow* window, int focused) {
+    ImGui_ImplGlfw_WindowFocusCallback(window, focused);
+}
+
+void Overlay::cursor_enter(GLFWwindow* window, int entered) {
+    ImGui_ImplGlfw_CursorEnterCallback(window, entered);
+}
+
+} // namespace lit

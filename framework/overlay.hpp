@@ -1,0 +1,94 @@
+// The window's parameter overlay: a Dear ImGui panel generated from the sample's Params.
+//
+// Every parameter a sample declares becomes a widget (slider, colour picker, toggle), and every
+// edit goes through Params::set, the same parse and range check as `--set`, so the command line
+// and the overlay can never disagree. The panel is drawn onto the swapchain image after the
+// sample's main pass, in a small render pass of its own (imgui 1.86's Vulkan backend needs a
+// VkRenderPass); when hidden it records nothing, so the frame is exactly the headless one.
+#pragma once
+
+#include "context.hpp"
+#include "params.hpp"
+
+#include <map>
+#include <string>
+#include <vector>
+
+struct GLFWwindow;
+
+namespace lit {
+
+class Overlay {
+public:
+    // What the panel's buttons asked for in this frame.
+    struct Requests {
+        bool reset_camera = false;
+        bool screenshot = false;
+    };
+
+    Overlay(const Context& ctx, GLFWwindow* window, VkFormat format, Params& params,
+            std::string title, bool visible);
+    ~Overlay();
+    Overlay(const Overlay&) = delete;
+    Overlay& operator=(const Overlay&) = delete;
+
+    // Framebuffers for the swapchain's images; called whenever the swapchain is (re)created.
+    void set_targets(const std::vector<VkImageView>& views, VkExtent2D extent);
+
+    bool visible() const { return visible_; }
+    void toggle() { visible_ = !visible_; }
+    // True while the pointer is over the panel or a widget is being dragged or typed into: the
+    // camera and the window keys leave such input to the panel.
+    bool wants_mouse() const;
+    bool wants_keyboard() const;
+
+    // Builds this frame's panel. Parameter edits are applied here, before the frame is recorded,
+    // so the frame already shows them.
+    Requests build(float frame_ms);
+    // Records the panel onto swapchain image `image`, which the main pass has left in
+    // COLOR_ATTACHMENT_OPTIMAL; leaves it there, written at COLOR_ATTACHMENT_OUTPUT. Records
+    // nothing when the panel was hidden at build().
+    void record(VkCommandBuffer cmd, uint32_t image) const;
+
+    // Input, forwarded from the window's GLFW callbacks.
+    static void mouse_button(GLFWwindow* window, int button, int action, int mods);
+    static void scroll(GLFWwindow* window, double dx, double dy);
+    static void key(GLFWwindow* window, int key, int scancode, int action, int mods);
+    static void character(GLFWwindow* window, unsigned int c);
+    static void focus(GLFWwindow* window, int focused);
+    static void cursor_enter(GLFWwindow* window, int entered);
+
+    // The test hook (--script `ui NAME=VALUE`): at the next build, the parameter's widget
+    // reports `value` as if the user had just entered it, and the edit takes the widget's path.
+    void inject(const std::string& assignment);
+    bool injecting() const { return !injected_.empty(); }
+    // What the panel showed at the last build, one line each: "ui window X Y W H" (or
+    // "ui hidden"), then "ui param NAME KIND VALUE" per widget, and "ui error TEXT" if an edit
+    // was refused.
+    std::string state() const;
+
+private:
+    struct Shown {
+        std::string name, kind, value;
+    };
+
+    void panel(float frame_ms, Requests& requests);
+    void widget(const Param& p);
+    std::string set_line() const; // "--set a=1 --set b=on" for the values off their defaults
+
+    const Context& ctx_;
+    Params& params_;
+    std::string title_;
+    bool visible_;
+    bool drawn_ = false; // visible at the last build
+    UniqueRenderPass render_pass_;
+    UniqueDescriptorPool pool_;
+    std::vector<UniqueFramebuffer> framebuffers_;
+    VkExtent2D extent_{};
+    std::map<std::string, std::string> injected_; // parameter name -> value text
+    std::vector<Shown> shown_;
+    float rect_[4] = {}; // x, y, width, height of the panel at the last build
+    std::string error_;  // the last refused edit
+};
+
+} // namespace lit

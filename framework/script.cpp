@@ -1,0 +1,164 @@
+#include "script.hpp"
+
+#include "params.hpp"
+
+#include <charconv>
+#include <cstdio>
+
+namespace lit {
+
+namespace {
+
+std::string trim(std::string_view s) {
+    const auto first = s.find_first_not_of(" \t\n");
+    if (first == std::string_view::npos)
+        return {};
+    const auto last = s.find_last_not_of(" \t\n");
+    return std::string(s.substr(first, last - first + 1));
+}
+
+bool parse_count(std::string_view text, uint64_t& out) {
+    auto [end, err] = std::from_chars(text.data(), text.data() + text.size(), out);
+    return err == std::errc() && end == text.data() + text.size() && out > 0;
+}
+
+} // namespace
+
+std::vector<ScriptStep> parse_script(const std::string& text) {
+    std::vector<ScriptStep> steps;
+    size_t begin = 0;
+    while (begin <= text.size()) {
+        size_t end = text.find(';', begin);
+        if (end == std::string::npos)
+            end = text.size();
+        const std::string step = trim(std::string_view(text).substr(begin, end - begin));
+        begin = end + 1;
+        if (step.empty())
+            continue;
+        const auto space = step.find(' ');
+        const std::string verb = step.substr(0, space);
+        const std::string arg = space == std::string::npos ? "" : trim(step.substr(space + 1));
+        auto bad = [&](const std::string& why) {
+            return UsageError("--script step '" + step + "': " + why);
+        };
+        auto no_arg = [&] {
+            if (!arg.empty())
+                throw bad("takes no argument");
+        };
+        ScriptStep s{.text = step};
+        if (verb == "frames") {
+            s.kind = ScriptStep::Kind::Frames;
+            if (!parse_count(arg, s.frames))
+                throw bad("expected a number of frames, at least 1");
+        } else if (verb == "size") {
+            s.kind = ScriptStep::Kind::Size;
+            const auto x = arg.find('x');
+            uint64_t w = 0, h = 0;
+            if (x == std::string::npos || !parse_count(std::string_view(arg).substr(0, x), w) ||
+                !parse_count(std::string_view(arg).substr(x + 1), h) || w > 16384 || h > 16384)
+                throw bad("expected WxH, each side 1..16384");
+            s.size = {uint32_t(w), uint32_t(h)};
+        } else if (verb == "hide") {
+            s.kind = ScriptStep::Kind::Hide;
+            no_arg();
+        } else if (verb == "show") {
+            s.kind = ScriptStep::Kind::Show;
+            no_arg();
+        } else if (verb == "key") {
+            s.kind = ScriptStep::Kind::Key;
+            s.key = keys::from_label(arg);
+            if (s.key < 0)
+                throw bad("expected a key: a character, Escape, F1, F12, Left, Up, ...");
+        } else if (verb == "ui") {
+            s.kind = ScriptStep::Kind::Ui;
+            if (arg.find('=') == std::string::npos)
+                throw bad("expected NAME=VALUE");
+            s.assignment = arg;
+        } else if (verb == "ui-state") {
+            s.kind = ScriptStep::Kind::UiState;
+            no_arg();
+        } else if (verb == "close") {
+            s.kind = ScriptStep::Kind::Close;
+            no_arg();
+        } else {
+            throw bad("unknown step (frames, size, hide, show, key, ui, ui-state, close)");
+        }
+        steps.push_back(std::move(s));
+    }
+    return steps;
+}
+
+void Script::advance(ScriptHost& host) {
+    while (next_ < steps_.size()) {
+        const ScriptStep& step = steps_[next_];
+        if (!started_) {
+            started_ = true;
+            start_frames_ = host.frames_presented();
+            start_undrawable_ = host.undrawable_turns();
+            deadline_ = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+            if (!start(host, step))
+                return;
+        } else if (!finished(host, step)) {
+            if (std::chrono::steady_clock::now() > deadline_)
+                throw Error("--script step '" + step.text + "' did not finish within 30 s");
+            return;
+        }
+        ++next_;
+        started_ = false;
+    }
+}
+
+bool Script::start(ScriptHost& host, const ScriptStep& step) {
+    using Kind = ScriptStep::Kind;
+    switch (step.kind) {
+    case Kind::Frames:
+        return false;
+    case Kind::Size:
+        host.resize(step.size);
+        break;
+    case Kind::Hide:
+        host.hide();
+        break;
+    case Kind::Show:
+        host.show();
+        break;
+    case Kind::Key:
+        host.press(step.key);
+        break;
+    case Kind::Ui:
+        if (!host.ui_visible())
+            throw Error("--script step '" + step.text + "': the overlay is hidden");
+        host.ui_inject(step.assignment);
+        break;
+    case Kind::UiState:
+        std::fputs(host.ui_state().c_str(), stdout);
+        std::fflush(stdout);
+        break;
+    case Kind::Close:
+        host.close();
+        break;
+    }
+    return finished(host, step);
+}
+
+bool Script::finished(ScriptHost& host, const ScriptStep& step) const {
+    using Kind = ScriptStep::Kind;
+    switch (step.kind) {
+    case Kind::Frames:
+        return host.frames_presented() >= start_frames_ + step.frames;
+    case Kind::Size: {
+        const VkExtent2D e = host.swapchain_extent();
+        return e.width == step.size.width && e.height == step.size.height;
+    }
+    case Kind::Hide:
+        return host.undrawable_turns() > start_undrawable_;
+    case Kind::Show:
+        return host.drawable();
+    case Kind::Ui:
+        return !host.ui_injecting();
+    default:
+        return true;
+    }
+}
+
+} // namespace lit
