@@ -32,6 +32,10 @@ add_dependencies(cli_test 01_unlit 03_smooth_shading)
 gtest_discover_tests(cli_test DISCOVERY_MODE PRE_TEST
     PROPERTIES ENVIRONMENT "${LIT_TEST_ENVIRONMENT}")
 
+add_executable(params_test params_test.cpp)
+target_link_libraries(params_test PRIVATE lit_framework GTest::gtest_main)
+gtest_discover_tests(params_test DISCOVERY_MODE PRE_TEST)
+
 # Formatting is part of the suite: an unformatted file fails `ctest` (and so CI).
 find_program(LIT_CLANG_FORMAT clang-format)
 if(LIT_CLANG_FORMAT)
@@ -48,8 +52,17 @@ else()
     message(WARNING "clang-format not found: the formatting test is skipped")
 endif()
 
+# The window tests run every sample in the registry (lit_sample() adds each as a dependency)
+# under Xvfb; xclose stands in for a window manager's close button.
+find_package(X11 REQUIRED)
+add_executable(xclose xclose.cpp)
+target_link_libraries(xclose PRIVATE X11::X11)
 add_executable(window_test window_test.cpp)
 target_link_libraries(window_test PRIVATE lit_harness GTest::gtest_main)
-add_dependencies(window_test 01_unlit 02_flat_shading 03_smooth_shading)
+target_compile_definitions(window_test PRIVATE
+    LIT_REGISTRY_FILE="${CMAKE_BINARY_DIR}/registry.json"
+    LIT_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+    LIT_XCLOSE="$<TARGET_FILE:xclose>")
+add_dependencies(window_test xclose)
 gtest_discover_tests(window_test DISCOVERY_MODE PRE_TEST
     PROPERTIES ENVIRONMENT "${LIT_TEST_ENVIRONMENT}" LABELS "window")

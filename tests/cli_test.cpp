@@ -36,9 +36,14 @@ fs::path fresh_dir(const std::string& name) {
 TEST(CommandLine, HelpListsOptionsAndParameters) {
     const RunResult r = run(kSample, {"--help"});
     EXPECT_EQ(r.exit_code, 0);
-    for (const char* option : {"--headless", "--output", "--size", "--frames", "--time",
-                               "--validation", "--set", "--help"})
+    for (const char* option :
+         {"--headless", "--output", "--size", "--frames", "--time", "--validation", "--set",
+          "--present-mode", "--no-ui", "--screenshot-at", "--script", "--help"})
         EXPECT_NE(r.out.find(option), std::string::npos) << option;
+    for (const char* mode : {"fifo", "fifo-relaxed", "mailbox", "immediate"})
+        EXPECT_NE(r.out.find(mode), std::string::npos) << mode;
+    for (const char* control : {"H or F1", "F12", "Esc", "SIGTERM"})
+        EXPECT_NE(r.out.find(control), std::string::npos) << control;
     EXPECT_NE(r.out.find("Without Lighting or Color"), std::string::npos) << "title";
     for (const char* param : {"color", "background", "spin"})
         EXPECT_NE(r.out.find(std::string("  ") + param + "  "), std::string::npos) << param;
@@ -60,6 +65,37 @@ TEST(CommandLine, BadOptionsAreUsageErrors) {
     expect_usage_error({"--set", "spin=99"}, "out of range");
     expect_usage_error({"--set", "color=1,0"}, "color=1,0");
     expect_usage_error({"--set", "spin"}, "name=value");
+    expect_usage_error({"--present-mode", "vsync"}, "vsync");
+    expect_usage_error({"--present-mode"}, "--present-mode");
+    expect_usage_error({"--screenshot-at", "0"}, "--screenshot-at 0");
+    expect_usage_error({"--screenshot-at", "soon"}, "soon");
+    expect_usage_error({"--screenshot-at", "-3"}, "-3");
+    expect_usage_error({"--screenshot-at", "5", "--frames", "3"}, "--screenshot-at 5");
+    expect_usage_error({"--frames", "3", "--screenshot-at", "5"}, "--frames 3");
+    expect_usage_error({"--screenshot-at"}, "--screenshot-at");
+    expect_usage_error({"--script", "frames 2; jump"}, "jump");
+    expect_usage_error({"--script", "frames 0"}, "frames 0");
+    expect_usage_error({"--script", "size 10"}, "size 10");
+    expect_usage_error({"--script", "key NoSuchKey"}, "NoSuchKey");
+    expect_usage_error({"--script", "ui nope=1"}, "nope");
+    expect_usage_error({"--script", "ui spin=99"}, "out of range");
+    expect_usage_error({"--headless", "--script", "frames 1"}, "--script");
+}
+
+TEST(CommandLine, HeadlessScreenshotAtWritesThatFrame) {
+    const fs::path dir = fresh_dir("screenshot-at");
+    const RunResult r = run(kSample,
+                            {"--headless", "--validation", "--size", "64x48", "--time", "0.5",
+                             "--screenshot-at", "3", "--frames", "4"},
+                            {.cwd = dir});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.err.find("validation"), std::string::npos) << r.err;
+    const fs::path png = dir / (kSample + ".png");
+    EXPECT_NE(r.out.find(png.string()), std::string::npos) << "says where: " << r.out;
+    ASSERT_TRUE(fs::exists(png));
+    const img::Image frame = render(kSample, "screenshot-at-reference", {"--time", "0.5"}, "64x48");
+    ASSERT_FALSE(frame.empty());
+    EXPECT_EQ(img::diff(img::load_png(png), frame, 0).over_tolerance, 0u);
 }
 
 TEST(CommandLine, WithoutADisplayItRendersHeadlessIntoTheWorkingDirectory) {

@@ -1,8 +1,17 @@
-// The window path: each sample opens a window under Xvfb, presents a few frames, and the frame
-// it read back from the swapchain equals its headless frame.
+// The window path, under Xvfb (each run starts its own server with xvfb-run): the presented
+// frame, read back from the swapchain, equals the headless frame; the swapchain survives
+// resizes, hiding and showing; the overlay shows the command line's parameters and its edits
+// change the frame; screenshots; every way out of the window exits 0 without a validation
+// message.
+//
+// In-window actions are driven by the sample's --script (frame counts and window state, no
+// sleeps); the ways out come from outside the process, through tests/x_driver.sh.
 #include "harness.hpp"
 
+#include <fstream>
 #include <gtest/gtest.h>
+#include <regex>
+#include <sstream>
 
 using namespace lit;
 using namespace lit::test;
@@ -10,38 +19,294 @@ namespace fs = std::filesystem;
 
 namespace {
 
+const std::string kXvfb = "xvfb-run -a -s '-screen 0 1024x768x24 -nolisten tcp'";
+
 bool have_xvfb() {
     return std::system("command -v xvfb-run >/dev/null 2>&1") == 0;
 }
 
+bool have_xdotool() {
+    return std::system("command -v xdotool >/dev/null 2>&1") == 0;
+}
+
+// Every sample in the registry, so a new sample is covered without touching this file.
+std::vector<std::string> registry_samples() {
+    std::ifstream in(LIT_REGISTRY_FILE);
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string json = text.str();
+    std::vector<std::string> ids;
+    const std::regex id("\"id\"\\s*:\\s*\"([^\"]+)\"");
+    for (auto it = std::sregex_iterator(json.begin(), json.end(), id); it != std::sregex_iterator();
+         ++it)
+        ids.push_back((*it)[1]);
+    return ids;
+}
+
+// Runs `id` in a window with validation on; `driver` is an x_driver.sh action.
+RunResult run_window(const std::string& id, std::vector<std::string> args, const fs::path& cwd = {},
+                     const std::string& driver = {}) {
+    args.insert(args.begin(), "--validation");
+    std::string wrapper = kXvfb;
+    if (!driver.empty())
+        wrapper += " sh " LIT_TESTS_DIR "/x_driver.sh '" + driver + "'";
+    return run(id, args, {.unset = {"WAYLAND_DISPLAY"}, .cwd = cwd, .wrapper = wrapper});
+}
+
+void expect_clean_exit(const RunResult& r) {
+    EXPECT_EQ(r.exit_code, 0) << r.command << "\n" << r.err;
+    EXPECT_EQ(r.err.find("validation"), std::string::npos) << r.err;
+}
+
+fs::path fresh_dir(const std::string& name) {
+    fs::path dir = artifact_dir("window") / name;
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+// Expects `file` to hold exactly the `headless` frame.
+void expect_frame(const fs::path& file, const img::Image& headless) {
+    ASSERT_TRUE(fs::exists(file)) << file;
+    ASSERT_FALSE(headless.empty());
+    const img::Image windowed = img::load_png(file);
+    ASSERT_EQ(windowed.width, headless.width) << file;
+    ASSERT_EQ(windowed.height, headless.height) << file;
+    const img::DiffReport d = img::diff(windowed, headless, 1);
+    EXPECT_EQ(d.over_tolerance, 0u) << file << ": " << d.describe();
+}
+
+// Expects `file` to hold exactly the headless frame rendered with `args` at `size`.
+void expect_headless_frame(const fs::path& file, const std::string& id, const std::string& tag,
+                           const std::vector<std::string>& args, const std::string& size) {
+    expect_frame(file, render(id, tag, args, size));
+}
+
+// The overlay's "ui ..." lines from --script's ui-state step.
+std::vector<std::string> ui_lines(const std::string& out) {
+    std::vector<std::string> lines;
+    std::istringstream in(out);
+    for (std::string line; std::getline(in, line);)
+        if (line.rfind("ui ", 0) == 0)
+            lines.push_back(line);
+    return lines;
+}
+
+bool has_line(const std::vector<std::string>& lines, const std::string& line) {
+    return std::find(lines.begin(), lines.end(), line) != lines.end();
+}
+
+#define REQUIRE_XVFB()                                                                             \
+    if (!have_xvfb())                                                                              \
+    GTEST_SKIP() << "xvfb-run is not installed"
+
 class Window : public ::testing::TestWithParam<std::string> {};
+
+const std::string kSample = "01_unlit";
 
 } // namespace
 
+// With the overlay hidden, the window shows exactly the headless frame of the same size, time
+// and parameters.
 TEST_P(Window, PresentedFrameEqualsHeadlessFrame) {
-    if (!have_xvfb())
-        GTEST_SKIP() << "xvfb-run is not installed";
+    REQUIRE_XVFB();
     const std::string id = GetParam();
-    const std::string size = "192x96";
-    const img::Image headless = render(id, "window-reference", {"--time", "0.5"}, size);
-    ASSERT_FALSE(headless.empty());
-
     const fs::path output = artifact_dir(id) / "window.png";
     fs::remove(output);
-    const RunResult r = run(id,
-                            {"--validation", "--size", size, "--time", "0.5", "--frames", "4",
-                             "--output", output.string()},
-                            {.unset = {"WAYLAND_DISPLAY"},
-                             .wrapper = "xvfb-run -a -s '-screen 0 640x480x24 -nolisten tcp'"});
-    ASSERT_EQ(r.exit_code, 0) << r.command << "\n" << r.err;
-    EXPECT_EQ(r.err.find("validation"), std::string::npos) << r.err;
-    ASSERT_TRUE(fs::exists(output)) << r.out;
-    const img::Image windowed = img::load_png(output);
-    ASSERT_EQ(windowed.width, headless.width);
-    ASSERT_EQ(windowed.height, headless.height);
-    const img::DiffReport d = img::diff(windowed, headless, 1);
-    EXPECT_EQ(d.over_tolerance, 0u) << d.describe();
+    const RunResult r = run_window(id, {"--no-ui", "--size", "192x96", "--time", "0.5", "--frames",
+                                        "4", "--output", output.string()});
+    expect_clean_exit(r);
+    expect_headless_frame(output, id, "window-reference", {"--time", "0.5"}, "192x96");
 }
 
-INSTANTIATE_TEST_SUITE_P(Samples, Window,
-                         ::testing::Values("01_unlit", "02_flat_shading", "03_smooth_shading"));
+INSTANTIATE_TEST_SUITE_P(Samples, Window, ::testing::ValuesIn(registry_samples()),
+                         [](const auto& info) { return info.param; });
+
+// Resized several times (down to 1x1 and up again), hidden and shown again while rendering;
+// the last frame is correct at the final size. Sample 03 has three panels, so a size that
+// splits badly shows at once.
+TEST(WindowResize, ResizedHiddenAndShownItEndsWithACorrectFrameAtTheFinalSize) {
+    REQUIRE_XVFB();
+    const std::string id = "03_smooth_shading";
+    const fs::path output = artifact_dir(id) / "window-resized.png";
+    fs::remove(output);
+    const RunResult r =
+        run_window(id, {"--no-ui", "--time", "0.5", "--size", "200x100", "--output",
+                        output.string(), "--script",
+                        "frames 2; size 320x160; frames 2; size 97x61; frames 2; hide; show; "
+                        "frames 2; size 1x1; frames 2; size 640x200; hide; show; frames 1; "
+                        "size 240x120; frames 3; close"});
+    expect_clean_exit(r);
+    EXPECT_NE(r.out.find("(240x120)"), std::string::npos) << r.out;
+    expect_headless_frame(output, id, "window-resized-reference", {"--time", "0.5"}, "240x120");
+}
+
+// --set values show in the overlay's widgets, each of the kind its parameter asks for.
+TEST(Overlay, ShowsTheParametersSetOnTheCommandLine) {
+    REQUIRE_XVFB();
+    const RunResult r = run_window(kSample, {"--set", "color=1,0,0.5", "--set", "spin=-2",
+                                             "--script", "frames 2; ui-state; close"});
+    expect_clean_exit(r);
+    const auto lines = ui_lines(r.out);
+    EXPECT_TRUE(has_line(lines, "ui param color colour-picker 1,0,0.5")) << r.out;
+    EXPECT_TRUE(has_line(lines, "ui param spin slider -2")) << r.out;
+    EXPECT_TRUE(has_line(lines, "ui param background colour-picker 0.08,0.08,0.1")) << r.out;
+}
+
+// An edit through the overlay (the widget's path, injected by the script) changes the frame:
+// hidden again with H, the window shows the headless frame of --set with the same value.
+TEST(Overlay, AnEditThroughTheOverlayChangesTheFrame) {
+    REQUIRE_XVFB();
+    const fs::path output = artifact_dir(kSample) / "window-ui-edit.png";
+    fs::remove(output);
+    const RunResult r = run_window(
+        kSample, {"--size", "160x120", "--time", "0.5", "--output", output.string(), "--script",
+                  "frames 1; ui color=0,1,0; ui spin=1.25; frames 1; ui-state; key H; "
+                  "frames 2; close"});
+    expect_clean_exit(r);
+    const auto lines = ui_lines(r.out);
+    EXPECT_TRUE(has_line(lines, "ui param color colour-picker 0,1,0")) << r.out;
+    EXPECT_TRUE(has_line(lines, "ui param spin slider 1.25")) << r.out;
+    expect_headless_frame(output, kSample, "window-ui-edit-reference",
+                          {"--time", "0.5", "--set", "color=0,1,0", "--set", "spin=1.25"},
+                          "160x120");
+    // And it is not the unedited frame.
+    const img::Image before = render(kSample, "window-ui-unedited", {"--time", "0.5"}, "160x120");
+    ASSERT_FALSE(before.empty());
+    EXPECT_GT(img::diff(img::load_png(output), before, 1).over_tolerance, 100u);
+}
+
+// The panel is drawn over the frame only inside its own rectangle; outside it, the frame is
+// the headless one.
+TEST(Overlay, IsDrawnOnlyInsideItsPanel) {
+    REQUIRE_XVFB();
+    const fs::path output = artifact_dir(kSample) / "window-ui-shown.png";
+    fs::remove(output);
+    const RunResult r =
+        run_window(kSample, {"--size", "480x360", "--time", "0.5", "--output", output.string(),
+                             "--script", "frames 3; ui-state; close"});
+    expect_clean_exit(r);
+    float x = 0, y = 0, w = 0, h = 0;
+    bool found = false;
+    for (const std::string& line : ui_lines(r.out))
+        found = found || std::sscanf(line.c_str(), "ui window %f %f %f %f", &x, &y, &w, &h) == 4;
+    ASSERT_TRUE(found) << r.out;
+    ASSERT_GT(w, 50);
+    ASSERT_GT(h, 50);
+    const img::Image headless =
+        render(kSample, "window-ui-shown-reference", {"--time", "0.5"}, "480x360");
+    ASSERT_FALSE(headless.empty());
+    const img::Image shown = img::load_png(output);
+    // One pixel of slack around the panel for its antialiased border.
+    auto inside = [&](int px, int py) {
+        return px >= x - 1 && px <= x + w + 1 && py >= y - 1 && py <= y + h + 1;
+    };
+    const img::DiffReport outside =
+        img::diff(shown, headless, 1, [&](int px, int py) { return !inside(px, py); });
+    EXPECT_EQ(outside.over_tolerance, 0u) << outside.describe();
+    const img::DiffReport panel = img::diff(shown, headless, 1, inside);
+    EXPECT_GT(panel.over_tolerance, panel.compared / 4) << "the panel should cover its rectangle";
+}
+
+// --no-ui starts with the panel hidden; F1 shows it, and H hides it again.
+TEST(Overlay, NoUiStartsHiddenAndF1AndHToggleIt) {
+    REQUIRE_XVFB();
+    const RunResult r = run_window(kSample, {"--no-ui", "--script",
+                                             "frames 1; ui-state; key F1; frames 1; ui-state; "
+                                             "key H; frames 1; ui-state; close"});
+    expect_clean_exit(r);
+    const auto lines = ui_lines(r.out);
+    std::vector<std::string> states;
+    for (const std::string& line : lines)
+        if (line == "ui hidden" || line.rfind("ui window ", 0) == 0)
+            states.push_back(line == "ui hidden" ? "hidden" : "shown");
+    EXPECT_EQ(states, (std::vector<std::string>{"hidden", "shown", "hidden"})) << r.out;
+}
+
+// F12 saves the next frame into the working directory, never over an earlier screenshot, and
+// says where.
+TEST(Screenshot, F12SavesThePresentedFrameInTheWorkingDirectory) {
+    REQUIRE_XVFB();
+    const fs::path dir = fresh_dir("f12");
+    const RunResult r = run_window(kSample,
+                                   {"--no-ui", "--size", "160x120", "--time", "0.5", "--script",
+                                    "frames 2; key F12; frames 1; key F12; frames 1; close"},
+                                   dir);
+    expect_clean_exit(r);
+    const img::Image headless =
+        render(kSample, "window-f12-reference", {"--time", "0.5"}, "160x120");
+    for (const char* name : {"01_unlit-1.png", "01_unlit-2.png"}) {
+        EXPECT_NE(r.out.find("wrote " + (dir / name).string()), std::string::npos)
+            << name << " not reported in:\n"
+            << r.out;
+        expect_frame(dir / name, headless);
+    }
+    EXPECT_FALSE(fs::exists(dir / "01_unlit-3.png"));
+}
+
+// --screenshot-at N writes frame N to --output, and with --frames the window closes by itself.
+TEST(Screenshot, AtAFrameToTheOutputPathAndTheWindowClosesAfterFrames) {
+    REQUIRE_XVFB();
+    const fs::path dir = fresh_dir("screenshot-at");
+    const fs::path output = dir / "frame3.png";
+    const RunResult r =
+        run_window(kSample, {"--no-ui", "--size", "160x120", "--time", "0.5", "--screenshot-at",
+                             "3", "--frames", "5", "--output", output.string()});
+    expect_clean_exit(r);
+    EXPECT_NE(r.out.find("wrote " + output.string()), std::string::npos) << r.out;
+    expect_headless_frame(output, kSample, "window-at-reference", {"--time", "0.5"}, "160x120");
+    EXPECT_FALSE(fs::exists(dir / "01_unlit-1.png"));
+}
+
+// Without --output, --screenshot-at saves where F12 does.
+TEST(Screenshot, AtAFrameWithoutOutputGoesToTheWorkingDirectory) {
+    REQUIRE_XVFB();
+    const fs::path dir = fresh_dir("screenshot-at-cwd");
+    const RunResult r = run_window(
+        kSample,
+        {"--no-ui", "--size", "160x120", "--time", "0.5", "--screenshot-at", "2", "--frames", "3"},
+        dir);
+    expect_clean_exit(r);
+    expect_headless_frame(dir / "01_unlit-1.png", kSample, "window-at-reference", {"--time", "0.5"},
+                          "160x120");
+}
+
+// Every present mode shows the same frame; fifo (vsync) is the default.
+TEST(PresentMode, EachModeShowsTheHeadlessFrame) {
+    REQUIRE_XVFB();
+    const img::Image headless =
+        render(kSample, "window-mode-reference", {"--time", "0.5"}, "160x120");
+    for (const char* mode : {"fifo", "fifo-relaxed", "mailbox", "immediate"}) {
+        const fs::path output = artifact_dir(kSample) / (std::string("window-") + mode + ".png");
+        fs::remove(output);
+        const RunResult r =
+            run_window(kSample, {"--no-ui", "--present-mode", mode, "--size", "160x120", "--time",
+                                 "0.5", "--frames", "3", "--output", output.string()});
+        expect_clean_exit(r);
+        EXPECT_EQ(r.out.find("cannot present"), std::string::npos) << mode << ": " << r.out;
+        expect_frame(output, headless);
+    }
+}
+
+// The ways out of a running window, each from outside the process: status 0, no validation
+// message, whatever the window was doing.
+class Exit : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(Exit, IsCleanWithStatusZero) {
+    REQUIRE_XVFB();
+    if (!have_xdotool())
+        GTEST_SKIP() << "xdotool is not installed";
+    std::string action = GetParam();
+    if (action == "close")
+        action += std::string(":") + LIT_XCLOSE;
+    const RunResult r = run_window(kSample, {"--size", "160x120"}, {}, action);
+    expect_clean_exit(r);
+}
+
+INSTANTIATE_TEST_SUITE_P(Window, Exit,
+                         ::testing::Values("key:Escape", "signal:INT", "signal:TERM", "close"),
+                         [](const auto& info) {
+                             std::string name = info.param;
+                             std::replace(name.begin(), name.end(), ':', '_');
+                             return name;
+                         });

@@ -1,0 +1,59 @@
+// The parameter registry that --set, --help and the window's overlay share.
+#include "params.hpp"
+#include "vk.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace lit;
+
+// The overlay writes an edited value back through Params::set as text, and shows the --set
+// options that reproduce it: the text must read back as exactly the same value.
+TEST(Params, FormattedValuesReadBackExactly) {
+    float f = 0;
+    glm::vec3 v{};
+    int i = 0;
+    bool b = false;
+    Params params;
+    params.add("f", f, -10, 10, "");
+    params.add("v", v, -1, 1, "");
+    params.add_color("c", v, "");
+    params.add("i", i, -5, 5, "");
+    params.add("b", b, "");
+    for (float value : {0.1f, 1.0f / 3.0f, -7.123457f, 0.0f, 9.999999f, 1e-7f}) {
+        f = value;
+        const std::string text = Params::format(params.all()[0]);
+        f = 42;
+        params.set("f=" + text);
+        EXPECT_EQ(f, value) << text;
+    }
+    v = {0.3f, -0.7f, 1.0f / 7.0f};
+    const glm::vec3 expected = v;
+    const std::string text = Params::format(params.all()[1]);
+    v = {};
+    params.set("v=" + text);
+    EXPECT_EQ(v, expected) << text;
+    i = -3;
+    EXPECT_EQ(Params::format(params.all()[3]), "-3");
+    b = true;
+    EXPECT_EQ(Params::format(params.all()[4]), "on");
+}
+
+// R, H, Esc, F1 and F12 belong to the framework in every sample.
+TEST(Params, TheFrameworkKeysCannotBeRebound) {
+    Params params;
+    for (int key : {int('R'), int('H'), keys::Escape, keys::F1, keys::F12})
+        EXPECT_THROW(params.key(key, "", [] {}), std::logic_error) << keys::label(key);
+    params.key('1', "one", [] {});
+    params.key(keys::Left, "left", [] {});
+    ASSERT_EQ(params.key_bindings().size(), 2u);
+    EXPECT_EQ(params.key_bindings()[1].label, "Left");
+}
+
+TEST(Params, KeyLabelsReadBack) {
+    for (int key : {int('1'), int('A'), int('+'), keys::Left, keys::PageDown, keys::F12})
+        EXPECT_EQ(keys::from_label(keys::label(key)), key) << keys::label(key);
+    EXPECT_EQ(keys::from_label("a"), 'A');
+    EXPECT_EQ(keys::from_label("Esc"), keys::Escape);
+    EXPECT_EQ(keys::from_label("NoSuchKey"), -1);
+    EXPECT_EQ(keys::from_label(""), -1);
+}

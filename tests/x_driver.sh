@@ -1,0 +1,32 @@
+#!/bin/sh
+# Runs a sample on the current X display, waits for its window to be mapped, then acts on it
+# from outside, as a user or the system would, and exits with the sample's own status.
+#
+#   x_driver.sh ACTION SAMPLE [ARGS...]
+#
+# ACTION is key:NAME (an X key event to the window, e.g. key:Escape), signal:NAME (kill -NAME
+# the sample, e.g. signal:TERM) or close:HELPER (HELPER sends WM_DELETE_WINDOW, which is what a
+# window manager's close button does). The sample is killed after 60 s, so a sample that
+# ignores the action fails its test instead of hanging it.
+set -u
+action=$1
+shift
+"$@" &
+pid=$!
+# The watchdog exits within a second of the sample, and holds none of its output pipes open.
+(
+    waited=0
+    while kill -0 "$pid" 2>/dev/null; do
+        [ $waited -ge 60 ] && kill -KILL "$pid"
+        sleep 1
+        waited=$((waited + 1))
+    done
+) >/dev/null 2>&1 &
+window=$(timeout 60 xdotool search --sync --pid "$pid" 2>/dev/null | head -n 1)
+case $action in
+key:*) xdotool key --window "$window" "${action#key:}" ;;
+signal:*) kill -s "${action#signal:}" "$pid" ;;
+close:*) "${action#close:}" "$window" ;;
+*) echo "x_driver.sh: unknown action $action" >&2 ;;
+esac
+wait "$pid"
