@@ -94,8 +94,8 @@ const char* kUsage = R"(Options:
                       the last frame (default ./<sample>.png); in a window, frame N of
                       --frames N or --screenshot-at N, else the last frame before it closes
   --size WxH          frame size in pixels (default 800x600 or the sample's own; 1..16384)
-  --frames N          render N frames, keep the last (headless default 1); a window closes
-                      by itself after N frames
+  --frames N          render N frames (headless default 1, or N of --screenshot-at N); a
+                      window closes by itself after N frames
   --time SECONDS      fixed animation time, so a frame is reproducible (headless default 0)
   --set NAME=VALUE    set a parameter (repeatable; see Parameters below); the window's
                       overlay shows it, and lists the --set options for what it changed

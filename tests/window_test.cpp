@@ -301,6 +301,9 @@ TEST_P(Exit, IsCleanWithStatusZero) {
         action += std::string(":") + LIT_XCLOSE;
     const RunResult r = run_window(kSample, {"--size", "160x120"}, {}, action);
     expect_clean_exit(r);
+    // The title names the sample (its frame time follows once it has been measured).
+    EXPECT_NE(r.out.find("window title: 01_unlit - Without Lighting or Color"), std::string::npos)
+        << r.out;
 }
 
 INSTANTIATE_TEST_SUITE_P(Window, Exit,

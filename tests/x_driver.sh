@@ -23,6 +23,7 @@ pid=$!
     done
 ) >/dev/null 2>&1 &
 window=$(timeout 60 xdotool search --sync --pid "$pid" 2>/dev/null | head -n 1)
+echo "window title: $(xdotool getwindowname "$window" 2>/dev/null)"
 case $action in
 key:*) xdotool key --window "$window" "${action#key:}" ;;
 signal:*) kill -s "${action#signal:}" "$pid" ;;
