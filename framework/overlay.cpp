@@ -72,6 +72,7 @@ Overlay::Overlay(const Context& ctx, GLFWwindow* window, VkFormat format, Params
       render_pass_(make_render_pass(ctx.device(), format)), pool_(make_pool(ctx.device())) {
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
+    imgui_ = [] { ImGui::DestroyContext(); };
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr; // no imgui.ini left in the learner's working directory
     io.LogFilename = nullptr;
@@ -80,6 +81,7 @@ Overlay::Overlay(const Context& ctx, GLFWwindow* window, VkFormat format, Params
     // The window's callbacks forward to the backend themselves (see the static members), so
     // they can keep input the panel takes away from the camera.
     ImGui_ImplGlfw_InitForVulkan(window, false);
+    glfw_backend_ = [] { ImGui_ImplGlfw_Shutdown(); };
     ImGui_ImplVulkan_InitInfo info{};
     info.Instance = ctx.instance();
     info.PhysicalDevice = ctx.physical_device();
@@ -95,16 +97,15 @@ Overlay::Overlay(const Context& ctx, GLFWwindow* window, VkFormat format, Params
     info.MSAASamples = VK_SAMPLE_COUNT_1_BIT;
     info.CheckVkResultFn = check_backend;
     ImGui_ImplVulkan_Init(&info, render_pass_);
+    vulkan_backend_ = [device = ctx.device()] {
+        vkDeviceWaitIdle(device); // a frame in flight may still read the backend's buffers
+        ImGui_ImplVulkan_Shutdown();
+    };
     ctx.submit_now([](VkCommandBuffer cmd) { ImGui_ImplVulkan_CreateFontsTexture(cmd); });
     ImGui_ImplVulkan_DestroyFontUploadObjects();
 }
 
-Overlay::~Overlay() {
-    vkDeviceWaitIdle(ctx_.device()); // the backend's buffers may still be read by a frame
-    ImGui_ImplVulkan_Shutdown();
-    ImGui_ImplGlfw_Shutdown();
-    ImGui::DestroyContext();
-}
+Overlay::~Overlay() = default;
 
 void Overlay::set_targets(const std::vector<VkImageView>& views, VkExtent2D extent) {
     framebuffers_.clear();
@@ -143,6 +144,7 @@ Overlay::Requests Overlay::build(float frame_ms) {
                                       float(extent_.height) / io.DisplaySize.y};
     ImGui::NewFrame();
     shown_.clear();
+    set_line_shown_.clear();
     Requests requests;
     drawn_ = visible_;
     if (drawn_)
@@ -186,6 +188,7 @@ void Overlay::panel(float frame_ms, Requests& requests) {
         // The way back to the command line: these options reproduce the current parameters,
         // headless or in a window.
         const std::string line = set_line();
+        set_line_shown_ = line;
         if (line.empty()) {
             ImGui::TextDisabled("all parameters at their defaults");
         } else {
@@ -301,6 +304,8 @@ std::string Overlay::state() const {
           << "\n";
     for (const Shown& w : shown_)
         s << "ui param " << w.name << ' ' << w.kind << ' ' << w.value << "\n";
+    if (!set_line_shown_.empty())
+        s << "ui set " << set_line_shown_ << "\n";
     if (!error_.empty())
         s << "ui error " << error_ << "\n";
     return s.str();

@@ -10,6 +10,7 @@
 #include "context.hpp"
 #include "params.hpp"
 
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -63,13 +64,29 @@ public:
     void inject(const std::string& assignment);
     bool injecting() const { return !injected_.empty(); }
     // What the panel showed at the last build, one line each: "ui window X Y W H" (or
-    // "ui hidden"), then "ui param NAME KIND VALUE" per widget, and "ui error TEXT" if an edit
+    // "ui hidden"), then "ui param NAME KIND VALUE" per widget, "ui set OPTIONS" with the --set
+    // options it offers (when any value is off its default), and "ui error TEXT" if an edit
     // was refused.
     std::string state() const;
 
 private:
     struct Shown {
         std::string name, kind, value;
+    };
+    // Runs a backend's shutdown when the overlay goes, or when its constructor throws after
+    // that backend was set up.
+    struct Shutdown {
+        std::function<void()> run;
+        Shutdown() = default;
+        Shutdown& operator=(std::function<void()> f) {
+            run = std::move(f);
+            return *this;
+        }
+        Shutdown(const Shutdown&) = delete;
+        ~Shutdown() {
+            if (run)
+                run();
+        }
     };
 
     void panel(float frame_ms, Requests& requests);
@@ -89,6 +106,10 @@ private:
     std::vector<Shown> shown_;
     float rect_[4] = {}; // x, y, width, height of the panel at the last build
     std::string error_;  // the last refused edit
+    std::string set_line_shown_;
+    // Declared last, so they run first: the Vulkan backend's objects go before the render pass
+    // and descriptor pool they were made with.
+    Shutdown imgui_, glfw_backend_, vulkan_backend_;
 };
 
 } // namespace lit

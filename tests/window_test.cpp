@@ -122,20 +122,19 @@ TEST_P(Window, PresentedFrameEqualsHeadlessFrame) {
 INSTANTIATE_TEST_SUITE_P(Samples, Window, ::testing::ValuesIn(registry_samples()),
                          [](const auto& info) { return info.param; });
 
-// Resized several times (down to 1x1 and up again), hidden and shown again while rendering;
-// the last frame is correct at the final size. Sample 03 has three panels, so a size that
-// splits badly shows at once.
+// Resized several times (down to 1x1 and up again), hidden and shown again while rendering,
+// with the overlay shown until the last size; the last frame is correct at the final size.
+// Sample 03 has three panels, so a size that splits badly shows at once.
 TEST(WindowResize, ResizedHiddenAndShownItEndsWithACorrectFrameAtTheFinalSize) {
     REQUIRE_XVFB();
     const std::string id = "03_smooth_shading";
     const fs::path output = artifact_dir(id) / "window-resized.png";
     fs::remove(output);
-    const RunResult r =
-        run_window(id, {"--no-ui", "--time", "0.5", "--size", "200x100", "--output",
-                        output.string(), "--script",
-                        "frames 2; size 320x160; frames 2; size 97x61; frames 2; hide; show; "
-                        "frames 2; size 1x1; frames 2; size 640x200; hide; show; frames 1; "
-                        "size 240x120; frames 3; close"});
+    const RunResult r = run_window(
+        id, {"--time", "0.5", "--size", "200x100", "--output", output.string(), "--script",
+             "frames 2; size 320x160; frames 2; size 97x61; frames 2; hide; show; "
+             "frames 2; size 1x1; frames 2; size 640x200; hide; show; frames 1; "
+             "key H; size 240x120; frames 3; close"});
     expect_clean_exit(r);
     EXPECT_NE(r.out.find("(240x120)"), std::string::npos) << r.out;
     expect_headless_frame(output, id, "window-resized-reference", {"--time", "0.5"}, "240x120");
@@ -167,9 +166,15 @@ TEST(Overlay, AnEditThroughTheOverlayChangesTheFrame) {
     const auto lines = ui_lines(r.out);
     EXPECT_TRUE(has_line(lines, "ui param color colour-picker 0,1,0")) << r.out;
     EXPECT_TRUE(has_line(lines, "ui param spin slider 1.25")) << r.out;
-    expect_headless_frame(output, kSample, "window-ui-edit-reference",
-                          {"--time", "0.5", "--set", "color=0,1,0", "--set", "spin=1.25"},
-                          "160x120");
+    // The overlay offers the command line for what was changed, and that command line renders
+    // the same frame headless.
+    const std::string offered = "ui set --set color=0,1,0 --set spin=1.25";
+    ASSERT_TRUE(has_line(lines, offered)) << r.out;
+    std::vector<std::string> args{"--time", "0.5"};
+    std::istringstream words(offered.substr(std::string("ui set ").size()));
+    for (std::string word; words >> word;)
+        args.push_back(word);
+    expect_headless_frame(output, kSample, "window-ui-edit-reference", args, "160x120");
     // And it is not the unedited frame.
     const img::Image before = render(kSample, "window-ui-unedited", {"--time", "0.5"}, "160x120");
     ASSERT_FALSE(before.empty());
