@@ -106,7 +106,8 @@ const char* kUsage = R"(Options:
                       ./<sample>-<k>.png in a window (as F12 does) or ./<sample>.png headless,
                       which then renders N frames unless --frames says more
   --script STEPS      drive the window, for tests: steps separated by ';' from frames N,
-                      size WxH, hide, show, key NAME, ui NAME=VALUE, ui-state, close
+                      size WxH, hide, show, key NAME, drag BUTTON X,Y X,Y, scroll N,
+                      ui NAME=VALUE, ui-state, close (see README)
   --validation        enable VK_LAYER_KHRONOS_validation with synchronization validation;
                       any message makes the sample exit with status 3
   --help              show this help
@@ -530,7 +531,8 @@ void run_headless(const Options& o, const SampleInfo& info, SampleFactory make) 
 // The window
 
 // Mouse and keys. Input the overlay's panel takes (a click on it, typing into a slider) does not
-// also move the camera or trigger a key.
+// also move the camera or trigger a key. The GLFW callbacks and --script's steps both come in
+// through these members.
 struct WindowInput {
     Window& window;
     Overlay& overlay;
@@ -542,8 +544,54 @@ struct WindowInput {
     bool rotating = false, panning = false;
     int drag_button = -1;
 
+    // Left drag orbits; right drag, or shift + left drag, pans.
+    void button(int which, bool down, int mods, double x, double y) {
+        last_x = x;
+        last_y = y;
+        if (!down) {
+            if (which == drag_button) {
+                rotating = panning = false;
+                drag_button = -1;
+            }
+            return;
+        }
+        if (overlay.wants_mouse() || drag_button != -1)
+            return;
+        if (which == GLFW_MOUSE_BUTTON_RIGHT ||
+            (which == GLFW_MOUSE_BUTTON_LEFT && (mods & GLFW_MOD_SHIFT)))
+            panning = true;
+        else if (which == GLFW_MOUSE_BUTTON_LEFT)
+            rotating = true;
+        else
+            return;
+        drag_button = which;
+    }
+
+    void move(double x, double y) {
+        const float dx = float(x - last_x), dy = float(y - last_y);
+        last_x = x;
+        last_y = y;
+        if (rotating) {
+            camera.orbit(-dx * 0.01f, dy * 0.01f);
+        } else if (panning) {
+            // The point at the target's depth follows the pointer: the view there is
+            // 2 tan(fov / 2) distances high, spread over the window's height in pixels.
+            int width = 0, height = 0;
+            glfwGetWindowSize(window.handle(), &width, &height);
+            const float per_pixel = 2.0f * std::tan(camera.fov_y / 2) / float(std::max(height, 1));
+            camera.pan(-dx * per_pixel, dy * per_pixel);
+        }
+    }
+
+    void scroll(double dy) {
+        if (!overlay.wants_mouse())
+            camera.zoom(std::pow(0.9f, float(dy)));
+    }
+
     // The framework's keys act once per press; a sample's held keys repeat.
     void press(int key, bool repeat) {
+        if (overlay.wants_keyboard())
+            return;
         if (!repeat) {
             if (key == keys::Escape)
                 return window.request_close();
@@ -568,58 +616,25 @@ WindowInput& input_of(GLFWwindow* window) {
     return *static_cast<WindowInput*>(glfwGetWindowUserPointer(window));
 }
 
+// Each callback hands the event to the overlay first, then to the window's own input.
 void install_input(GLFWwindow* window, WindowInput& input) {
     glfwSetWindowUserPointer(window, &input);
     glfwSetMouseButtonCallback(window, [](GLFWwindow* w, int button, int action, int mods) {
         Overlay::mouse_button(w, button, action, mods);
-        WindowInput& in = input_of(w);
-        glfwGetCursorPos(w, &in.last_x, &in.last_y);
-        if (action == GLFW_RELEASE) {
-            if (button == in.drag_button) {
-                in.rotating = in.panning = false;
-                in.drag_button = -1;
-            }
-            return;
-        }
-        if (in.overlay.wants_mouse() || in.drag_button != -1)
-            return;
-        if (button == GLFW_MOUSE_BUTTON_RIGHT ||
-            (button == GLFW_MOUSE_BUTTON_LEFT && (mods & GLFW_MOD_SHIFT)))
-            in.panning = true;
-        else if (button == GLFW_MOUSE_BUTTON_LEFT)
-            in.rotating = true;
-        else
-            return;
-        in.drag_button = button;
+        double x = 0, y = 0;
+        glfwGetCursorPos(w, &x, &y);
+        input_of(w).button(button, action == GLFW_PRESS, mods, x, y);
     });
-    glfwSetCursorPosCallback(window, [](GLFWwindow* w, double x, double y) {
-        WindowInput& in = input_of(w);
-        const float dx = float(x - in.last_x), dy = float(y - in.last_y);
-        in.last_x = x;
-        in.last_y = y;
-        if (in.rotating) {
-            in.camera.orbit(-dx * 0.01f, dy * 0.01f);
-        } else if (in.panning) {
-            // The point at the target's depth follows the pointer: the view is
-            // 2 tan(fov / 2) distances high, spread over the window's height in pixels.
-            int width = 0, height = 0;
-            glfwGetWindowSize(w, &width, &height);
-            const float per_pixel =
-                2.0f * std::tan(in.camera.fov_y / 2) / float(std::max(height, 1));
-            in.camera.pan(-dx * per_pixel, dy * per_pixel);
-        }
-    });
+    glfwSetCursorPosCallback(window,
+                             [](GLFWwindow* w, double x, double y) { input_of(w).move(x, y); });
     glfwSetScrollCallback(window, [](GLFWwindow* w, double dx, double dy) {
         Overlay::scroll(w, dx, dy);
-        WindowInput& in = input_of(w);
-        if (!in.overlay.wants_mouse())
-            in.camera.zoom(std::pow(0.9f, float(dy)));
+        input_of(w).scroll(dy);
     });
     glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int scancode, int action, int mods) {
         Overlay::key(w, key, scancode, action, mods);
-        WindowInput& in = input_of(w);
-        if (action != GLFW_RELEASE && !in.overlay.wants_keyboard())
-            in.press(key, action == GLFW_REPEAT);
+        if (action != GLFW_RELEASE)
+            input_of(w).press(key, action == GLFW_REPEAT);
     });
     glfwSetCharCallback(window, Overlay::character);
     glfwSetWindowFocusCallback(window, Overlay::focus);
@@ -695,6 +710,15 @@ struct WindowHost : ScriptHost {
     void hide() override { window.hide(); }
     void show() override { window.show(); }
     void press(int key) override { input.press(key, false); }
+    void drag(int button, bool shift, double x0, double y0, double x1, double y1) override {
+        const int glfw_button = button == 0 ? GLFW_MOUSE_BUTTON_LEFT : GLFW_MOUSE_BUTTON_RIGHT;
+        const int mods = shift ? GLFW_MOD_SHIFT : 0;
+        input.move(x0, y0);
+        input.button(glfw_button, true, mods, x0, y0);
+        input.move(x1, y1);
+        input.button(glfw_button, false, mods, x1, y1);
+    }
+    void scroll(double dy) override { input.scroll(dy); }
     bool ui_visible() const override { return overlay.visible(); }
     void ui_inject(const std::string& assignment) override { overlay.inject(assignment); }
     bool ui_injecting() const override { return overlay.injecting(); }

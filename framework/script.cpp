@@ -4,6 +4,7 @@
 
 #include <charconv>
 #include <cstdio>
+#include <cstdlib>
 
 namespace lit {
 
@@ -69,6 +70,25 @@ std::vector<ScriptStep> parse_script(const std::string& text) {
             s.key = keys::from_label(arg);
             if (s.key < 0)
                 throw bad("expected a key: a character, Escape, F1, F12, Left, Up, ...");
+        } else if (verb == "drag") {
+            s.kind = ScriptStep::Kind::Drag;
+            char button[16] = {};
+            int used = 0;
+            if (std::sscanf(arg.c_str(), "%15s %lf,%lf %lf,%lf%n", button, &s.x0, &s.y0, &s.x1,
+                            &s.y1, &used) != 5 ||
+                size_t(used) != arg.size())
+                throw bad("expected left|right|shift-left X,Y X,Y");
+            const std::string b = button;
+            if (b != "left" && b != "right" && b != "shift-left")
+                throw bad("the button is left, right or shift-left");
+            s.button = b == "right" ? 1 : 0;
+            s.shift = b == "shift-left";
+        } else if (verb == "scroll") {
+            s.kind = ScriptStep::Kind::Scroll;
+            char* end = nullptr;
+            s.amount = std::strtod(arg.c_str(), &end);
+            if (arg.empty() || *end != '\0')
+                throw bad("expected a number of steps");
         } else if (verb == "ui") {
             s.kind = ScriptStep::Kind::Ui;
             if (arg.find('=') == std::string::npos)
@@ -81,7 +101,8 @@ std::vector<ScriptStep> parse_script(const std::string& text) {
             s.kind = ScriptStep::Kind::Close;
             no_arg();
         } else {
-            throw bad("unknown step (frames, size, hide, show, key, ui, ui-state, close)");
+            throw bad("unknown step (frames, size, hide, show, key, drag, scroll, ui, ui-state, "
+                      "close)");
         }
         steps.push_back(std::move(s));
     }
@@ -124,6 +145,12 @@ bool Script::start(ScriptHost& host, const ScriptStep& step) {
         break;
     case Kind::Key:
         host.press(step.key);
+        break;
+    case Kind::Drag:
+        host.drag(step.button, step.shift, step.x0, step.y0, step.x1, step.y1);
+        break;
+    case Kind::Scroll:
+        host.scroll(step.amount);
         break;
     case Kind::Ui:
         if (!host.ui_visible())

@@ -8,6 +8,8 @@
 //   hide, show      unmap / map the window (what minimising and restoring do on X11); wait
 //                   until the frame loop has skipped a turn for it / can draw again
 //   key NAME        press a window key (R, H, F1, F12, Escape, or a sample's key)
+//   drag B X,Y X,Y  drag with button B (left, right or shift-left) between two window points
+//   scroll N        scroll by N steps (positive zooms in)
 //   ui NAME=VALUE   edit a parameter through its overlay widget; wait until applied
 //   ui-state        print what the overlay showed in the latest frame (Overlay::state)
 //   close           close the window, as the window manager's close button does
@@ -24,13 +26,16 @@
 namespace lit {
 
 struct ScriptStep {
-    enum class Kind { Frames, Size, Hide, Show, Key, Ui, UiState, Close };
+    enum class Kind { Frames, Size, Hide, Show, Key, Drag, Scroll, Ui, UiState, Close };
     Kind kind;
     std::string text; // the step as written, for messages
     uint64_t frames = 0;
     VkExtent2D size{};
     int key = 0;
-    std::string assignment; // ui
+    int button = 0; // drag: 0 left, 1 right
+    bool shift = false;
+    double x0 = 0, y0 = 0, x1 = 0, y1 = 0, amount = 0; // drag; scroll
+    std::string assignment;                            // ui
 };
 
 // Throws UsageError naming the step. `ui` assignments are checked by the caller (against the
@@ -49,6 +54,9 @@ public:
     virtual void hide() = 0;
     virtual void show() = 0;
     virtual void press(int key) = 0;
+    // A press at (x0, y0), one move to (x1, y1), and the release; button 0 is left, 1 right.
+    virtual void drag(int button, bool shift, double x0, double y0, double x1, double y1) = 0;
+    virtual void scroll(double dy) = 0;
     virtual bool ui_visible() const = 0;
     virtual void ui_inject(const std::string& assignment) = 0;
     virtual bool ui_injecting() const = 0;

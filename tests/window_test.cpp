@@ -276,6 +276,70 @@ TEST(Screenshot, AtAFrameWithoutOutputGoesToTheWorkingDirectory) {
                           "160x120");
 }
 
+namespace {
+
+struct Silhouette {
+    double x = 0, y = 0; // centroid, pixels
+    size_t pixels = 0;
+};
+
+// Where the object is: every pixel that differs from the top-left corner (the background).
+Silhouette silhouette(const img::Image& image) {
+    Silhouette s;
+    const img::Rgba background = image.at(0, 0);
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x)
+            if (image.at(x, y) != background) {
+                s.x += x;
+                s.y += y;
+                ++s.pixels;
+            }
+    if (s.pixels) {
+        s.x /= double(s.pixels);
+        s.y /= double(s.pixels);
+    }
+    return s;
+}
+
+} // namespace
+
+// The orbit camera, through the same input handlers the mouse uses: a drag orbits, R resets, a
+// right drag pans so the object follows the pointer, shift + left drag pans too, and scrolling
+// up zooms in.
+TEST(Camera, DragScrollAndResetMoveTheView) {
+    REQUIRE_XVFB();
+    const fs::path dir = fresh_dir("camera");
+    const RunResult r = run_window(
+        kSample,
+        {"--no-ui", "--size", "160x120", "--set", "spin=0", "--script",
+         "frames 1; drag left 40,60 100,60; frames 1; key F12; frames 1; key R; frames 1; "
+         "key F12; frames 1; drag right 80,60 100,60; frames 1; key F12; frames 1; key R; "
+         "drag shift-left 80,60 80,40; scroll 2; frames 1; key F12; frames 1; close"},
+        dir);
+    expect_clean_exit(r);
+    const img::Image headless = render(kSample, "camera-reference", {"--set", "spin=0"}, "160x120");
+    ASSERT_FALSE(headless.empty());
+    for (int i = 1; i <= 4; ++i)
+        ASSERT_TRUE(fs::exists(dir / ("01_unlit-" + std::to_string(i) + ".png"))) << r.out;
+    const img::Image orbited = img::load_png(dir / "01_unlit-1.png");
+    const img::Image panned = img::load_png(dir / "01_unlit-3.png");
+    const img::Image zoomed = img::load_png(dir / "01_unlit-4.png");
+
+    EXPECT_GT(img::diff(orbited, headless, 1).over_tolerance, 100u) << "the drag did not orbit";
+    expect_frame(dir / "01_unlit-2.png", headless); // R
+
+    // The object's centre moved with the pointer, 20 pixels right (a few pixels of slack:
+    // only the points at the target's depth follow the pointer exactly).
+    const Silhouette start = silhouette(headless), right = silhouette(panned);
+    EXPECT_NEAR(right.x - start.x, 20.0, 3.0);
+    EXPECT_NEAR(right.y - start.y, 0.0, 1.0);
+    // Shift-dragged 20 pixels up, then zoomed in: higher, and larger.
+    const Silhouette up = silhouette(zoomed);
+    EXPECT_LT(up.y - start.y, -15.0);
+    EXPECT_NEAR(up.x - start.x, 0.0, 3.0);
+    EXPECT_GT(double(up.pixels), 1.3 * double(start.pixels));
+}
+
 // Every present mode shows the same frame; fifo (vsync) is the default.
 TEST(PresentMode, EachModeShowsTheHeadlessFrame) {
     REQUIRE_XVFB();
