@@ -272,8 +272,8 @@ TEST(Screenshot, AtAFrameWithoutOutputGoesToTheWorkingDirectory) {
         {"--no-ui", "--size", "160x120", "--time", "0.5", "--screenshot-at", "2", "--frames", "3"},
         dir);
     expect_clean_exit(r);
-    expect_headless_frame(dir / "01_unlit-1.png", kSample, "window-at-reference", {"--time", "0.5"},
-                          "160x120");
+    expect_headless_frame(dir / "01_unlit-1.png", kSample, "window-at-cwd-reference",
+                          {"--time", "0.5"}, "160x120");
 }
 
 namespace {
