@@ -293,6 +293,12 @@ public:
         start_ = std::chrono::steady_clock::now();
     }
 
+    // Also when a failure unwinds the frame loop: nothing it recorded may still be running when
+    // its command buffers, or the images and buffers declared before it, are destroyed.
+    ~Loop() { vkDeviceWaitIdle(ctx_.device()); }
+    Loop(const Loop&) = delete;
+    Loop& operator=(const Loop&) = delete;
+
     FrameSlot& begin_slot() {
         FrameSlot& slot = slots_[number_ % kFramesInFlight];
         VkFence fence = slot.done;

@@ -213,6 +213,16 @@ TEST(Overlay, IsDrawnOnlyInsideItsPanel) {
     EXPECT_GT(panel.over_tolerance, panel.compared / 4) << "the panel should cover its rectangle";
 }
 
+// A failure in the middle of the frame loop unwinds it cleanly: one line naming the problem,
+// status 1, and no validation message about objects destroyed while in use.
+TEST(Overlay, AnEditWhileItIsHiddenFailsCleanly) {
+    REQUIRE_XVFB();
+    const RunResult r = run_window(kSample, {"--no-ui", "--script", "frames 2; ui spin=1"});
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_NE(r.err.find("the overlay is hidden"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
+}
+
 // --no-ui starts with the panel hidden; F1 shows it, and H hides it again.
 TEST(Overlay, NoUiStartsHiddenAndF1AndHToggleIt) {
     REQUIRE_XVFB();
