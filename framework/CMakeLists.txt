@@ -1,3 +1,36 @@
+# Dear ImGui, for the window's parameter overlay: the core from Debian's libimgui-dev (a static
+# library with a pkg-config file), and the GLFW and Vulkan backends compiled here from the
+# sources the package ships as examples (decompressed into the build tree when gzipped).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+set(LIT_IMGUI_BACKENDS /usr/share/doc/libimgui-dev/examples/backends CACHE PATH
+    "Directory holding imgui_impl_glfw.cpp and imgui_impl_vulkan.cpp (Debian's libimgui-dev)")
+set(lit_imgui_sources "")
+foreach(backend imgui_impl_glfw imgui_impl_vulkan)
+    set(source ${LIT_IMGUI_BACKENDS}/${backend}.cpp)
+    if(NOT EXISTS ${source} AND EXISTS ${source}.gz)
+        set(unpacked ${CMAKE_CURRENT_BINARY_DIR}/imgui/${backend}.cpp)
+        file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/imgui)
+        execute_process(COMMAND gzip -dc ${source}.gz OUTPUT_FILE ${unpacked}
+            RESULT_VARIABLE unpack_result)
+        if(NOT unpack_result EQUAL 0)
+            message(FATAL_ERROR "cannot decompress ${source}.gz")
+        endif()
+        set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${source}.gz)
+        set(source ${unpacked})
+    endif()
+    if(NOT EXISTS ${source})
+        message(FATAL_ERROR "${backend}.cpp not found in ${LIT_IMGUI_BACKENDS} "
+                            "(Debian: apt-get install libimgui-dev)")
+    endif()
+    list(APPEND lit_imgui_sources ${source})
+endforeach()
+add_library(lit_imgui_backends STATIC ${lit_imgui_sources})
+target_include_directories(lit_imgui_backends SYSTEM PUBLIC ${IMGUI_INCLUDEDIR}/backends)
+target_link_libraries(lit_imgui_backends PUBLIC PkgConfig::IMGUI glfw Vulkan::Vulkan)
+# Vendor code, compiled as shipped: its warnings are not ours to fix.
+target_compile_options(lit_imgui_backends PRIVATE -w)
+
 add_library(lit_framework STATIC
     app.cpp
     camera.cpp
@@ -6,10 +39,12 @@ add_library(lit_framework STATIC
     gltf.cpp
     image_io.cpp
     mesh.cpp
+    overlay.cpp
     params.cpp
     paths.cpp
     pipeline.cpp
     resources.cpp
+    script.cpp
     texture.cpp
     window.cpp)
 target_include_directories(lit_framework PUBLIC
@@ -17,7 +52,7 @@ target_include_directories(lit_framework PUBLIC
     ${PROJECT_SOURCE_DIR}/shaders/common)
 target_link_libraries(lit_framework
     PUBLIC Vulkan::Vulkan glm::glm
-    PRIVATE glfw TinyGLTF::TinyGLTF ${CMAKE_DL_LIBS})
+    PRIVATE glfw TinyGLTF::TinyGLTF lit_imgui_backends ${CMAKE_DL_LIBS})
 add_dependencies(lit_framework lit_oiio)
 
 # OpenImageIO lives in a module loaded on first use: see oiio_module.cpp.
