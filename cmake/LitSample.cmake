@@ -26,7 +26,7 @@ function(lit_sample number id title slide)
         add_executable(${name}_test ${test_source})
         set_target_properties(${name}_test PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
         target_include_directories(${name}_test PRIVATE ${dir})
-        target_link_libraries(${name}_test PRIVATE lit_harness GTest::gtest_main)
+        target_link_libraries(${name}_test PRIVATE lit_oracle GTest::gtest_main)
         target_compile_definitions(${name}_test PRIVATE LIT_SAMPLE_ID="${name}")
         add_dependencies(${name}_test ${name})
         gtest_discover_tests(${name}_test

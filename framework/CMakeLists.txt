@@ -4,6 +4,7 @@ add_library(lit_framework STATIC
     context.cpp
     descriptors.cpp
     image_io.cpp
+    lighting.cpp
     mesh.cpp
     params.cpp
     pipeline.cpp

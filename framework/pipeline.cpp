@@ -91,15 +91,26 @@ Pipeline make_pipeline(const Context& ctx, const TargetFormats& formats,
     const std::vector<uint32_t> vert_code = read_spirv(desc.vertex);
     UniqueShaderModule vert = make_module(ctx, vert_code);
     UniqueShaderModule frag = load_shader(ctx, desc.fragment);
+    // Entries for ids a shader does not declare are ignored, so both stages share one map.
+    std::vector<VkSpecializationMapEntry> entries;
+    for (uint32_t i = 0; i < desc.constants.size(); ++i)
+        entries.push_back({i, uint32_t(i * sizeof(int32_t)), sizeof(int32_t)});
+    const VkSpecializationInfo specialization{.mapEntryCount = uint32_t(entries.size()),
+                                              .pMapEntries = entries.data(),
+                                              .dataSize = desc.constants.size() * sizeof(int32_t),
+                                              .pData = desc.constants.data()};
+    const VkSpecializationInfo* constants = entries.empty() ? nullptr : &specialization;
     VkPipelineShaderStageCreateInfo stages[] = {
         {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
          .stage = VK_SHADER_STAGE_VERTEX_BIT,
          .module = vert,
-         .pName = "main"},
+         .pName = "main",
+         .pSpecializationInfo = constants},
         {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
          .stage = VK_SHADER_STAGE_FRAGMENT_BIT,
          .module = frag,
-         .pName = "main"}};
+         .pName = "main",
+         .pSpecializationInfo = constants}};
 
     VkVertexInputBindingDescription binding{
         .binding = 0, .stride = sizeof(Vertex), .inputRate = VK_VERTEX_INPUT_RATE_VERTEX};

@@ -29,6 +29,9 @@ struct PipelineDesc {
     VkPolygonMode polygon = VK_POLYGON_MODE_FILL;
     bool depth_test = true;
     bool vertex_input = true; // false: the vertex shader makes its own (fullscreen triangle)
+    // Specialization constants: constant_id i of both stages gets constants[i]. One shader then
+    // makes several pipelines (e.g. one per panel), each compiled with its own value.
+    std::vector<int32_t> constants;
 };
 
 struct Pipeline {

@@ -22,6 +22,15 @@ target_compile_definitions(lit_harness PRIVATE
     LIT_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
     LIT_ARTIFACT_DIR="${CMAKE_BINARY_DIR}/test-output")
 
+# The CPU reference of the lighting samples (04 onwards), linked into every sample test.
+add_library(lit_oracle STATIC oracle/oracle.cpp)
+target_include_directories(lit_oracle PUBLIC oracle)
+target_link_libraries(lit_oracle PUBLIC lit_harness)
+
+add_executable(oracle_test oracle/oracle_test.cpp)
+target_link_libraries(oracle_test PRIVATE lit_oracle GTest::gtest_main)
+gtest_discover_tests(oracle_test DISCOVERY_MODE PRE_TEST)
+
 add_executable(harness_test harness/harness_test.cpp)
 target_link_libraries(harness_test PRIVATE lit_harness GTest::gtest_main)
 gtest_discover_tests(harness_test DISCOVERY_MODE PRE_TEST)

@@ -1,0 +1,71 @@
+// 04 Lighting 101: ambient, diffuse and specular, and their sum
+//
+// Lecture slide: "Lighting 101".
+// What to look at: the same sphere four times, under the same point light. First the ambient
+//   term alone: light with no direction, one flat colour, as dim as 01's silhouette. Then the
+//   diffuse term: light from the source, bright where the surface faces it, black past the
+//   terminator. Then the specular term: the highlight, where the surface mirrors the light
+//   towards the eye. The last panel adds the three, pixel by pixel: that is the whole of simple
+//   lighting. Keys 1, 2, 3 switch the terms off in every panel; the arrow keys move the light.
+// See also: shaders/04_lighting_components.vert/.frag, shaders/common/lighting.glsl (the
+//   terms), 05_ambient, 06_diffuse and 09_specular (one term each), docs/04_lighting_components.md.
+#include "app.hpp"
+#include "scene.hpp"
+
+class LightingComponents : public lit::Sample {
+public:
+    LightingComponents() {
+        camera = lighting::camera();
+        size = components::kSize;
+    }
+
+    void declare(lit::Params& params) override {
+        params.add("light_position", light_.position, -20.0f, 20.0f,
+                   "where the point light is, in world space");
+        params.add_color("light_ambient", light_.ambient, "ambient_light");
+        params.add_color("light_diffuse", light_.diffuse, "diffuse_light");
+        params.add_color("light_specular", light_.specular, "specular_light");
+        params.add_color("material_ambient", material_.ambient, "ambient_material");
+        params.add_color("material_diffuse", material_.diffuse, "diffuse_material");
+        params.add_color("material_specular", material_.specular, "specular_material");
+        params.add("shininess", material_.shininess, 1.0f, 512.0f,
+                   "specular exponent: the larger, the smaller the highlight");
+        lit::add_switch(params, '1', "ambient_term", terms_.ambient, "the ambient term on or off");
+        lit::add_switch(params, '2', "diffuse_term", terms_.diffuse, "the diffuse term on or off");
+        lit::add_switch(params, '3', "specular_term", terms_.specular,
+                        "the specular term on or off");
+        lit::bind_light_keys(params, light_.position);
+    }
+
+    void setup(lit::Renderer& renderer) override {
+        sphere_ = renderer.mesh(lighting::sphere());
+        // One shader, four pipelines: a specialization constant tells each which panel it is.
+        for (int32_t panel = 0; panel < int32_t(components::kPanels); ++panel)
+            pipelines_[panel] = renderer.pipeline({.vertex = "04_lighting_components.vert",
+                                                   .fragment = "04_lighting_components.frag",
+                                                   .constants = {panel}});
+    }
+
+    void draw(lit::Frame& frame) override {
+        lit::write_scene(frame.scene, light_, material_, terms_);
+        for (uint32_t i = 0; i < components::kPanels; ++i) {
+            const VkRect2D panel = frame.column(i, components::kPanels);
+            frame.viewport(panel);
+            frame.bind(pipelines_[i]);
+            frame.push(pipelines_[i], glm::mat4(1.0f),
+                       float(panel.extent.width) / float(panel.extent.height));
+            sphere_.draw(frame.cmd);
+        }
+    }
+
+private:
+    lit::PointLight light_ = lighting::light();
+    lit::Material material_ = lighting::material();
+    lit::Terms terms_;
+    lit::Mesh sphere_;
+    lit::Pipeline pipelines_[components::kPanels];
+};
+
+int main(int argc, char** argv) {
+    return lit::run<LightingComponents>(argc, argv);
+}

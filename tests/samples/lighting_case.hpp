@@ -1,0 +1,54 @@
+// What the lighting sample tests (04 onwards) share: the oracle's light and material filled
+// from a sample's own values (its scene.hpp), and the --set text that gives the sample them.
+#pragma once
+
+#include "lighting.hpp"
+#include "oracle.hpp"
+
+#include <charconv>
+#include <string>
+
+namespace lit::test {
+
+inline oracle::Light to_oracle(const PointLight& l, const Terms& terms = {}) {
+    oracle::Light o{l.position, l.ambient, l.diffuse, l.specular, l.kc, l.kl, l.kq};
+    if (!terms.attenuation) // the sample's switch: the factor is 1
+        o.kc = 1, o.kl = 0, o.kq = 0;
+    return o;
+}
+
+inline oracle::Material to_oracle(const Material& m) {
+    return {m.ambient, m.diffuse, m.specular, m.shininess};
+}
+
+inline oracle::Terms to_oracle(const Terms& t) {
+    return {t.ambient, t.diffuse, t.specular};
+}
+
+// The shortest text that parses back to exactly `v`, so sample and oracle see the same float.
+inline std::string text(float v) {
+    char buf[32];
+    return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+}
+
+inline std::string text(glm::vec3 v) {
+    return text(v.x) + "," + text(v.y) + "," + text(v.z);
+}
+
+// "--set", "name=value" for an argument list.
+template <typename T>
+std::vector<std::string> set(const std::string& name, T value) {
+    return {"--set", name + "=" + text(value)};
+}
+
+inline std::vector<std::string> set(const std::string& name, bool on) {
+    return {"--set", name + "=" + (on ? "on" : "off")};
+}
+
+inline std::vector<std::string> operator+(std::vector<std::string> a,
+                                          const std::vector<std::string>& b) {
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
+}
+
+} // namespace lit::test
