@@ -45,6 +45,21 @@ inline std::vector<std::string> set(const std::string& name, bool on) {
     return {"--set", name + "=" + (on ? "on" : "off")};
 }
 
+// The interior object pixels whose surface faces away from the light (L.N <= 0): past the
+// terminator, where neither the diffuse nor the specular term may add anything.
+inline std::vector<std::pair<int, int>> past_terminator(const oracle::Expected& e,
+                                                        const oracle::Light& light) {
+    std::vector<std::pair<int, int>> out;
+    for (int y = 0; y < e.height; ++y)
+        for (int x = 0; x < e.width; ++x) {
+            const oracle::Pixel& p = e.at(x, y);
+            if (p.object >= 0 && p.interior &&
+                glm::dot(oracle::to_light(light, p.surface), p.surface.normal) <= 0.0f)
+                out.emplace_back(x, y);
+        }
+    return out;
+}
+
 inline std::vector<std::string> operator+(std::vector<std::string> a,
                                           const std::vector<std::string>& b) {
     a.insert(a.end(), b.begin(), b.end());

@@ -1,0 +1,4 @@
+// The scene of 05_ambient, shared with its test: 04's sphere, light and material.
+#pragma once
+
+#include "../04_lighting_components/scene.hpp"

@@ -1,0 +1,56 @@
+// 10_full_lighting: sphere and floor are the lecture's whole equation, as the oracle evaluates
+// it, with the terms and the attenuation factor switched as the sample was told.
+#include "harness.hpp"
+#include "lighting_case.hpp"
+#include "scene.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace lit;
+using namespace lit::test;
+
+namespace {
+
+void check(const std::string& tag, const std::vector<std::string>& args, const PointLight& l,
+           const Material& m, const Terms& terms = {}) {
+    const img::Image frame = render(LIT_SAMPLE_ID, tag, args);
+    ASSERT_FALSE(frame.empty());
+    const MeshData sphere = together::sphere(), floor = together::floor();
+    const OrbitCamera camera = together::camera();
+    const oracle::Expected expected = oracle::expect(
+        camera, full_frame(frame), frame.width, frame.height,
+        {{&sphere}, {&floor, together::floor_model()}},
+        oracle::equation(to_oracle(l, terms), to_oracle(m), to_oracle(terms), camera.eye()));
+    oracle::expect_agreement(frame, expected, tag, artifact_dir(LIT_SAMPLE_ID));
+}
+
+} // namespace
+
+TEST(FullLighting, DefaultFrame) {
+    check("default", {}, together::light(), together::material());
+}
+
+TEST(FullLighting, AnotherLightAndMaterial) {
+    PointLight light = together::light();
+    Material material = together::material();
+    light.position = {-1.5f, 2.5f, 2.0f};
+    light.kl = 0.3f;
+    light.kq = 0.02f;
+    light.specular = {0.9f, 0.9f, 1.0f};
+    material.diffuse = {0.3f, 0.5f, 0.8f};
+    material.specular = {1.0f, 1.0f, 1.0f};
+    material.shininess = 8.0f;
+    check("other",
+          set("light_position", light.position) + set("kl", light.kl) + set("kq", light.kq) +
+              set("light_specular", light.specular) + set("material_diffuse", material.diffuse) +
+              set("material_specular", material.specular) + set("shininess", material.shininess),
+          light, material);
+}
+
+TEST(FullLighting, TermsSwitchedOff) {
+    Terms terms;
+    terms.ambient = false;
+    terms.attenuation = false;
+    check("no-ambient-unattenuated", set("ambient_term", false) + set("attenuation", false),
+          together::light(), together::material(), terms);
+}
