@@ -16,8 +16,10 @@ public:
     Ambient() { camera = lighting::camera(); }
 
     void declare(lit::Params& params) override {
-        params.add_color("light_ambient", light_.ambient, "ambient_light");
-        params.add_color("material_ambient", material_.ambient, "ambient_material");
+        params.add_color("light_ambient", light_.ambient,
+                         "ambient_light: the light's ambient colour");
+        params.add_color("material_ambient", material_.ambient,
+                         "ambient_material: the surface's ambient colour");
         params.add("light_position", light_.position, -20.0f, 20.0f,
                    "where the point light is: the ambient term does not depend on it");
         lit::add_switch(params, '1', "ambient_term", terms_.ambient, "the ambient term on or off");

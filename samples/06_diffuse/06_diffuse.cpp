@@ -18,8 +18,10 @@ public:
     void declare(lit::Params& params) override {
         params.add("light_position", light_.position, -20.0f, 20.0f,
                    "where the point light is, in world space: L points there");
-        params.add_color("light_diffuse", light_.diffuse, "diffuse_light");
-        params.add_color("material_diffuse", material_.diffuse, "diffuse_material");
+        params.add_color("light_diffuse", light_.diffuse,
+                         "diffuse_light: the light's diffuse colour");
+        params.add_color("material_diffuse", material_.diffuse,
+                         "diffuse_material: the surface's diffuse colour");
         lit::add_switch(params, '2', "diffuse_term", terms_.diffuse, "the diffuse term on or off");
         lit::bind_light_keys(params, light_.position);
     }

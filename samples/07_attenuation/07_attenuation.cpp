@@ -21,8 +21,10 @@ public:
     void declare(lit::Params& params) override {
         params.add("light_position", light_.position, -20.0f, 20.0f,
                    "where the point light is, in world space: d is measured to it");
-        params.add_color("light_diffuse", light_.diffuse, "diffuse_light");
-        params.add_color("material_diffuse", material_.diffuse, "diffuse_material");
+        params.add_color("light_diffuse", light_.diffuse,
+                         "diffuse_light: the light's diffuse colour");
+        params.add_color("material_diffuse", material_.diffuse,
+                         "diffuse_material: the surface's diffuse colour");
         // kc > 0 keeps the factor finite at every distance.
         params.add("kc", light_.kc, 0.05f, 10.0f, "constant attenuation");
         params.add("kl", light_.kl, 0.0f, 10.0f, "linear attenuation, per unit of distance");

@@ -23,10 +23,14 @@ public:
     void declare(lit::Params& params) override {
         params.add("light_position", light_.position, -20.0f, 20.0f,
                    "where the point light is, in world space");
-        params.add_color("light_ambient", light_.ambient, "ambient_light");
-        params.add_color("light_diffuse", light_.diffuse, "diffuse_light");
-        params.add_color("material_ambient", material_.ambient, "ambient_material");
-        params.add_color("material_diffuse", material_.diffuse, "diffuse_material");
+        params.add_color("light_ambient", light_.ambient,
+                         "ambient_light: the light's ambient colour");
+        params.add_color("light_diffuse", light_.diffuse,
+                         "diffuse_light: the light's diffuse colour");
+        params.add_color("material_ambient", material_.ambient,
+                         "ambient_material: the surface's ambient colour");
+        params.add_color("material_diffuse", material_.diffuse,
+                         "diffuse_material: the surface's diffuse colour");
         params.add("kc", light_.kc, 0.05f, 10.0f, "constant attenuation (> 0: a finite factor)");
         params.add("kl", light_.kl, 0.0f, 10.0f, "linear attenuation");
         params.add("kq", light_.kq, 0.0f, 10.0f, "quadratic attenuation");

@@ -19,8 +19,10 @@ public:
     void declare(lit::Params& params) override {
         params.add("light_position", light_.position, -20.0f, 20.0f,
                    "where the point light is, in world space: L points there");
-        params.add_color("light_specular", light_.specular, "specular_light");
-        params.add_color("material_specular", material_.specular, "specular_material");
+        params.add_color("light_specular", light_.specular,
+                         "specular_light: the light's specular colour");
+        params.add_color("material_specular", material_.specular,
+                         "specular_material: the surface's specular colour");
         params.add("shininess", material_.shininess, 1.0f, 512.0f,
                    "specular exponent: the larger, the smaller and sharper the highlight");
         lit::add_switch(params, '3', "specular_term", terms_.specular,

@@ -90,3 +90,12 @@ TEST(LightingComponents, OtherColoursAndTheDiffuseTermOff) {
              set("material_specular", c.material.specular) + set("diffuse_term", false);
     check(c);
 }
+
+TEST(LightingComponents, ParametersAndKeys) {
+    expect_parameters(LIT_SAMPLE_ID,
+                      {"light_position", "light_ambient", "light_diffuse", "light_specular",
+                       "material_ambient", "material_diffuse", "material_specular", "shininess",
+                       "ambient_term", "diffuse_term", "specular_term"},
+                      {"1", "2", "3", "Left", "Right", "Up", "Down", "PageUp", "PageDown"},
+                      "shininess=0");
+}

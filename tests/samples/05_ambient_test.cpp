@@ -72,3 +72,9 @@ TEST(Ambient, MovingTheLightChangesNothing) {
     light.position = {-3.0f, -2.0f, 4.0f};
     check("light-moved", set("light_position", light.position), light, lighting::material());
 }
+
+TEST(Ambient, ParametersAndKeys) {
+    expect_parameters(
+        LIT_SAMPLE_ID, {"light_ambient", "material_ambient", "light_position", "ambient_term"},
+        {"1", "Left", "Right", "Up", "Down", "PageUp", "PageDown"}, "material_ambient=1,0.5");
+}

@@ -60,3 +60,9 @@ TEST(Diffuse, OtherColours) {
               set("light_position", light.position),
           light, material);
 }
+
+TEST(Diffuse, ParametersAndKeys) {
+    expect_parameters(
+        LIT_SAMPLE_ID, {"light_position", "light_diffuse", "material_diffuse", "diffuse_term"},
+        {"2", "Left", "Right", "Up", "Down", "PageUp", "PageDown"}, "light_diffuse=red");
+}

@@ -105,3 +105,17 @@ TEST(Attenuation, QuadraticOnlyInOtherColours) {
               set("light_diffuse", light.diffuse) + set("material_diffuse", material.diffuse),
           light, material);
 }
+
+TEST(Attenuation, ParametersAndKeys) {
+    expect_parameters(
+        LIT_SAMPLE_ID,
+        {"light_position", "light_diffuse", "material_diffuse", "kc", "kl", "kq", "attenuation"},
+        {"A", "Left", "Right", "Up", "Down", "PageUp", "PageDown"}, "kq=-1");
+}
+
+TEST(Attenuation, HasNoSpecularQuantities) {
+    // Each sample takes exactly the quantities of its equation: 07 has no highlight.
+    const RunResult r = run(LIT_SAMPLE_ID, {"--headless", "--set", "shininess=8"});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find("unknown parameter 'shininess'"), std::string::npos) << r.err;
+}

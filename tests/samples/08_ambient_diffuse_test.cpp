@@ -75,3 +75,11 @@ TEST(AmbientDiffuse, OtherColoursWithoutAttenuation) {
               set("material_diffuse", material.diffuse) + set("attenuation", false),
           light, material, terms);
 }
+
+TEST(AmbientDiffuse, ParametersAndKeys) {
+    expect_parameters(
+        LIT_SAMPLE_ID,
+        {"light_position", "light_ambient", "light_diffuse", "material_ambient", "material_diffuse",
+         "kc", "kl", "kq", "ambient_term", "diffuse_term", "attenuation"},
+        {"1", "2", "A", "Left", "Right", "Up", "Down", "PageUp", "PageDown"}, "kl=fast");
+}

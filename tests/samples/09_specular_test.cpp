@@ -104,3 +104,10 @@ TEST(Specular, SharpHighlightInColour) {
               set("material_specular", material.specular) + set("shininess", material.shininess),
           light, material);
 }
+
+TEST(Specular, ParametersAndKeys) {
+    expect_parameters(
+        LIT_SAMPLE_ID,
+        {"light_position", "light_specular", "material_specular", "shininess", "specular_term"},
+        {"3", "Left", "Right", "Up", "Down", "PageUp", "PageDown"}, "shininess=1000");
+}

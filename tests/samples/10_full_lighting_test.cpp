@@ -54,3 +54,13 @@ TEST(FullLighting, TermsSwitchedOff) {
     check("no-ambient-unattenuated", set("ambient_term", false) + set("attenuation", false),
           together::light(), together::material(), terms);
 }
+
+TEST(FullLighting, ParametersAndKeys) {
+    expect_parameters(LIT_SAMPLE_ID,
+                      {"light_position", "light_ambient", "light_diffuse", "light_specular",
+                       "material_ambient", "material_diffuse", "material_specular", "shininess",
+                       "kc", "kl", "kq", "ambient_term", "diffuse_term", "specular_term",
+                       "attenuation"},
+                      {"1", "2", "3", "A", "Left", "Right", "Up", "Down", "PageUp", "PageDown"},
+                      "attenuation=maybe");
+}

@@ -78,3 +78,13 @@ TEST(FlatSmoothLighting, BroadHighlightAndAttenuation) {
               set("shininess", material.shininess) + set("material_diffuse", material.diffuse),
           light, material);
 }
+
+TEST(FlatSmoothLighting, ParametersAndKeys) {
+    expect_parameters(LIT_SAMPLE_ID,
+                      {"light_position", "light_ambient", "light_diffuse", "light_specular",
+                       "material_ambient", "material_diffuse", "material_specular", "shininess",
+                       "kc", "kl", "kq", "ambient_term", "diffuse_term", "specular_term",
+                       "attenuation"},
+                      {"1", "2", "3", "A", "Left", "Right", "Up", "Down", "PageUp", "PageDown"},
+                      "light_position=0,0,99");
+}

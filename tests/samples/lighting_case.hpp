@@ -2,10 +2,12 @@
 // from a sample's own values (its scene.hpp), and the --set text that gives the sample them.
 #pragma once
 
+#include "harness.hpp"
 #include "lighting.hpp"
 #include "oracle.hpp"
 
 #include <charconv>
+#include <gtest/gtest.h>
 #include <string>
 
 namespace lit::test {
@@ -64,6 +66,25 @@ inline std::vector<std::string> operator+(std::vector<std::string> a,
                                           const std::vector<std::string>& b) {
     a.insert(a.end(), b.begin(), b.end());
     return a;
+}
+
+// The sample's lecture quantities and window keys are listed by --help, and `bad` (an
+// assignment to one of them, with a bad value) is a usage error, exit 2, naming it. The
+// framework's handling of every other bad --set is cli_test's. Nothing is rendered.
+inline void expect_parameters(const std::string& id, const std::vector<std::string>& names,
+                              const std::vector<std::string>& keys, const std::string& bad) {
+    const RunResult help = run(id, {"--help"});
+    EXPECT_EQ(help.exit_code, 0) << help.err;
+    for (const std::string& name : names)
+        EXPECT_NE(help.out.find("\n  " + name + "  ("), std::string::npos)
+            << id << " --help does not list the parameter " << name;
+    for (const std::string& key : keys)
+        EXPECT_NE(help.out.find("\n  " + key + " "), std::string::npos)
+            << id << " --help does not list the key " << key;
+    const RunResult r = run(id, {"--headless", "--set", bad});
+    EXPECT_EQ(r.exit_code, 2) << r.command << "\n" << r.err;
+    EXPECT_NE(r.err.substr(0, r.err.find('\n')).find(bad), std::string::npos)
+        << "the first line should name " << bad << ": " << r.err;
 }
 
 } // namespace lit::test
