@@ -27,9 +27,10 @@ add_library(lit_oracle STATIC oracle/oracle.cpp)
 target_include_directories(lit_oracle PUBLIC oracle)
 target_link_libraries(lit_oracle PUBLIC lit_harness)
 
+# Pure CPU and milliseconds in all: one ctest test, so the suite pays one process start for it.
 add_executable(oracle_test oracle/oracle_test.cpp)
 target_link_libraries(oracle_test PRIVATE lit_oracle GTest::gtest_main)
-gtest_discover_tests(oracle_test DISCOVERY_MODE PRE_TEST)
+add_test(NAME oracle_test COMMAND oracle_test)
 
 add_executable(harness_test harness/harness_test.cpp)
 target_link_libraries(harness_test PRIVATE lit_harness GTest::gtest_main)

@@ -86,8 +86,6 @@ struct WorldObject {
     const Object* object;
     std::vector<glm::vec3> position, normal; // per vertex, world space
     std::vector<glm::vec3> vertex_color;     // the shader at each vertex (PerVertex, Flat)
-    glm::vec3 centre{0.0f};                  // bounding sphere, to skip rays that miss
-    float radius = 0;
 };
 
 struct RayHit {
@@ -97,38 +95,79 @@ struct RayHit {
 };
 
 WorldObject prepare(const Object& o, const Shader& shader) {
-    WorldObject w{&o, {}, {}, {}, {}, 0};
+    WorldObject w{&o, {}, {}, {}};
     const glm::mat3 turn(o.model);
     for (const Vertex& v : o.mesh->vertices) {
         w.position.push_back(glm::vec3(o.model * glm::vec4(v.position, 1)));
         w.normal.push_back(glm::normalize(turn * v.normal));
     }
-    glm::vec3 lo(INFINITY), hi(-INFINITY);
-    for (glm::vec3 p : w.position) {
-        lo = glm::min(lo, p);
-        hi = glm::max(hi, p);
-    }
-    w.centre = (lo + hi) / 2.0f;
-    for (glm::vec3 p : w.position)
-        w.radius = std::max(w.radius, glm::length(p - w.centre));
-    w.radius *= 1.001f;
     if (o.shading != Shading::PerPixel)
         for (size_t i = 0; i < w.position.size(); ++i)
             w.vertex_color.push_back(shader({w.position[i], w.normal[i]}));
     return w;
 }
 
-// The nearest front-facing triangle along the ray (Moller-Trumbore; back faces are culled on
+// Every ray starts at the eye, so a triangle can only be hit by rays through the pixels its
+// projection covers. Triangles are binned by that pixel box (grown by a pixel) into square
+// tiles of the viewport, and a ray tests only its tile's. The test itself is exact.
+class Tiles {
+public:
+    static constexpr int kTile = 8;
+
+    Tiles(const OrbitCamera& camera, const test::Viewport& vp,
+          const std::vector<WorldObject>& world)
+        : vp_(vp), nx_(int(vp.width) / kTile + 1), ny_(int(vp.height) / kTile + 1),
+          cells_(size_t(nx_) * ny_) {
+        const glm::mat4 clip = camera.projection(vp.width / vp.height) * camera.view();
+        for (size_t o = 0; o < world.size(); ++o) {
+            const auto& idx = world[o].object->mesh->indices;
+            for (size_t t = 0; t + 2 < idx.size(); t += 3) {
+                glm::vec2 lo(INFINITY), hi(-INFINITY);
+                bool behind = false; // crosses the eye's plane: its projection is unbounded
+                for (int k = 0; k < 3; ++k) {
+                    const glm::vec4 c = clip * glm::vec4(world[o].position[idx[t + k]], 1);
+                    behind |= c.w < 1e-4f;
+                    const glm::vec2 px{(c.x / c.w + 1) / 2 * vp.width,
+                                       (1 - c.y / c.w) / 2 * vp.height};
+                    lo = glm::min(lo, px);
+                    hi = glm::max(hi, px);
+                }
+                const int x0 = behind ? 0 : cell(lo.x - 1, nx_),
+                          x1 = behind ? nx_ - 1 : cell(hi.x + 1, nx_);
+                const int y0 = behind ? 0 : cell(lo.y - 1, ny_),
+                          y1 = behind ? ny_ - 1 : cell(hi.y + 1, ny_);
+                if (!behind &&
+                    (hi.x < -1 || hi.y < -1 || lo.x > vp.width + 1 || lo.y > vp.height + 1))
+                    continue;
+                for (int y = y0; y <= y1; ++y)
+                    for (int x = x0; x <= x1; ++x)
+                        cells_[size_t(y) * nx_ + x].push_back({int(o), int(t / 3)});
+            }
+        }
+    }
+
+    // The candidates for the ray through frame pixel coordinates (px, py).
+    const std::vector<std::pair<int, int>>& at(float px, float py) const {
+        return cells_[size_t(cell(py - vp_.y, ny_)) * nx_ + cell(px - vp_.x, nx_)];
+    }
+
+private:
+    static int cell(float p, int n) { return std::clamp(int(std::floor(p / kTile)), 0, n - 1); }
+
+    test::Viewport vp_;
+    int nx_, ny_;
+    std::vector<std::vector<std::pair<int, int>>> cells_; // (object, triangle)
+};
+
+// The nearest front-facing candidate along the ray (Moller-Trumbore; back faces are culled on
 // the GPU, so they are skipped here).
-void intersect(const WorldObject& w, int index, const test::Ray& ray, std::optional<RayHit>& best) {
-    const glm::vec3 oc = ray.origin - w.centre;
-    const float along = glm::dot(oc, ray.direction);
-    if (glm::dot(oc, oc) - along * along > w.radius * w.radius)
-        return;
-    const auto& idx = w.object->mesh->indices;
-    for (size_t t = 0; t + 2 < idx.size(); t += 3) {
-        const glm::vec3 p0 = w.position[idx[t]], p1 = w.position[idx[t + 1]],
-                        p2 = w.position[idx[t + 2]];
+std::optional<RayHit> cast(const std::vector<WorldObject>& world, const Tiles& tiles,
+                           const test::Ray& ray, float px, float py) {
+    std::optional<RayHit> best;
+    for (auto [o, t] : tiles.at(px, py)) {
+        const auto& idx = world[o].object->mesh->indices;
+        const auto& pos = world[o].position;
+        const glm::vec3 p0 = pos[idx[3 * t]], p1 = pos[idx[3 * t + 1]], p2 = pos[idx[3 * t + 2]];
         const glm::vec3 e1 = p1 - p0, e2 = p2 - p0;
         const glm::vec3 p = glm::cross(ray.direction, e2);
         const float det = glm::dot(e1, p);
@@ -145,14 +184,8 @@ void intersect(const WorldObject& w, int index, const test::Ray& ray, std::optio
         const float d = glm::dot(e2, q) / det;
         if (d <= 0 || (best && d >= best->distance))
             continue;
-        best = RayHit{d, index, int(t / 3), {1 - u - v, u, v}};
+        best = RayHit{d, o, t, {1 - u - v, u, v}};
     }
-}
-
-std::optional<RayHit> cast(const std::vector<WorldObject>& world, const test::Ray& ray) {
-    std::optional<RayHit> best;
-    for (size_t i = 0; i < world.size(); ++i)
-        intersect(world[i], int(i), ray, best);
     return best;
 }
 
@@ -163,6 +196,7 @@ Expected expect(const OrbitCamera& camera, const test::Viewport& vp, int width, 
     std::vector<WorldObject> world;
     for (const Object& o : objects)
         world.push_back(prepare(o, shader));
+    const Tiles tiles(camera, vp, world);
 
     Expected out{width, height, vp, std::vector<Pixel>(size_t(width) * height)};
     const int x0 = int(vp.x), y0 = int(vp.y), w = int(vp.width), h = int(vp.height);
@@ -170,7 +204,8 @@ Expected expect(const OrbitCamera& camera, const test::Viewport& vp, int width, 
     std::vector<std::pair<int, int>> corner(size_t(w + 1) * (h + 1)); // (object, triangle)
     for (int j = 0; j <= h; ++j)
         for (int i = 0; i <= w; ++i) {
-            auto hit = cast(world, test::camera_ray(camera, vp, float(x0 + i), float(y0 + j)));
+            const float px = float(x0 + i), py = float(y0 + j);
+            auto hit = cast(world, tiles, test::camera_ray(camera, vp, px, py), px, py);
             corner[size_t(j) * (w + 1) + i] =
                 hit ? std::pair{hit->object, hit->triangle} : std::pair{-1, -1};
         }
@@ -178,8 +213,8 @@ Expected expect(const OrbitCamera& camera, const test::Viewport& vp, int width, 
     for (int j = 0; j < h; ++j)
         for (int i = 0; i < w; ++i) {
             Pixel& px = out.pixels[size_t(y0 + j) * width + (x0 + i)];
-            const auto hit =
-                cast(world, test::camera_ray(camera, vp, x0 + i + 0.5f, y0 + j + 0.5f));
+            const float cx = x0 + i + 0.5f, cy = y0 + j + 0.5f;
+            const auto hit = cast(world, tiles, test::camera_ray(camera, vp, cx, cy), cx, cy);
             px.object = hit ? hit->object : -1;
             px.triangle = hit ? hit->triangle : -1;
             const bool flat = hit && objects[hit->object].shading == Shading::Flat;

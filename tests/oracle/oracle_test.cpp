@@ -227,3 +227,26 @@ TEST(Project, PixelOfAPointMatchesTheRayThroughIt) {
     const glm::vec3 to_point = glm::normalize(glm::vec3(0.3f, 0.4f, 0.5f) - ray.origin);
     EXPECT_GT(glm::dot(to_point, ray.direction), 1.0f - 1e-6f);
 }
+
+TEST(Casting, HitsAreTheHarnessRayCasters) {
+    // The oracle only tests the triangles whose projection is near a pixel; the harness tests
+    // them all. They must find the same triangle and the same interior pixels.
+    const MeshData sphere = make_sphere(1.0f, 24, 12);
+    const OrbitCamera camera{.yaw = 0.5f, .pitch = 0.35f, .distance = 3.6f};
+    const test::Viewport vp{40, 0, 80, 60};
+    const glm::mat4 model = glm::mat4(1.0f);
+    const Expected e = expect(camera, vp, 160, 60, {{&sphere, model, Shading::Flat}},
+                              [](const Surface&) { return glm::vec3(0); });
+    size_t hits = 0;
+    for (int y = 0; y < 60; ++y)
+        for (int x = 40; x < 120; ++x) {
+            const test::PixelHit h = test::cast_pixel(camera, vp, sphere, model, x, y);
+            ASSERT_EQ(h.centre.has_value(), e.at(x, y).object == 0) << x << ", " << y;
+            if (!h.centre)
+                continue;
+            ++hits;
+            EXPECT_EQ(int(h.centre->triangle), e.at(x, y).triangle) << x << ", " << y;
+            EXPECT_EQ(h.interior_triangle, e.at(x, y).interior) << x << ", " << y;
+        }
+    EXPECT_GT(hits, 1000u);
+}

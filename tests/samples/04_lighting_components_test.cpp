@@ -66,8 +66,14 @@ void check(const Case& c) {
 
 } // namespace
 
-TEST(LightingComponents, DefaultFrame) {
+TEST(LightingComponents, DefaultFrameAndHelp) {
     check({"default", {}});
+    // --help lists the lecture quantities the sample takes and its window keys.
+    expect_parameters(LIT_SAMPLE_ID,
+                      {"light_position", "light_ambient", "light_diffuse", "light_specular",
+                       "material_ambient", "material_diffuse", "material_specular", "shininess",
+                       "ambient_term", "diffuse_term", "specular_term"},
+                      {"1", "2", "3", "Left", "Right", "Up", "Down", "PageUp", "PageDown"});
 }
 
 TEST(LightingComponents, LightFromTheLeftAndABroaderHighlight) {
@@ -89,13 +95,4 @@ TEST(LightingComponents, OtherColoursAndTheDiffuseTermOff) {
              set("material_ambient", c.material.ambient) +
              set("material_specular", c.material.specular) + set("diffuse_term", false);
     check(c);
-}
-
-TEST(LightingComponents, ParametersAndKeys) {
-    expect_parameters(LIT_SAMPLE_ID,
-                      {"light_position", "light_ambient", "light_diffuse", "light_specular",
-                       "material_ambient", "material_diffuse", "material_specular", "shininess",
-                       "ambient_term", "diffuse_term", "specular_term"},
-                      {"1", "2", "3", "Left", "Right", "Up", "Down", "PageUp", "PageDown"},
-                      "shininess=0");
 }

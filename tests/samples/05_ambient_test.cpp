@@ -52,8 +52,12 @@ void check(const std::string& tag, const std::vector<std::string>& args, const P
 
 } // namespace
 
-TEST(Ambient, DefaultFrameIsOneDimColour) {
+TEST(Ambient, DefaultFrameIsOneDimColourAndHelp) {
     check("default", {}, lighting::light(), lighting::material());
+    // --help lists the lecture quantities the sample takes and its window keys.
+    expect_parameters(LIT_SAMPLE_ID,
+                      {"light_ambient", "material_ambient", "light_position", "ambient_term"},
+                      {"1", "Left", "Right", "Up", "Down", "PageUp", "PageDown"});
 }
 
 TEST(Ambient, OtherColours) {
@@ -71,10 +75,4 @@ TEST(Ambient, MovingTheLightChangesNothing) {
     PointLight light = lighting::light();
     light.position = {-3.0f, -2.0f, 4.0f};
     check("light-moved", set("light_position", light.position), light, lighting::material());
-}
-
-TEST(Ambient, ParametersAndKeys) {
-    expect_parameters(
-        LIT_SAMPLE_ID, {"light_ambient", "material_ambient", "light_position", "ambient_term"},
-        {"1", "Left", "Right", "Up", "Down", "PageUp", "PageDown"}, "material_ambient=1,0.5");
 }

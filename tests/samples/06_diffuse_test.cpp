@@ -39,8 +39,12 @@ void check(const std::string& tag, const std::vector<std::string>& args, const P
 
 } // namespace
 
-TEST(Diffuse, DefaultFrame) {
+TEST(Diffuse, DefaultFrameAndHelp) {
     check("default", {}, lighting::light(), lighting::material());
+    // --help lists the lecture quantities the sample takes and its window keys.
+    expect_parameters(LIT_SAMPLE_ID,
+                      {"light_position", "light_diffuse", "material_diffuse", "diffuse_term"},
+                      {"2", "Left", "Right", "Up", "Down", "PageUp", "PageDown"});
 }
 
 TEST(Diffuse, LightFromBehindOnTheLeft) {
@@ -59,10 +63,4 @@ TEST(Diffuse, OtherColours) {
           set("light_diffuse", light.diffuse) + set("material_diffuse", material.diffuse) +
               set("light_position", light.position),
           light, material);
-}
-
-TEST(Diffuse, ParametersAndKeys) {
-    expect_parameters(
-        LIT_SAMPLE_ID, {"light_position", "light_diffuse", "material_diffuse", "diffuse_term"},
-        {"2", "Left", "Right", "Up", "Down", "PageUp", "PageDown"}, "light_diffuse=red");
 }

@@ -76,8 +76,13 @@ void check(const std::string& tag, const std::vector<std::string>& args, const P
 
 } // namespace
 
-TEST(Attenuation, DefaultFrame) {
+TEST(Attenuation, DefaultFrameAndHelp) {
     check("default", {}, floor_light::light(), floor_light::material());
+    // --help lists the lecture quantities the sample takes and its window keys.
+    expect_parameters(
+        LIT_SAMPLE_ID,
+        {"light_position", "light_diffuse", "material_diffuse", "kc", "kl", "kq", "attenuation"},
+        {"A", "Left", "Right", "Up", "Down", "PageUp", "PageDown"});
 }
 
 TEST(Attenuation, LinearOnlyWithTheLightElsewhere) {
@@ -106,16 +111,14 @@ TEST(Attenuation, QuadraticOnlyInOtherColours) {
           light, material);
 }
 
-TEST(Attenuation, ParametersAndKeys) {
-    expect_parameters(
-        LIT_SAMPLE_ID,
-        {"light_position", "light_diffuse", "material_diffuse", "kc", "kl", "kq", "attenuation"},
-        {"A", "Left", "Right", "Up", "Down", "PageUp", "PageDown"}, "kq=-1");
-}
-
-TEST(Attenuation, HasNoSpecularQuantities) {
-    // Each sample takes exactly the quantities of its equation: 07 has no highlight.
-    const RunResult r = run(LIT_SAMPLE_ID, {"--headless", "--set", "shininess=8"});
-    EXPECT_EQ(r.exit_code, 2);
-    EXPECT_NE(r.err.find("unknown parameter 'shininess'"), std::string::npos) << r.err;
+TEST(Attenuation, BadQuantitiesAreUsageErrors) {
+    // Each sample takes exactly the quantities of its equation: 07 has no highlight. A bad value
+    // names the parameter and the value.
+    for (const auto& [assignment, named] :
+         {std::pair<std::string, std::string>{"shininess=8", "unknown parameter 'shininess'"},
+          {"kq=-1", "kq=-1"}}) {
+        const RunResult r = run(LIT_SAMPLE_ID, {"--headless", "--set", assignment});
+        EXPECT_EQ(r.exit_code, 2) << assignment;
+        EXPECT_NE(r.err.substr(0, r.err.find('\n')).find(named), std::string::npos) << r.err;
+    }
 }

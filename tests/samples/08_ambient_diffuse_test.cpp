@@ -44,8 +44,14 @@ void check(const std::string& tag, const std::vector<std::string>& args, const P
 
 } // namespace
 
-TEST(AmbientDiffuse, DefaultFrame) {
+TEST(AmbientDiffuse, DefaultFrameAndHelp) {
     check("default", {}, together::light(), together::material());
+    // --help lists the lecture quantities the sample takes and its window keys.
+    expect_parameters(LIT_SAMPLE_ID,
+                      {"light_position", "light_ambient", "light_diffuse", "material_ambient",
+                       "material_diffuse", "kc", "kl", "kq", "ambient_term", "diffuse_term",
+                       "attenuation"},
+                      {"1", "2", "A", "Left", "Right", "Up", "Down", "PageUp", "PageDown"});
 }
 
 TEST(AmbientDiffuse, SteeperFalloffFromAnotherPlace) {
@@ -74,12 +80,4 @@ TEST(AmbientDiffuse, OtherColoursWithoutAttenuation) {
               set("material_ambient", material.ambient) +
               set("material_diffuse", material.diffuse) + set("attenuation", false),
           light, material, terms);
-}
-
-TEST(AmbientDiffuse, ParametersAndKeys) {
-    expect_parameters(
-        LIT_SAMPLE_ID,
-        {"light_position", "light_ambient", "light_diffuse", "material_ambient", "material_diffuse",
-         "kc", "kl", "kq", "ambient_term", "diffuse_term", "attenuation"},
-        {"1", "2", "A", "Left", "Right", "Up", "Down", "PageUp", "PageDown"}, "kl=fast");
 }

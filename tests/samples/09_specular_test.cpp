@@ -62,8 +62,13 @@ void check(const std::string& tag, const std::vector<std::string>& args, const P
 
 } // namespace
 
-TEST(Specular, DefaultFrame) {
+TEST(Specular, DefaultFrameAndHelp) {
     check("default", {}, lighting::light(), lighting::material());
+    // --help lists the lecture quantities the sample takes and its window keys.
+    expect_parameters(
+        LIT_SAMPLE_ID,
+        {"light_position", "light_specular", "material_specular", "shininess", "specular_term"},
+        {"3", "Left", "Right", "Up", "Down", "PageUp", "PageDown"});
 }
 
 TEST(Specular, LightBehindWithABroadHighlight) {
@@ -103,11 +108,4 @@ TEST(Specular, SharpHighlightInColour) {
           set("light_position", light.position) + set("light_specular", light.specular) +
               set("material_specular", material.specular) + set("shininess", material.shininess),
           light, material);
-}
-
-TEST(Specular, ParametersAndKeys) {
-    expect_parameters(
-        LIT_SAMPLE_ID,
-        {"light_position", "light_specular", "material_specular", "shininess", "specular_term"},
-        {"3", "Left", "Right", "Up", "Down", "PageUp", "PageDown"}, "shininess=1000");
 }

@@ -55,8 +55,15 @@ void check(const std::string& tag, const std::vector<std::string>& args, const P
 
 } // namespace
 
-TEST(FlatSmoothLighting, DefaultFrame) {
+TEST(FlatSmoothLighting, DefaultFrameAndHelp) {
     check("default", {}, lighting::light(), lighting::material());
+    // --help lists the lecture quantities the sample takes and its window keys.
+    expect_parameters(LIT_SAMPLE_ID,
+                      {"light_position", "light_ambient", "light_diffuse", "light_specular",
+                       "material_ambient", "material_diffuse", "material_specular", "shininess",
+                       "kc", "kl", "kq", "ambient_term", "diffuse_term", "specular_term",
+                       "attenuation"},
+                      {"1", "2", "3", "A", "Left", "Right", "Up", "Down", "PageUp", "PageDown"});
 }
 
 TEST(FlatSmoothLighting, LightFromTheLeft) {
@@ -77,14 +84,4 @@ TEST(FlatSmoothLighting, BroadHighlightAndAttenuation) {
           set("kc", light.kc) + set("kl", light.kl) + set("kq", light.kq) +
               set("shininess", material.shininess) + set("material_diffuse", material.diffuse),
           light, material);
-}
-
-TEST(FlatSmoothLighting, ParametersAndKeys) {
-    expect_parameters(LIT_SAMPLE_ID,
-                      {"light_position", "light_ambient", "light_diffuse", "light_specular",
-                       "material_ambient", "material_diffuse", "material_specular", "shininess",
-                       "kc", "kl", "kq", "ambient_term", "diffuse_term", "specular_term",
-                       "attenuation"},
-                      {"1", "2", "3", "A", "Left", "Right", "Up", "Down", "PageUp", "PageDown"},
-                      "light_position=0,0,99");
 }

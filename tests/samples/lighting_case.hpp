@@ -68,11 +68,10 @@ inline std::vector<std::string> operator+(std::vector<std::string> a,
     return a;
 }
 
-// The sample's lecture quantities and window keys are listed by --help, and `bad` (an
-// assignment to one of them, with a bad value) is a usage error, exit 2, naming it. The
-// framework's handling of every other bad --set is cli_test's. Nothing is rendered.
+// The sample's lecture quantities and window keys are listed by --help. (How any sample treats
+// a bad --set is the framework's, tested by cli_test; 07's test checks one here too.)
 inline void expect_parameters(const std::string& id, const std::vector<std::string>& names,
-                              const std::vector<std::string>& keys, const std::string& bad) {
+                              const std::vector<std::string>& keys) {
     const RunResult help = run(id, {"--help"});
     EXPECT_EQ(help.exit_code, 0) << help.err;
     for (const std::string& name : names)
@@ -81,10 +80,6 @@ inline void expect_parameters(const std::string& id, const std::vector<std::stri
     for (const std::string& key : keys)
         EXPECT_NE(help.out.find("\n  " + key + " "), std::string::npos)
             << id << " --help does not list the key " << key;
-    const RunResult r = run(id, {"--headless", "--set", bad});
-    EXPECT_EQ(r.exit_code, 2) << r.command << "\n" << r.err;
-    EXPECT_NE(r.err.substr(0, r.err.find('\n')).find(bad), std::string::npos)
-        << "the first line should name " << bad << ": " << r.err;
 }
 
 } // namespace lit::test
