@@ -18,7 +18,8 @@ void main() {
     vec3 V = normalize(scene.eye.xyz - v_position);
 
     // docs:begin components
-    vec3 ambient = scene.terms.x * ambient_term(scene.light_ambient.rgb, scene.material_ambient.rgb);
+    vec3 ambient = scene.terms.x * ambient_term(scene.light_ambient.rgb,
+                                                scene.material_ambient.rgb);
     vec3 diffuse = scene.terms.y * diffuse_term(N, L, scene.light_diffuse.rgb,
                                                 scene.material_diffuse.rgb);
     vec3 specular = scene.terms.z * specular_term(N, L, V, scene.light_specular.rgb,

@@ -16,7 +16,8 @@ void main() {
     // docs:begin together
     // Ambient light is everywhere at once, so distance does not weaken it: only the diffuse
     // light from the source is attenuated.
-    vec3 ambient = scene.terms.x * ambient_term(scene.light_ambient.rgb, scene.material_ambient.rgb);
+    vec3 ambient = scene.terms.x * ambient_term(scene.light_ambient.rgb,
+                                                scene.material_ambient.rgb);
     vec3 diffuse = scene.terms.y * diffuse_term(N, L, scene.light_diffuse.rgb,
                                                 scene.material_diffuse.rgb);
     vec3 color = ambient + attenuation(d, scene.attenuation.xyz) * diffuse;

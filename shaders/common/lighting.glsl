@@ -52,8 +52,8 @@ vec3 lighting(Scene scene, vec3 P, vec3 N) {
     vec3 diffuse = diffuse_term(N, L, scene.light_diffuse.rgb, scene.material_diffuse.rgb);
     vec3 specular = specular_term(N, L, V, scene.light_specular.rgb, scene.material_specular.rgb,
                                   scene.material_specular.w);
-    return scene.terms.x * ambient +
-           attenuation(d, scene.attenuation.xyz) * (scene.terms.y * diffuse + scene.terms.z * specular);
+    return scene.terms.x * ambient + attenuation(d, scene.attenuation.xyz) *
+                                         (scene.terms.y * diffuse + scene.terms.z * specular);
 }
 // docs:end lighting
 
