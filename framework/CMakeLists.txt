@@ -38,6 +38,7 @@ add_library(lit_framework STATIC
     descriptors.cpp
     gltf.cpp
     image_io.cpp
+    lighting.cpp
     mesh.cpp
     overlay.cpp
     params.cpp

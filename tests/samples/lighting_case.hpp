@@ -1,0 +1,85 @@
+// What the lighting sample tests (04 onwards) share: the oracle's light and material filled
+// from a sample's own values (its scene.hpp), and the --set text that gives the sample them.
+#pragma once
+
+#include "harness.hpp"
+#include "lighting.hpp"
+#include "oracle.hpp"
+
+#include <charconv>
+#include <gtest/gtest.h>
+#include <string>
+
+namespace lit::test {
+
+inline oracle::Light to_oracle(const PointLight& l, const Terms& terms = {}) {
+    oracle::Light o{l.position, l.ambient, l.diffuse, l.specular, l.kc, l.kl, l.kq};
+    if (!terms.attenuation) // the sample's switch: the factor is 1
+        o.kc = 1, o.kl = 0, o.kq = 0;
+    return o;
+}
+
+inline oracle::Material to_oracle(const Material& m) {
+    return {m.ambient, m.diffuse, m.specular, m.shininess};
+}
+
+inline oracle::Terms to_oracle(const Terms& t) {
+    return {t.ambient, t.diffuse, t.specular};
+}
+
+// The shortest text that parses back to exactly `v`, so sample and oracle see the same float.
+inline std::string text(float v) {
+    char buf[32];
+    return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+}
+
+inline std::string text(glm::vec3 v) {
+    return text(v.x) + "," + text(v.y) + "," + text(v.z);
+}
+
+// "--set", "name=value" for an argument list.
+template <typename T>
+std::vector<std::string> set(const std::string& name, T value) {
+    return {"--set", name + "=" + text(value)};
+}
+
+inline std::vector<std::string> set(const std::string& name, bool on) {
+    return {"--set", name + "=" + (on ? "on" : "off")};
+}
+
+// The interior object pixels whose surface faces away from the light (L.N <= 0): past the
+// terminator, where neither the diffuse nor the specular term may add anything.
+inline std::vector<std::pair<int, int>> past_terminator(const oracle::Expected& e,
+                                                        const oracle::Light& light) {
+    std::vector<std::pair<int, int>> out;
+    for (int y = 0; y < e.height; ++y)
+        for (int x = 0; x < e.width; ++x) {
+            const oracle::Pixel& p = e.at(x, y);
+            if (p.object >= 0 && p.interior &&
+                glm::dot(oracle::to_light(light, p.surface), p.surface.normal) <= 0.0f)
+                out.emplace_back(x, y);
+        }
+    return out;
+}
+
+inline std::vector<std::string> operator+(std::vector<std::string> a,
+                                          const std::vector<std::string>& b) {
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
+}
+
+// The sample's lecture quantities and window keys are listed by --help. (How any sample treats
+// a bad --set is the framework's, tested by cli_test; 07's test checks one here too.)
+inline void expect_parameters(const std::string& id, const std::vector<std::string>& names,
+                              const std::vector<std::string>& keys) {
+    const RunResult help = run(id, {"--help"});
+    EXPECT_EQ(help.exit_code, 0) << help.err;
+    for (const std::string& name : names)
+        EXPECT_NE(help.out.find("\n  " + name + "  ("), std::string::npos)
+            << id << " --help does not list the parameter " << name;
+    for (const std::string& key : keys)
+        EXPECT_NE(help.out.find("\n  " + key + " "), std::string::npos)
+            << id << " --help does not list the key " << key;
+}
+
+} // namespace lit::test
