@@ -23,7 +23,7 @@ target_compile_definitions(lit_harness PRIVATE
     LIT_ARTIFACT_DIR="${CMAKE_BINARY_DIR}/test-output")
 
 # The CPU reference of the lighting samples (04 onwards), linked into every sample test.
-add_library(lit_oracle STATIC oracle/oracle.cpp)
+add_library(lit_oracle STATIC oracle/oracle.cpp oracle/cpu_texture.cpp)
 target_include_directories(lit_oracle PUBLIC oracle)
 target_link_libraries(lit_oracle PUBLIC lit_harness)
 

@@ -85,6 +85,7 @@ namespace {
 struct WorldObject {
     const Object* object;
     std::vector<glm::vec3> position, normal; // per vertex, world space
+    std::vector<glm::vec3> tangent;          // per vertex, world space
     std::vector<glm::vec3> vertex_color;     // the shader at each vertex (PerVertex, Flat)
 };
 
@@ -95,15 +96,24 @@ struct RayHit {
 };
 
 WorldObject prepare(const Object& o, const Shader& shader) {
-    WorldObject w{&o, {}, {}, {}};
+    WorldObject w{&o, {}, {}, {}, {}};
     const glm::mat3 turn(o.model);
     for (const Vertex& v : o.mesh->vertices) {
         w.position.push_back(glm::vec3(o.model * glm::vec4(v.position, 1)));
         w.normal.push_back(glm::normalize(turn * v.normal));
+        w.tangent.push_back(turn * glm::vec3(v.tangent));
     }
     if (o.shading != Shading::PerPixel)
-        for (size_t i = 0; i < w.position.size(); ++i)
-            w.vertex_color.push_back(shader({w.position[i], w.normal[i]}));
+        for (size_t i = 0; i < w.position.size(); ++i) {
+            const Vertex& v = o.mesh->vertices[i];
+            w.vertex_color.push_back(shader({w.position[i],
+                                             w.normal[i],
+                                             v.uv,
+                                             glm::vec4(w.tangent[i], v.tangent.w),
+                                             {},
+                                             {},
+                                             -1}));
+        }
     return w;
 }
 
@@ -189,6 +199,18 @@ std::optional<RayHit> cast(const std::vector<WorldObject>& world, const Tiles& t
     return best;
 }
 
+// The barycentric weights of where `ray` meets the plane of triangle (p0, p1, p2), inside it or
+// not: a neighbouring pixel's view of the same triangle, for screen-space derivatives.
+glm::vec3 plane_weights(const test::Ray& ray, glm::vec3 p0, glm::vec3 p1, glm::vec3 p2) {
+    const glm::vec3 n = glm::cross(p1 - p0, p2 - p0);
+    const float t = glm::dot(p0 - ray.origin, n) / glm::dot(ray.direction, n);
+    const glm::vec3 p = ray.origin + t * ray.direction;
+    const float area = glm::dot(n, n);
+    const float b1 = glm::dot(glm::cross(p - p0, p2 - p0), n) / area;
+    const float b2 = glm::dot(glm::cross(p1 - p0, p - p0), n) / area;
+    return {1 - b1 - b2, b1, b2};
+}
+
 } // namespace
 
 Expected expect(const OrbitCamera& camera, const test::Viewport& vp, int width, int height,
@@ -236,6 +258,22 @@ Expected expect(const OrbitCamera& camera, const test::Viewport& vp, int width, 
                 b.x * wo.position[v[0]] + b.y * wo.position[v[1]] + b.z * wo.position[v[2]];
             px.surface.normal = glm::normalize(b.x * wo.normal[v[0]] + b.y * wo.normal[v[1]] +
                                                b.z * wo.normal[v[2]]);
+            const auto& verts = objects[hit->object].mesh->vertices;
+            auto uv_at = [&](glm::vec3 w) {
+                return w.x * verts[v[0]].uv + w.y * verts[v[1]].uv + w.z * verts[v[2]].uv;
+            };
+            px.surface.uv = uv_at(b);
+            px.surface.tangent =
+                glm::vec4(b.x * wo.tangent[v[0]] + b.y * wo.tangent[v[1]] + b.z * wo.tangent[v[2]],
+                          verts[v[0]].tangent.w);
+            const glm::vec3 q0 = wo.position[v[0]], q1 = wo.position[v[1]], q2 = wo.position[v[2]];
+            px.surface.duv_dx =
+                uv_at(plane_weights(test::camera_ray(camera, vp, cx + 1, cy), q0, q1, q2)) -
+                px.surface.uv;
+            px.surface.duv_dy =
+                uv_at(plane_weights(test::camera_ray(camera, vp, cx, cy + 1), q0, q1, q2)) -
+                px.surface.uv;
+            px.surface.object = hit->object;
             switch (objects[hit->object].shading) {
             case Shading::PerPixel:
                 px.color = shader(px.surface);

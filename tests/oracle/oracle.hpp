@@ -38,10 +38,17 @@ struct Terms {
     bool ambient = true, diffuse = true, specular = true;
 };
 
-// A point on a surface in world space; `normal` is a unit vector.
+// A point on a surface in world space; `normal` is a unit vector. For frames (expect()), also
+// what a textured shader needs: the interpolated texture coordinates and tangent, the screen
+// derivatives of the coordinates (for mip level selection, as the GPU takes them between
+// neighbouring pixels), and which object was hit.
 struct Surface {
     glm::vec3 position{0.0f};
     glm::vec3 normal{0.0f, 1.0f, 0.0f};
+    glm::vec2 uv{0.0f};
+    glm::vec4 tangent{1.0f, 0.0f, 0.0f, 1.0f}; // world space xyz (not renormalised), w: sign
+    glm::vec2 duv_dx{0.0f}, duv_dy{0.0f};      // d(uv) per pixel to the right and downwards
+    int object = -1;
 };
 
 // L: the unit vector from the surface point towards the light.

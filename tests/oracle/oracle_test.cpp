@@ -1,5 +1,6 @@
 // The oracle on cases small enough to work out by hand, so the sample tests stand on
 // something checked independently of any GPU.
+#include "cpu_texture.hpp"
 #include "oracle.hpp"
 
 #include <gtest/gtest.h>
@@ -249,4 +250,47 @@ TEST(Casting, HitsAreTheHarnessRayCasters) {
             EXPECT_EQ(h.interior_triangle, e.at(x, y).interior) << x << ", " << y;
         }
     EXPECT_GT(hits, 1000u);
+}
+
+// ---------------------------------------------------------------------------------------------
+// CPU texture sampling
+
+namespace {
+
+// A 4x2 texture whose red channel counts texels: 0, 40, 80, 120 / 160, 200, 240, 255.
+ImageData counting_texture() {
+    ImageData t{4, 2, {}};
+    for (uint8_t r : {0, 40, 80, 120, 160, 200, 240, 255})
+        t.rgba.insert(t.rgba.end(), {r, 0, 0, 255});
+    return t;
+}
+
+} // namespace
+
+TEST(CpuTexture, TexelCentresReturnTexelsAndHalfwayAverages) {
+    const oracle::CpuTexture tex(counting_texture(), false, false,
+                                 {.address = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE});
+    // Centre of texel (1, 0): u = 1.5 / 4, v = 0.5 / 2.
+    EXPECT_NEAR(tex.sample_lod({1.5f / 4, 0.25f}, 0).r, 40 / 255.0f, 1e-6f);
+    // Halfway between texels (1, 0) and (2, 0).
+    EXPECT_NEAR(tex.sample_lod({2.0f / 4, 0.25f}, 0).r, 60 / 255.0f, 1e-6f);
+    // Clamp to edge: left of the first texel centre is the first texel.
+    EXPECT_NEAR(tex.sample_lod({0.0f, 0.25f}, 0).r, 0.0f, 1e-6f);
+}
+
+TEST(CpuTexture, RepeatWrapsAround) {
+    const oracle::CpuTexture tex(counting_texture(), false, false);
+    // u = 0 lies halfway between the last texel (120) and the first (0) of row 0.
+    EXPECT_NEAR(tex.sample_lod({0.0f, 0.25f}, 0).r, 60 / 255.0f, 1e-6f);
+}
+
+TEST(CpuTexture, LevelOfDetailFollowsTheDerivatives) {
+    const oracle::CpuTexture tex(counting_texture(), true, false);
+    EXPECT_NEAR(tex.lod({1.0f / 4, 0}, {0, 1.0f / 2}), 0.0f, 1e-6f); // one texel per pixel
+    EXPECT_NEAR(tex.lod({2.0f / 4, 0}, {0, 0}), 1.0f, 1e-6f);        // two texels per pixel
+    EXPECT_EQ(tex.levels(), 3u);
+    // Halfway between levels 0 and 1 (trilinear): level 1 texel 0 is (0 + 40 + 160 + 200) / 4.
+    const float l0 = tex.sample_lod({0.5f / 4, 0.25f}, 0).r,
+                l1 = tex.sample_lod({0.5f / 4, 0.25f}, 1).r;
+    EXPECT_NEAR(tex.sample_lod({0.5f / 4, 0.25f}, 0.5f).r, (l0 + l1) / 2, 1e-6f);
 }
