@@ -40,18 +40,50 @@ lit_add_shaders()
 if(LIT_BUILD_TESTS)
     add_subdirectory(tests)
 endif()
-include(samples/registry.cmake)
-lit_write_registry()
-
-# docs/index.md is generated from the registry; `docs_index` rewrites it, and a test fails when
-# the committed one is out of date.
+# The course in docs/ (see docs/build_docs.py). docs/index.md is generated from the registry and
+# docs/NN_name.md from docs/pages/NN_name.md, whose code comes from tagged regions of the
+# sources; docs/images/ holds pictures the samples render, as docs/images.txt lists them. Each
+# target below rewrites its part; a test fails when the committed part is out of date.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(LIT_BUILD_DOCS ${PROJECT_SOURCE_DIR}/docs/build_docs.py)
 add_custom_target(docs_index
     COMMAND ${CMAKE_COMMAND} -DREGISTRY=${CMAKE_BINARY_DIR}/registry.json
-            -DOUTPUT=${PROJECT_SOURCE_DIR}/docs/index.md -P ${PROJECT_SOURCE_DIR}/cmake/LitDocsIndex.cmake
+            -DOUTPUT=${PROJECT_SOURCE_DIR}/docs/index.md -DPAGES=${PROJECT_SOURCE_DIR}/docs/pages
+            -P ${PROJECT_SOURCE_DIR}/cmake/LitDocsIndex.cmake
     COMMENT "Writing docs/index.md from the sample registry")
+add_custom_target(docs_pages
+    COMMAND ${Python3_EXECUTABLE} ${LIT_BUILD_DOCS} pages
+    COMMENT "Expanding docs/pages/*.md into docs/")
+# Headless on the test driver (lavapipe), so the pictures are the ones the tests re-render.
+add_custom_target(docs_images
+    COMMAND ${CMAKE_COMMAND} -E env ${LIT_TEST_ENVIRONMENT}
+            ${Python3_EXECUTABLE} ${LIT_BUILD_DOCS} images --bin ${CMAKE_BINARY_DIR}/bin
+    COMMENT "Rendering the pictures docs/images.txt lists into docs/images/")
+# The site, with mkdocs and mkdocs-material, into <build dir>/docs/site.
+add_custom_target(docs
+    COMMAND ${Python3_EXECUTABLE} ${LIT_BUILD_DOCS} site --out ${CMAKE_BINARY_DIR}/docs
+    COMMENT "Building the docs site into ${CMAKE_BINARY_DIR}/docs/site")
 if(LIT_BUILD_TESTS)
     add_test(NAME docs_index_current
         COMMAND ${CMAKE_COMMAND} -DREGISTRY=${CMAKE_BINARY_DIR}/registry.json
-                -DOUTPUT=${PROJECT_SOURCE_DIR}/docs/index.md -DCHECK=ON
-                -P ${PROJECT_SOURCE_DIR}/cmake/LitDocsIndex.cmake)
+                -DOUTPUT=${PROJECT_SOURCE_DIR}/docs/index.md -DPAGES=${PROJECT_SOURCE_DIR}/docs/pages
+                -DCHECK=ON -P ${PROJECT_SOURCE_DIR}/cmake/LitDocsIndex.cmake)
+    add_test(NAME docs_pages_current COMMAND ${Python3_EXECUTABLE} ${LIT_BUILD_DOCS} pages --check)
+    add_test(NAME docs_images_referenced COMMAND ${Python3_EXECUTABLE} ${LIT_BUILD_DOCS} check-images)
+    # Builds the site in its own directory (77: mkdocs is not installed), for docs_browser.
+    add_test(NAME docs_site
+        COMMAND ${Python3_EXECUTABLE} ${LIT_BUILD_DOCS} site --out ${CMAKE_BINARY_DIR}/docs-test
+                --skip-without-mkdocs)
+    add_test(NAME docs_browser
+        COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/docs/browser_test.py
+                ${CMAKE_BINARY_DIR}/docs-test/site ${CMAKE_BINARY_DIR}/test-output/docs)
+    set_tests_properties(docs_site PROPERTIES FIXTURES_SETUP docs_site SKIP_RETURN_CODE 77
+        LABELS "docs")
+    set_tests_properties(docs_browser PROPERTIES FIXTURES_REQUIRED docs_site SKIP_RETURN_CODE 77
+        LABELS "docs" TIMEOUT 120)
+    set_tests_properties(docs_index_current docs_pages_current docs_images_referenced
+        PROPERTIES LABELS "docs")
 endif()
+
+include(samples/registry.cmake)
+lit_write_registry()

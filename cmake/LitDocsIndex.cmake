@@ -1,6 +1,9 @@
 # Writes the course outline, docs/index.md, from the sample registry.
-#   cmake -DREGISTRY=<build>/registry.json -DOUTPUT=docs/index.md [-DCHECK=ON] -P LitDocsIndex.cmake
-# With CHECK, nothing is written: it fails when OUTPUT differs from what it would write.
+#   cmake -DREGISTRY=<build>/registry.json -DOUTPUT=docs/index.md -DPAGES=docs/pages [-DCHECK=ON]
+#         -P LitDocsIndex.cmake
+# A sample links to its page and shows its thumbnail, docs/images/NN_name.png, once its page
+# source docs/pages/NN_name.md exists; until then its row says so. With CHECK, nothing is
+# written: it fails when OUTPUT differs from what it would write.
 file(READ ${REGISTRY} registry)
 string(JSON count LENGTH "${registry}")
 set(rows "")
@@ -10,21 +13,33 @@ foreach(i RANGE ${last})
     string(JSON number GET "${registry}" ${i} number)
     string(JSON title GET "${registry}" ${i} title)
     string(JSON slide GET "${registry}" ${i} slide)
-    string(APPEND rows "| ${number} | [${title}](../samples/${id}/README.md) | ${slide} | `${id}` |\n")
+    if(EXISTS ${PAGES}/${id}.md)
+        set(picture "[<img src=\"images/${id}.png\" width=\"160\" alt=\"${title}\">](${id}.md)")
+        set(name "[${title}](${id}.md)")
+    else()
+        set(picture "(no page yet)")
+        set(name "${title}")
+    endif()
+    string(APPEND rows "| ${number} | ${picture} | ${name} | ${slide} | `${id}` |\n")
 endforeach()
 set(text "<!-- Generated from samples/registry.cmake by the docs_index target; do not edit. -->
 # The course
 
 One sample per topic of the lecture *Approaching Photorealism in OpenGL: Lighting*, in order.
-Each adds one idea to the one before.
+Each adds one idea to the one before. Every page gives the idea in the lecture's terms, its
+equation, the shader lines and C++ that implement it (quoted from the sources), the picture the
+sample renders, what its test proves, and a few things to try.
 
-| # | sample | lecture slide | executable |
-|---|---|---|---|
-${rows}")
+| # | picture | sample | lecture slide | executable |
+|---|---|---|---|---|
+${rows}
+Also: [how the suite is tested](testing.md) and [what has been measured of its
+performance](performance.md).
+")
 if(CHECK)
     file(READ ${OUTPUT} current)
     if(NOT current STREQUAL text)
-        message(FATAL_ERROR "${OUTPUT} is out of date with samples/registry.cmake: "
+        message(FATAL_ERROR "${OUTPUT} is out of date with samples/registry.cmake and docs/pages/: "
                             "run `cmake --build --preset default --target docs_index`")
     endif()
 else()

@@ -20,10 +20,12 @@ function(lit_sample number id title slide)
     target_compile_definitions(${name} PRIVATE
         LIT_SAMPLE_ID="${name}" LIT_SAMPLE_TITLE="${title}" LIT_SAMPLE_SLIDE="${slide}")
     add_dependencies(${name} shaders asset_files)
-    # Every sample runs in the window tests.
-    if(TARGET window_test)
-        add_dependencies(window_test ${name})
-    endif()
+    # Every sample runs in the window tests, and may have pictures in the docs.
+    foreach(consumer window_test docs_images_test docs_images)
+        if(TARGET ${consumer})
+            add_dependencies(${consumer} ${name})
+        endif()
+    endforeach()
 
     set(test_source ${PROJECT_SOURCE_DIR}/tests/samples/${name}_test.cpp)
     if(LIT_BUILD_TESTS AND EXISTS ${test_source})

@@ -99,3 +99,12 @@ set_tests_properties(soak_test PROPERTIES ENVIRONMENT "${LIT_TEST_ENVIRONMENT}" 
 # For the asan preset (see tests/sanitizer/no_dlclose.cpp).
 add_library(lit_no_dlclose SHARED sanitizer/no_dlclose.cpp)
 set_target_properties(lit_no_dlclose PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+# The pictures in docs/images/ against fresh renders (lit_sample() adds each sample as a
+# dependency).
+add_executable(docs_images_test docs/docs_images_test.cpp)
+target_link_libraries(docs_images_test PRIVATE lit_harness GTest::gtest_main)
+target_compile_definitions(docs_images_test PRIVATE LIT_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
+add_test(NAME docs_images_current COMMAND docs_images_test)
+set_tests_properties(docs_images_current PROPERTIES ENVIRONMENT "${LIT_TEST_ENVIRONMENT}"
+    LABELS "docs")

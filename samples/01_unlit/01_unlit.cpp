@@ -18,6 +18,7 @@ public:
         params.add("spin", spin_, -5.0f, 5.0f, "turns per second about +Y, in radians");
     }
 
+    // docs:begin setup
     void setup(lit::Renderer& renderer) override {
         cube_ = renderer.mesh(unlit::mesh());
         pipeline_ = renderer.pipeline({.vertex = "01_unlit.vert", .fragment = "01_unlit.frag"});
@@ -30,6 +31,7 @@ public:
         frame.push(pipeline_, unlit::model(frame.time, spin_), frame.aspect());
         cube_.draw(frame.cmd);
     }
+    // docs:end setup
 
 private:
     glm::vec3 color_ = unlit::default_color;

@@ -18,6 +18,7 @@ public:
         params.add("spin", spin_, -5.0f, 5.0f, "turns per second about +Y, in radians");
     }
 
+    // docs:begin setup
     void setup(lit::Renderer& renderer) override {
         cube_ = renderer.mesh(corner_cube::mesh());
         pipeline_ = renderer.pipeline(
@@ -29,6 +30,7 @@ public:
         frame.push(pipeline_, corner_cube::model(frame.time, spin_), frame.aspect());
         cube_.draw(frame.cmd);
     }
+    // docs:end setup
 
 private:
     float spin_ = corner_cube::default_spin;

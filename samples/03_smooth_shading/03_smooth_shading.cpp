@@ -21,6 +21,7 @@ public:
         params.add("spin", spin_, -5.0f, 5.0f, "turns per second of the cube about +Y, in radians");
     }
 
+    // docs:begin setup
     void setup(lit::Renderer& renderer) override {
         cube_ = renderer.mesh(corner_cube::mesh());
         quad_ac_ = renderer.mesh(smooth::quad(true));
@@ -40,6 +41,7 @@ public:
             meshes[i]->draw(frame.cmd);
         }
     }
+    // docs:end setup
 
 private:
     float spin_ = corner_cube::default_spin;

@@ -43,6 +43,7 @@ public:
         lit::bind_light_keys(params, light_.position);
     }
 
+    // docs:begin setup
     void setup(lit::Renderer& renderer) override {
         sphere_ = renderer.mesh(lighting::sphere());
         // One shader, four pipelines: a specialization constant tells each which panel it is.
@@ -63,6 +64,7 @@ public:
             sphere_.draw(frame.cmd);
         }
     }
+    // docs:end setup
 
 private:
     lit::PointLight light_ = lighting::light();

@@ -26,6 +26,7 @@ public:
         lit::bind_light_keys(params, light_.position);
     }
 
+    // docs:begin setup
     void setup(lit::Renderer& renderer) override {
         sphere_ = renderer.mesh(lighting::sphere());
         // No normal and no surface position needed: 01's vertex shader is enough.
@@ -38,6 +39,7 @@ public:
         frame.push(pipeline_, glm::mat4(1.0f), frame.aspect());
         sphere_.draw(frame.cmd);
     }
+    // docs:end setup
 
 private:
     lit::PointLight light_ = lighting::light();

@@ -34,6 +34,7 @@ public:
         lit::bind_light_keys(params, light_.position);
     }
 
+    // docs:begin setup
     void setup(lit::Renderer& renderer) override {
         floor_ = renderer.mesh(floor_light::floor());
         pipeline_ =
@@ -46,6 +47,7 @@ public:
         frame.push(pipeline_, glm::mat4(1.0f), frame.aspect());
         floor_.draw(frame.cmd);
     }
+    // docs:end setup
 
 private:
     lit::PointLight light_ = floor_light::light();

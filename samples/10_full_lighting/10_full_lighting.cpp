@@ -48,6 +48,7 @@ public:
         lit::bind_light_keys(params, light_.position);
     }
 
+    // docs:begin setup
     void setup(lit::Renderer& renderer) override {
         sphere_ = renderer.mesh(together::sphere());
         floor_ = renderer.mesh(together::floor());
@@ -63,6 +64,7 @@ public:
         frame.push(pipeline_, together::floor_model(), frame.aspect());
         floor_.draw(frame.cmd);
     }
+    // docs:end setup
 
 private:
     lit::PointLight light_ = together::light();

@@ -51,6 +51,7 @@ public:
         lit::bind_light_keys(params, light_.position);
     }
 
+    // docs:begin setup
     void setup(lit::Renderer& renderer) override {
         faceted_ = renderer.mesh(flat_smooth::faceted_sphere());
         smooth_ = renderer.mesh(flat_smooth::smooth_sphere());
@@ -75,6 +76,7 @@ public:
             meshes[i]->draw(frame.cmd);
         }
     }
+    // docs:end setup
 
 private:
     lit::PointLight light_ = lighting::light();
