@@ -50,7 +50,9 @@ function __litReport() {
       return {src: i.getAttribute("src"), complete: i.complete, naturalWidth: i.naturalWidth};
     }),
     mathjax: typeof MathJax !== "undefined" && !!MathJax.Hub,
-    math: document.querySelectorAll(".arithmatex .MathJax_CHTML, .arithmatex .mjx-chtml").length,
+    math: Array.prototype.filter.call(document.querySelectorAll(".arithmatex"), function (m) {
+      return m.querySelector(".MathJax_CHTML") !== null;
+    }).length,
     arithmatex: document.querySelectorAll(".arithmatex").length,
     mathErrors: document.querySelectorAll(".MathJax_Error, .mjx-merror").length
   };
@@ -158,7 +160,8 @@ def main() -> int:
                             f"{image['naturalWidth']})")
     if result and not result.get("mathjax"):
         failures.append("MathJax did not load")
-    if result and (result.get("arithmatex", 0) == 0 or result.get("math", 0) == 0):
+    if result and (result.get("arithmatex", 0) == 0
+                   or result.get("math", 0) != result.get("arithmatex", 0)):
         failures.append(f"no rendered math: {result.get('arithmatex')} math blocks, "
                         f"{result.get('math')} typeset")
     if result.get("mathErrors"):
