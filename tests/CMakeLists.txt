@@ -101,7 +101,8 @@ add_library(lit_no_dlclose SHARED sanitizer/no_dlclose.cpp)
 set_target_properties(lit_no_dlclose PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 # The pictures in docs/images/ against fresh renders (lit_sample() adds each sample as a
-# dependency).
+# dependency). One process for all of them: a test process per picture costs more than the
+# renders on a loaded machine, and a failure names the picture and the line of images.txt.
 add_executable(docs_images_test docs/docs_images_test.cpp)
 target_link_libraries(docs_images_test PRIVATE lit_harness GTest::gtest_main)
 target_compile_definitions(docs_images_test PRIVATE LIT_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
