@@ -13,4 +13,7 @@ lit_sample(08      ambient_diffuse   "Putting It All Together"     "Putting It A
 lit_sample(09      specular          "Specular Term"               "Specular Term")
 lit_sample(10      full_lighting     "Putting It All Together Again" "Putting It All Together Again")
 lit_sample(11      flat_smooth_lighting "Smooth/Flat Lighting"        "Smooth/Flat Lighting")
+lit_sample(12      texture_mapping   "Texture Mapping"             "Texture Mapping / Texture Mapping Example")
+lit_sample(13      more_polygons     "Shaping Up, More Polygons"   "Shaping Up / More Polygons")
+lit_sample(14      baked_shadows     "Texture with Shadows"        "Ideas (cont.) / Solution")
 lit_sample(15      bump_to_normal    "Bump Map -> Normal Map"      "Bump Map -> Normal Map / Normal Map")

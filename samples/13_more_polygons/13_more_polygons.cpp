@@ -1,0 +1,81 @@
+// 13 Shaping Up, More Polygons: per-vertex lighting gets better with more vertices
+//
+// Lecture slides: "Shaping Up", "More Polygons".
+// What to look at: the same sphere, light and equation in every panel, lit per vertex
+//   (Gouraud, as 11's smooth panel): the equation runs at the vertices and the colours are
+//   blended across each triangle. Left to right the sphere has 8 x 4, 16 x 8, 32 x 16, 64 x 32
+//   and 256 x 128 segments x rings. With few polygons the outline is a polygon, the highlight
+//   is a smeared star that jumps from vertex to vertex as the light moves (arrow keys), and the
+//   shading is wrong between vertices. More vertices sample the equation more densely: the
+//   shape, the shading and the highlight settle onto the true sphere's. `--set segments=N`
+//   shows one tessellation alone.
+// See also: shaders/13_more_polygons.vert, 11_flat_smooth_lighting, 10_full_lighting (the
+//   equation per pixel, which needs no extra polygons for this), docs/13_more_polygons.md.
+#include "app.hpp"
+#include "scene.hpp"
+
+class MorePolygons : public lit::Sample {
+public:
+    MorePolygons() {
+        camera = lighting::camera();
+        size = more_polygons::kSize;
+    }
+
+    void declare(lit::Params& params) override {
+        params.add("segments", segments_, 0, 256,
+                   "0: the panels side by side; N: one sphere with the largest of 4, 8, 16, 32, "
+                   "64, 128, 256 segments (and half as many rings) not above N");
+        params.add("light_position", light_.position, -20.0f, 20.0f,
+                   "where the point light is, in world space");
+        params.add("shininess", material_.shininess, 1.0f, 512.0f,
+                   "specular exponent: sharper highlights need more vertices");
+        lit::add_switch(params, '3', "specular_term", terms_.specular,
+                        "the specular term on or off");
+        lit::bind_light_keys(params, light_.position);
+    }
+
+    void setup(lit::Renderer& renderer) override {
+        // Every tessellation is built up front, so `segments` can change while the window runs.
+        for (size_t i = 0; i < more_polygons::kSegments.size(); ++i)
+            spheres_[i] = renderer.mesh(more_polygons::sphere(more_polygons::kSegments[i]));
+        pipeline_ = renderer.pipeline(
+            {.vertex = "13_more_polygons.vert", .fragment = "11_smooth_lighting.frag"});
+    }
+
+    void draw(lit::Frame& frame) override {
+        lit::write_scene(frame.scene, light_, material_, terms_);
+        frame.bind(pipeline_);
+        if (segments_ != 0) {
+            frame.push(pipeline_, glm::mat4(1.0f), frame.aspect());
+            mesh(more_polygons::tessellation(segments_)).draw(frame.cmd);
+            return;
+        }
+        const uint32_t n = uint32_t(more_polygons::kPanels.size());
+        for (uint32_t i = 0; i < n; ++i) {
+            const VkRect2D panel = frame.column(i, n);
+            frame.viewport(panel);
+            frame.push(pipeline_, glm::mat4(1.0f),
+                       float(panel.extent.width) / float(panel.extent.height));
+            mesh(more_polygons::kPanels[i]).draw(frame.cmd);
+        }
+    }
+
+private:
+    const lit::Mesh& mesh(int segments) const {
+        for (size_t i = 0; i < more_polygons::kSegments.size(); ++i)
+            if (more_polygons::kSegments[i] == segments)
+                return spheres_[i];
+        return spheres_[0];
+    }
+
+    int segments_ = 0;
+    lit::PointLight light_ = lighting::light();
+    lit::Material material_ = lighting::material();
+    lit::Terms terms_;
+    lit::Mesh spheres_[more_polygons::kSegments.size()];
+    lit::Pipeline pipeline_;
+};
+
+int main(int argc, char** argv) {
+    return lit::run<MorePolygons>(argc, argv);
+}

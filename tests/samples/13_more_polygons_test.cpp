@@ -1,0 +1,133 @@
+// 13_more_polygons: each tessellation is the equation lit per vertex of that mesh (Gouraud, as
+// the oracle interpolates it); against the true sphere lit per pixel, the error, max and mean
+// over the object's pixels, falls as the tessellation rises; and the highlight's peak moves
+// onto the analytic point where N = H.
+#include "harness.hpp"
+#include "lighting_case.hpp"
+#include "scene.hpp"
+
+#include <gtest/gtest.h>
+#include <optional>
+
+using namespace lit;
+using namespace lit::test;
+
+namespace {
+
+oracle::Shader shader() {
+    return oracle::equation(to_oracle(lighting::light()), to_oracle(lighting::material()), {},
+                            lighting::camera().eye());
+}
+
+// The centroid of the brightest pixels (8-bit values plateau at the peak).
+glm::vec2 brightest(const img::Image& frame) {
+    int best = -1, count = 0;
+    glm::vec2 sum(0);
+    for (int y = 0; y < frame.height; ++y)
+        for (int x = 0; x < frame.width; ++x) {
+            const img::Rgba c = frame.at(x, y);
+            const int b = c.r + c.g + c.b;
+            if (b > best)
+                best = b, sum = {}, count = 0;
+            if (b == best)
+                sum += glm::vec2(x + 0.5f, y + 0.5f), ++count;
+        }
+    return sum / float(count);
+}
+
+} // namespace
+
+TEST(MorePolygons, DefaultPanelsAreGouraudOfTheirMeshesAndHelp) {
+    const size_t n = more_polygons::kPanels.size();
+    const img::Image frame = render(LIT_SAMPLE_ID, "default", {}, std::to_string(80 * n) + "x80");
+    ASSERT_FALSE(frame.empty());
+    for (size_t i = 0; i < n; ++i) {
+        const MeshData sphere = more_polygons::sphere(more_polygons::kPanels[i]);
+        const oracle::Expected e = oracle::expect(
+            lighting::camera(), column(frame, uint32_t(i), uint32_t(n)), frame.width, frame.height,
+            {{&sphere, glm::mat4(1), oracle::Shading::PerVertex}}, shader());
+        oracle::expect_agreement(frame, e, "panel-" + std::to_string(more_polygons::kPanels[i]),
+                                 artifact_dir(LIT_SAMPLE_ID), 2, 0.995, 300);
+    }
+    expect_parameters(LIT_SAMPLE_ID, {"segments", "light_position", "shininess", "specular_term"},
+                      {"3", "Left", "Right", "Up", "Down", "PageUp", "PageDown"});
+}
+
+TEST(MorePolygons, ErrorFallsAndHighlightConvergesAsTessellationRises) {
+    const OrbitCamera camera = lighting::camera();
+    // The reference: a sphere so finely tessellated that, lit per pixel, it is the true sphere
+    // to well under 1/255.
+    const MeshData truth = lit::make_sphere(1.0f, 512, 256);
+    const glm::vec3 peak =
+        oracle::highlight_point({0, 0, 0}, 1.0f, lighting::light().position, camera.eye());
+    std::vector<double> max_error, mean_error, peak_error;
+    std::optional<oracle::Expected> exact_frame; // every frame is the same size
+    const std::vector<int> levels{8, 16, 32, 64, 128, 256};
+    for (int segments : levels) {
+        const std::string tag = "segments-" + std::to_string(segments);
+        const img::Image frame =
+            render(LIT_SAMPLE_ID, tag, {"--set", "segments=" + std::to_string(segments)});
+        ASSERT_FALSE(frame.empty());
+        const MeshData mesh = more_polygons::sphere(segments);
+        const oracle::Expected gouraud =
+            oracle::expect(camera, full_frame(frame), frame.width, frame.height,
+                           {{&mesh, glm::mat4(1), oracle::Shading::PerVertex}}, shader());
+        oracle::expect_agreement(frame, gouraud, tag, artifact_dir(LIT_SAMPLE_ID));
+        if (!exact_frame)
+            exact_frame = oracle::expect(camera, full_frame(frame), frame.width, frame.height,
+                                         {{&truth}}, shader());
+        const oracle::Expected& exact = *exact_frame;
+
+        // The object's pixels: inside both the mesh's outline and the true sphere's.
+        int worst = 0;
+        double sum = 0;
+        size_t count = 0;
+        for (int y = 0; y < frame.height; ++y)
+            for (int x = 0; x < frame.width; ++x) {
+                if (!gouraud.at(x, y).interior || gouraud.at(x, y).object < 0 ||
+                    !exact.at(x, y).interior || exact.at(x, y).object < 0)
+                    continue;
+                const img::Rgba got = frame.at(x, y), want = to_rgba8(exact.at(x, y).color);
+                const int e = std::max(
+                    {std::abs(got.r - want.r), std::abs(got.g - want.g), std::abs(got.b - want.b)});
+                worst = std::max(worst, e);
+                sum += e;
+                ++count;
+            }
+        ASSERT_GT(count, 3000u) << tag;
+        max_error.push_back(worst);
+        mean_error.push_back(sum / double(count));
+        peak_error.push_back(
+            glm::length(brightest(frame) - oracle::project(camera, full_frame(frame), peak)));
+        std::printf("%s: error vs the true sphere max %d/255, mean %.3f/255 over %zu pixels; "
+                    "highlight %.2f px from N = H\n",
+                    tag.c_str(), worst, mean_error.back(), count, peak_error.back());
+    }
+    for (size_t i = 1; i < levels.size(); ++i) {
+        const std::string step =
+            std::to_string(levels[i - 1]) + " -> " + std::to_string(levels[i]) + " segments";
+        EXPECT_LT(mean_error[i], mean_error[i - 1]) << "mean error, " << step;
+        // Once the error is down to the 8-bit rounding of both sides, it can only stay there.
+        if (max_error[i - 1] > 3)
+            EXPECT_LT(max_error[i], max_error[i - 1]) << "max error, " << step;
+        else
+            EXPECT_LE(max_error[i], 3) << "max error, " << step;
+    }
+    EXPECT_LE(max_error.back(), 3) << "the finest sphere is the true sphere within rounding";
+    EXPECT_LT(peak_error.back(), 1.5) << "the finest sphere's highlight peaks where N = H";
+    EXPECT_GT(peak_error.front(), 2 * peak_error.back() + 1)
+        << "the coarsest sphere's highlight is off";
+}
+
+TEST(MorePolygons, SegmentsRoundDownToATessellation) {
+    // 100 is not one of the meshes: the sample draws 64 x 32.
+    const img::Image frame = render(LIT_SAMPLE_ID, "segments-100", {"--set", "segments=100"});
+    ASSERT_FALSE(frame.empty());
+    const MeshData mesh = more_polygons::sphere(64);
+    const OrbitCamera camera = lighting::camera();
+    oracle::expect_agreement(frame,
+                             oracle::expect(camera, full_frame(frame), frame.width, frame.height,
+                                            {{&mesh, glm::mat4(1), oracle::Shading::PerVertex}},
+                                            shader()),
+                             "segments-100", artifact_dir(LIT_SAMPLE_ID));
+}
