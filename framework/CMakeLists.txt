@@ -40,6 +40,7 @@ add_library(lit_framework STATIC
     image_io.cpp
     lighting.cpp
     mesh.cpp
+    normal_map.cpp
     overlay.cpp
     params.cpp
     paths.cpp

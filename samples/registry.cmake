@@ -14,3 +14,6 @@ lit_sample(09      specular          "Specular Term"               "Specular Ter
 lit_sample(10      full_lighting     "Putting It All Together Again" "Putting It All Together Again")
 lit_sample(11      flat_smooth_lighting "Smooth/Flat Lighting"        "Smooth/Flat Lighting")
 lit_sample(15      bump_to_normal    "Bump Map -> Normal Map"      "Bump Map -> Normal Map / Normal Map")
+lit_sample(16      normal_mapping    "Normal Mapping"              "Key: Normal / Bump Mapping Example")
+lit_sample(17      specular_map      "Specular Map"                "Specular Map")
+lit_sample(18      ambient_map       "Ambient Map"                 "Ambient Map")

@@ -1,0 +1,4 @@
+// The scene of 17_specular_map, shared with its test: 16's tiles, light and material.
+#pragma once
+
+#include "../16_normal_mapping/scene.hpp"

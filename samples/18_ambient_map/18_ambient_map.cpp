@@ -1,0 +1,113 @@
+// 18 Ambient Map: the ambient term modulated per texel
+//
+// Lecture slide: "Ambient Map" ("More Texture Maps").
+// What to look at: 17's tiles, with a fourth map: how much ambient light reaches each texel.
+//   The ambient term has no direction, so on its own it lights every point alike; the map
+//   darkens the grout, which the tiles around it shade from light arriving from most
+//   directions. Switch the diffuse and specular terms off (2, 3) to see the ambient term alone:
+//   the map times ambient_light times ambient_material. M switches the map off to compare.
+// See also: shaders/18_ambient_map.frag, 17_specular_map, 21 (all maps on a model),
+//   docs/18_ambient_map.md.
+#include "app.hpp"
+#include "image_io.hpp"
+#include "maps.h"
+#include "normal_map.hpp"
+#include "scene.hpp"
+
+class AmbientMap : public lit::Sample {
+public:
+    AmbientMap() { camera = maps::camera(); }
+
+    void declare(lit::Params& params) override {
+        params.add("light_position", light_.position, -20.0f, 20.0f,
+                   "where the point light is, in world space: L points there");
+        params.add("shininess", material_.shininess, 1.0f, 512.0f,
+                   "specular exponent: the larger, the smaller and sharper the highlight");
+        params.add_color("light_ambient", light_.ambient,
+                         "ambient_light: the light's ambient colour");
+        params.add_color("material_ambient", material_.ambient,
+                         "ambient_material: the ambient colour where the map is 1");
+        lit::add_switch(params, 'M', "ambient_map", ambient_map_,
+                        "scale the ambient term by the ambient map (off: the same everywhere)");
+        lit::add_switch(params, '1', "ambient_term", terms_.ambient, "the ambient term on or off");
+        lit::add_switch(params, '2', "diffuse_term", terms_.diffuse, "the diffuse term on or off");
+        lit::add_switch(params, '3', "specular_term", terms_.specular,
+                        "the specular term on or off");
+        lit::bind_light_keys(params, light_.position);
+        params.option("--height-map", "PATH", height_path_,
+                      "height map the normal map is computed from (red channel)");
+        params.option("--output-normal-map", "PATH", output_path_,
+                      "write the normal map the sample lights with there");
+    }
+
+    void setup(lit::Renderer& renderer) override {
+        const lit::Context& ctx = renderer.context();
+        if (!output_path_.empty())
+            lit::check_writable(output_path_);
+        const lit::ImageData heights =
+            lit::read_image(height_path_.empty() ? lit::asset_dir() / maps::kHeightMap
+                                                 : std::filesystem::path(height_path_));
+        normal_ = lit::make_normal_map(ctx, heights, maps::kStrength);
+        color_ = lit::make_texture(ctx, lit::read_image(lit::asset_dir() / maps::kColorMap),
+                                   {.srgb = true});
+        // A data map, not a colour: its values are used as they are stored (no sRGB).
+        specular_ = lit::make_texture(ctx, lit::read_image(lit::asset_dir() / maps::kSpecularMap));
+        ambient_ = lit::make_texture(ctx, lit::read_image(lit::asset_dir() / maps::kAmbientMap));
+        sampler_ = lit::make_sampler(ctx);
+        normal_sampler_ = lit::make_sampler(ctx, maps::kNormalSampler);
+
+        const VkDescriptorType texture = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+        const VkShaderStageFlags fragment = VK_SHADER_STAGE_FRAGMENT_BIT;
+        maps_ = renderer.descriptors({{LIT_BINDING_COLOR_MAP, texture, fragment},
+                                      {LIT_BINDING_NORMAL_MAP, texture, fragment},
+                                      {LIT_BINDING_SPECULAR_MAP, texture, fragment},
+                                      {LIT_BINDING_AMBIENT_MAP, texture, fragment}});
+        const VkImageLayout layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+        maps_.write_image(LIT_BINDING_COLOR_MAP, color_.view, sampler_, layout);
+        maps_.write_image(LIT_BINDING_NORMAL_MAP, normal_.view, normal_sampler_, layout);
+        maps_.write_image(LIT_BINDING_SPECULAR_MAP, specular_.view, sampler_, layout);
+        maps_.write_image(LIT_BINDING_AMBIENT_MAP, ambient_.view, sampler_, layout);
+
+        plane_ = renderer.mesh(maps::plane());
+        for (int32_t on : {0, 1})
+            pipelines_[on] = renderer.pipeline({.vertex = "16_normal_mapping.vert",
+                                                .fragment = "18_ambient_map.frag",
+                                                .sample_sets = {maps_.layout()},
+                                                .constants = {on}});
+    }
+
+    void draw(lit::Frame& frame) override {
+        lit::write_scene(frame.scene, light_, material_, terms_);
+        const lit::Pipeline& pipeline = pipelines_[ambient_map_ ? 1 : 0];
+        frame.bind(pipeline);
+        VkDescriptorSet set = maps_.set(frame.slot);
+        vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.layout,
+                                LIT_SET_SAMPLE, 1, &set, 0, nullptr);
+        frame.push(pipeline, glm::mat4(1.0f), frame.aspect());
+        plane_.draw(frame.cmd);
+    }
+
+    void finish(const lit::Context& ctx) override {
+        if (output_path_.empty())
+            return;
+        const lit::ImageData normals =
+            lit::download(ctx, normal_, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+        lit::write_image(output_path_, normals.width, normals.height, normals.rgba);
+    }
+
+private:
+    lit::PointLight light_ = maps::light();
+    lit::Material material_ = maps::material();
+    lit::Terms terms_;
+    bool ambient_map_ = true;
+    std::string height_path_, output_path_;
+    lit::Image normal_, color_, specular_, ambient_;
+    lit::UniqueSampler sampler_, normal_sampler_;
+    lit::DescriptorSets maps_;
+    lit::Mesh plane_;
+    lit::Pipeline pipelines_[2];
+};
+
+int main(int argc, char** argv) {
+    return lit::run<AmbientMap>(argc, argv);
+}

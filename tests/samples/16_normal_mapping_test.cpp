@@ -1,0 +1,137 @@
+// 16_normal_mapping: a flat height map lights the left panel exactly as the geometric normal
+// does; with the bundled map, every pixel agrees with the oracle, which decodes the same
+// normal-map texels and applies the same tangent frame; the green convention matters.
+#include "maps_case.hpp"
+
+#include <cstring>
+#include <gtest/gtest.h>
+
+using namespace lit;
+using namespace lit::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kSize = "400x200"; // two 200 x 200 panels
+
+struct Render {
+    img::Image frame;
+    ImageData normals; // the texels the sample lit with, as it wrote them out
+};
+
+Render render_with(const std::string& tag, std::vector<std::string> args) {
+    const fs::path out = artifact_dir(LIT_SAMPLE_ID) / (tag + "-normals.png");
+    fs::remove(out);
+    args = args + std::vector<std::string>{"--output-normal-map", out.string()};
+    Render r{render(LIT_SAMPLE_ID, tag, args, kSize), {}};
+    if (fs::exists(out))
+        r.normals = read_image(out);
+    else
+        ADD_FAILURE() << tag << ": no normal map at " << out;
+    return r;
+}
+
+// The oracle's frame of panel `panel`, lit with `maps`.
+oracle::Expected expect_panel(const img::Image& frame, uint32_t panel,
+                              std::shared_ptr<const Maps> maps, const oracle::Terms& terms = {}) {
+    static const MeshData plane = maps::plane();
+    const OrbitCamera camera = maps::camera();
+    return oracle::expect(camera, column(frame, panel, 2), frame.width, frame.height, {{&plane}},
+                          equation_with_maps(to_oracle(maps::light()), to_oracle(maps::material()),
+                                             terms, camera.eye(), std::move(maps)));
+}
+
+std::shared_ptr<Maps> colour_only() {
+    auto m = std::make_shared<Maps>();
+    m->color = color_map();
+    return m;
+}
+
+std::shared_ptr<Maps> with_normals(const ImageData& normals, bool green_down) {
+    auto m = colour_only();
+    m->normal = normal_map(normals);
+    m->green_down = green_down;
+    return m;
+}
+
+// Pixels of the panels' interiors where the two frames differ by more than `by`.
+size_t pixels_differing(const img::Image& a, const img::Image& b, const oracle::Expected& where,
+                        int by) {
+    return img::diff(
+               a, b, by,
+               [&](int x, int y) { return where.at(x, y).object >= 0 && where.at(x, y).interior; })
+        .over_tolerance;
+}
+
+} // namespace
+
+TEST(NormalMapping, FlatHeightMapIsPlainLighting) {
+    const std::string flat = flat_height_map(LIT_SAMPLE_ID).string();
+    const Render r = render_with("flat", std::vector<std::string>{"--height-map", flat} +
+                                             set("specular_term", false));
+    ASSERT_FALSE(r.frame.empty());
+    // The sample's map is (0.5, 0.5, 1) up to 8-bit rounding: straight out of the surface.
+    for (size_t i = 0; i < r.normals.rgba.size(); i += 4) {
+        ASSERT_NEAR(r.normals.rgba[i], 127.5, 0.5);
+        ASSERT_EQ(r.normals.rgba[i + 2], 255);
+    }
+    // Both panels are plain lighting with the colour map, within 1/255.
+    for (uint32_t panel : {0u, 1u})
+        oracle::expect_agreement(
+            r.frame, expect_panel(r.frame, panel, colour_only(), {true, true, false}),
+            "flat-panel" + std::to_string(panel), artifact_dir(LIT_SAMPLE_ID), 1);
+
+    // With the highlight, the 8-bit map's one imprecision shows: 0.5 is stored as 128/255, so
+    // the decoded normal leans by atan(sqrt(2) / 255), about 0.3 degrees, and a sharp highlight
+    // amplifies that past 1/255. The oracle decoding the same texel agrees exactly.
+    const Render full = render_with("flat-full", {"--height-map", flat});
+    ASSERT_FALSE(full.frame.empty());
+    oracle::expect_agreement(full.frame,
+                             expect_panel(full.frame, 0, with_normals(full.normals, false)),
+                             "flat-full", artifact_dir(LIT_SAMPLE_ID));
+}
+
+TEST(NormalMapping, BundledMapAgreesWithTheOracle) {
+    const Render r = render_with("default", {});
+    ASSERT_FALSE(r.frame.empty());
+    ASSERT_EQ(r.normals.width, 256u);
+    // The texels lit with are 15's normal map of the bundled height map.
+    const img::Image reference =
+        normal_map_reference(read_asset(maps::kHeightMap), maps::kStrength);
+    img::Image written = img::Image::filled(256, 256, {});
+    std::memcpy(written.pixels.data(), r.normals.rgba.data(), r.normals.rgba.size());
+    const img::DiffReport d = img::diff(written, reference, 1);
+    EXPECT_EQ(d.over_tolerance, 0u) << d.describe();
+
+    const oracle::Expected mapped = expect_panel(r.frame, 0, with_normals(r.normals, false));
+    oracle::expect_agreement(r.frame, mapped, "default-mapped", artifact_dir(LIT_SAMPLE_ID));
+    // The right panel keeps the geometric normal.
+    const oracle::Expected plain = expect_panel(r.frame, 1, colour_only());
+    oracle::expect_agreement(r.frame, plain, "default-geometric", artifact_dir(LIT_SAMPLE_ID));
+    // And the map changes what the left panel shows: the oracle's plain lighting there would
+    // disagree on many pixels.
+    const oracle::Expected plain_left = expect_panel(r.frame, 0, colour_only());
+    EXPECT_GT(pixels_differing(r.frame, plain_left.image(glm::vec3(0.0f)), plain_left, 8), 2000u);
+}
+
+TEST(NormalMapping, FlippingGreenChangesTheFrame) {
+    const Render up = render_with("green-up", {});
+    const Render down = render_with("green-down", set("flip_green", true));
+    ASSERT_FALSE(up.frame.empty());
+    ASSERT_FALSE(down.frame.empty());
+    const oracle::Expected flipped = expect_panel(down.frame, 0, with_normals(down.normals, true));
+    oracle::expect_agreement(down.frame, flipped, "green-down", artifact_dir(LIT_SAMPLE_ID));
+    EXPECT_GT(pixels_differing(up.frame, down.frame, flipped, 8), 1000u)
+        << "reading green the other way should relight the bevels along v";
+    // Off, the left panel is lit with the geometric normal.
+    const img::Image off = render(LIT_SAMPLE_ID, "off", set("normal_map", false), kSize);
+    oracle::expect_agreement(off, expect_panel(off, 0, colour_only()), "off",
+                             artifact_dir(LIT_SAMPLE_ID));
+}
+
+TEST(NormalMapping, Help) {
+    expect_parameters(LIT_SAMPLE_ID,
+                      {"light_position", "shininess", "normal_map", "flip_green", "ambient_term",
+                       "diffuse_term", "specular_term"},
+                      {"N", "G", "1", "2", "3", "Left", "PageUp"});
+}
