@@ -7,6 +7,8 @@
 //   the highlight breaks up over the tile edges: the lighting equation is unchanged, only its N
 //   comes from the map. The map's normals are in tangent space (z out of the surface, x along
 //   u, y up the image); the tangent frame T, B, N of the mesh turns them into world space.
+//   The square's right half mirrors the left half's texels, so its tangent points the other
+//   way and its handedness (tangent.w) is -1: its bevels still light up on the light's side.
 //   N switches the left panel to the geometric normal; G reads the map's green channel as
 //   pointing down the image (another convention), which turns every bevel's light upside down
 //   along v. Move the light with the arrow keys to see the bevels follow it.

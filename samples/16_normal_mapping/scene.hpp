@@ -7,6 +7,7 @@
 #include "mesh.hpp"
 #include "texture.hpp"
 
+#include <cmath>
 #include <string>
 
 namespace maps {
@@ -15,9 +16,32 @@ inline lit::OrbitCamera camera() {
     return {.yaw = 0.3f, .pitch = 0.85f, .distance = 3.4f};
 }
 
-// One quad: its UVs span each map once, its tangent is +x (increasing u).
+// A square of two quads in the XZ plane (normal +Y, side 2), v running along +z. The left
+// half shows the left half of each map (u = 0 to 0.5 along +x); the right half shows the same
+// texels mirrored (u = 0.5 back to 0), as symmetric models reuse one half of their texture.
+// There the tangent, the direction of increasing u, is -x, and the handedness w = -1 keeps the
+// bitangent cross(N, T) * w pointing up the image (-z) on both halves.
 inline lit::MeshData plane() {
-    return lit::make_plane(1.0f);
+    lit::MeshData mesh;
+    for (float side : {-1.0f, 1.0f}) {
+        const uint32_t first = uint32_t(mesh.vertices.size());
+        for (float z : {-1.0f, 1.0f})
+            for (float x : {0.0f, side}) {
+                lit::Vertex v;
+                v.position = {x, 0.0f, z};
+                v.normal = {0, 1, 0};
+                v.uv = {0.5f - 0.5f * std::abs(x), 0.5f * (z + 1.0f)};
+                v.tangent = {-side, 0, 0, -side};
+                mesh.vertices.push_back(v);
+            }
+        // Counter-clockwise seen from above (+Y) on either side.
+        const uint32_t a = first, b = first + 1, c = first + 2, d = first + 3;
+        if (side < 0)
+            mesh.indices.insert(mesh.indices.end(), {a, d, c, a, b, d});
+        else
+            mesh.indices.insert(mesh.indices.end(), {a, c, d, a, d, b});
+    }
+    return mesh;
 }
 
 // Above the far left of the square: the highlight (the mirror image of the light seen from the

@@ -92,6 +92,10 @@ TEST(NormalMapping, FlatHeightMapIsPlainLighting) {
 }
 
 TEST(NormalMapping, BundledMapAgreesWithTheOracle) {
+    // The case covers both handednesses: the square's right half is mirrored (w = -1).
+    const MeshData plane = maps::plane();
+    ASSERT_TRUE(std::any_of(plane.vertices.begin(), plane.vertices.end(),
+                            [](const Vertex& v) { return v.tangent.w < 0; }));
     const Render r = render_with("default", {});
     ASSERT_FALSE(r.frame.empty());
     ASSERT_EQ(r.normals.width, 256u);
