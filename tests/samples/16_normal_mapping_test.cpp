@@ -133,6 +133,15 @@ TEST(NormalMapping, FlippingGreenChangesTheFrame) {
                              artifact_dir(LIT_SAMPLE_ID));
 }
 
+TEST(NormalMapping, BadHeightMapIsNamed) {
+    const fs::path missing = artifact_dir(LIT_SAMPLE_ID) / "no-such-height.png";
+    const RunResult r =
+        run(LIT_SAMPLE_ID, {"--headless", "--height-map", missing.string(), "--output",
+                            (artifact_dir(LIT_SAMPLE_ID) / "x.png").string()});
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_NE(r.err.find("no-such-height.png: no such file"), std::string::npos) << r.err;
+}
+
 TEST(NormalMapping, Help) {
     expect_parameters(LIT_SAMPLE_ID,
                       {"light_position", "shininess", "normal_map", "flip_green", "ambient_term",
