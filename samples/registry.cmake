@@ -17,3 +17,6 @@ lit_sample(12      texture_mapping   "Texture Mapping"             "Texture Mapp
 lit_sample(13      more_polygons     "Shaping Up, More Polygons"   "Shaping Up / More Polygons")
 lit_sample(14      baked_shadows     "Texture with Shadows"        "Ideas (cont.) / Solution")
 lit_sample(15      bump_to_normal    "Bump Map -> Normal Map"      "Bump Map -> Normal Map / Normal Map")
+lit_sample(16      normal_mapping    "Normal Mapping"              "Key: Normal / Bump Mapping Example")
+lit_sample(17      specular_map      "Specular Map"                "Specular Map")
+lit_sample(18      ambient_map       "Ambient Map"                 "Ambient Map")
