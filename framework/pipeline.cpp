@@ -84,7 +84,9 @@ Pipeline make_pipeline(const Context& ctx, const TargetFormats& formats,
 
     const std::vector<uint32_t> vert_code = read_spirv(desc.vertex);
     UniqueShaderModule vert = make_module(ctx, vert_code);
-    UniqueShaderModule frag = load_shader(ctx, desc.fragment);
+    UniqueShaderModule frag;
+    if (!desc.fragment.empty())
+        frag = load_shader(ctx, desc.fragment);
     // Entries for ids a shader does not declare are ignored, so both stages share one map.
     std::vector<VkSpecializationMapEntry> entries;
     for (uint32_t i = 0; i < desc.constants.size(); ++i)
@@ -141,6 +143,7 @@ Pipeline make_pipeline(const Context& ctx, const TargetFormats& formats,
         .polygonMode = desc.polygon,
         .cullMode = desc.cull,
         .frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE,
+        .depthBiasEnable = desc.depth_bias,
         .lineWidth = 1.0f};
     VkPipelineMultisampleStateCreateInfo multisample{
         .sType = VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO,
@@ -155,21 +158,24 @@ Pipeline make_pipeline(const Context& ctx, const TargetFormats& formats,
                           VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT};
     VkPipelineColorBlendStateCreateInfo blend{
         .sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO,
-        .attachmentCount = 1,
+        .attachmentCount = desc.color_attachment ? 1u : 0u,
         .pAttachments = &blend_attachment};
-    VkDynamicState dynamic_states[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+    std::vector<VkDynamicState> dynamic_states{VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+    if (desc.depth_bias)
+        dynamic_states.push_back(VK_DYNAMIC_STATE_DEPTH_BIAS);
     VkPipelineDynamicStateCreateInfo dynamic{
         .sType = VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO,
-        .dynamicStateCount = std::size(dynamic_states),
-        .pDynamicStates = dynamic_states};
-    VkPipelineRenderingCreateInfo rendering{.sType =
-                                                VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO,
-                                            .colorAttachmentCount = 1,
-                                            .pColorAttachmentFormats = &formats.color,
-                                            .depthAttachmentFormat = formats.depth};
+        .dynamicStateCount = uint32_t(dynamic_states.size()),
+        .pDynamicStates = dynamic_states.data()};
+    VkPipelineRenderingCreateInfo rendering{
+        .sType = VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO,
+        .colorAttachmentCount = desc.color_attachment ? 1u : 0u,
+        .pColorAttachmentFormats = desc.color_attachment ? &formats.color : nullptr,
+        .depthAttachmentFormat =
+            desc.depth_format != VK_FORMAT_UNDEFINED ? desc.depth_format : formats.depth};
     VkGraphicsPipelineCreateInfo info{.sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO,
                                       .pNext = &rendering,
-                                      .stageCount = 2,
+                                      .stageCount = desc.fragment.empty() ? 1u : 2u,
                                       .pStages = stages,
                                       .pVertexInputState = &vertex_input,
                                       .pInputAssemblyState = &assembly,

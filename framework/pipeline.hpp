@@ -29,6 +29,13 @@ struct PipelineDesc {
     // Specialization constants: constant_id i of both stages gets constants[i]. One shader then
     // makes several pipelines (e.g. one per panel), each compiled with its own value.
     std::vector<int32_t> constants;
+    // A depth-only pass (a shadow map, say): no colour attachment, and `fragment` may be empty
+    // (no fragment stage). depth_format, when set, replaces the target's depth format.
+    bool color_attachment = true;
+    VkFormat depth_format = VK_FORMAT_UNDEFINED;
+    // Depth bias on, its factors set while recording (vkCmdSetDepthBias), so they can change
+    // every frame.
+    bool depth_bias = false;
 };
 
 struct Pipeline {

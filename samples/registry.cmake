@@ -14,3 +14,5 @@ lit_sample(09      specular          "Specular Term"               "Specular Ter
 lit_sample(10      full_lighting     "Putting It All Together Again" "Putting It All Together Again")
 lit_sample(11      flat_smooth_lighting "Smooth/Flat Lighting"        "Smooth/Flat Lighting")
 lit_sample(15      bump_to_normal    "Bump Map -> Normal Map"      "Bump Map -> Normal Map / Normal Map")
+lit_sample(19      programmable_lighting "Evolution of OpenGL"       "Evolution of OpenGL")
+lit_sample(20      shadow_mapping    "Shadow Mapping"              "Summary: 'we have neglected shadow generation'")

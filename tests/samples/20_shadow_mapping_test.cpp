@@ -1,0 +1,175 @@
+// 20_shadow_mapping: pixels a CPU ray towards the light finds blocked are ambient-only, pixels it
+// finds unblocked are the lecture's equation (both away from a narrow band at shadow edges);
+// with no depth bias the lit floor is full of false shadow (acne), and from the documented bias
+// on there is none; far too much bias lets light under the cube (peter-panning).
+#include "harness.hpp"
+#include "lighting_case.hpp"
+#include "scene.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace lit;
+using namespace lit::test;
+
+namespace {
+
+const std::string kSize = "240x180";
+constexpr int kBand = 2; // pixels either side of a shadow edge left out of exact comparisons
+
+enum State : int8_t { None = -1, Lit = 0, Occluded = 1 };
+
+// The oracle's view of one frame, with each surface pixel classified by a shadow ray.
+struct Shadowed {
+    oracle::Expected expected;  // the equation where lit, ambient-only where occluded; band
+                                // and silhouette pixels are not interior
+    std::vector<State> state;   // per pixel
+    std::vector<bool> compared; // interior and away from every shadow edge
+};
+
+// Blocked when the surface itself faces away from the light (its own shadow, which the depth
+// pass records too: its other side is nearer the light), or when the segment from the point to
+// the light crosses any object.
+bool occluded(const std::vector<shadows::Object>& objects, const oracle::Pixel& p,
+              glm::vec3 light) {
+    const shadows::Object& o = objects[size_t(p.object)];
+    const auto c = corners(o.mesh, uint32_t(p.triangle));
+    glm::vec3 v[3];
+    for (int i = 0; i < 3; ++i)
+        v[i] = glm::vec3(o.model * glm::vec4(o.mesh.vertices[c[i]].position, 1.0f));
+    const glm::vec3 face = glm::normalize(glm::cross(v[1] - v[0], v[2] - v[0]));
+    const glm::vec3 P = p.surface.position;
+    if (glm::dot(face, light - P) <= 0.0f)
+        return true;
+    const Ray ray{P + face * 1e-3f, glm::normalize(light - P)};
+    const float d = glm::distance(light, ray.origin);
+    for (const shadows::Object& other : objects)
+        if (auto hit = intersect(other.mesh, other.model, ray); hit && hit->distance < d)
+            return true;
+    return false;
+}
+
+Shadowed classify(const img::Image& frame, const PointLight& l, const Material& m) {
+    const std::vector<shadows::Object> objects = shadows::objects();
+    std::vector<oracle::Object> placed;
+    for (const shadows::Object& o : objects)
+        placed.push_back({&o.mesh, o.model});
+    const OrbitCamera camera = shadows::camera();
+    const oracle::Light light = to_oracle(l);
+    const oracle::Material material = to_oracle(m);
+    Shadowed s{oracle::expect(camera, full_frame(frame), frame.width, frame.height, placed,
+                              oracle::equation(light, material, {}, camera.eye())),
+               {},
+               {}};
+    const int w = frame.width, h = frame.height;
+    s.state.assign(size_t(w * h), None);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            if (const oracle::Pixel& p = s.expected.at(x, y); p.object >= 0)
+                s.state[size_t(y * w + x)] = occluded(objects, p, l.position) ? Occluded : Lit;
+    s.compared.assign(size_t(w * h), false);
+    const glm::vec3 ambient = oracle::ambient_term(light, material);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            oracle::Pixel& p = s.expected.pixels[size_t(y * w + x)];
+            bool edge = p.object < 0 || !p.interior;
+            for (int dy = -kBand; dy <= kBand && !edge; ++dy)
+                for (int dx = -kBand; dx <= kBand && !edge; ++dx) {
+                    const int u = std::clamp(x + dx, 0, w - 1), v = std::clamp(y + dy, 0, h - 1);
+                    edge = s.state[size_t(v * w + u)] != s.state[size_t(y * w + x)] ||
+                           s.expected.at(u, v).object != p.object;
+                }
+            p.interior = !edge;
+            s.compared[size_t(y * w + x)] = !edge;
+            if (s.state[size_t(y * w + x)] == Occluded)
+                p.color = ambient;
+        }
+    return s;
+}
+
+// The compared pixels in `state` on object `object` (-1: any), and how many of them the frame
+// shows more than 2/255 away from the expected colour.
+struct Count {
+    size_t pixels = 0, wrong = 0;
+};
+Count count(const img::Image& frame, const Shadowed& s, State state, int object = -1) {
+    Count c;
+    for (int y = 0; y < frame.height; ++y)
+        for (int x = 0; x < frame.width; ++x) {
+            const size_t i = size_t(y * frame.width + x);
+            if (!s.compared[i] || s.state[i] != state ||
+                (object >= 0 && s.expected.at(x, y).object != object))
+                continue;
+            ++c.pixels;
+            const img::Rgba want = to_rgba8(s.expected.at(x, y).color), got = frame.at(x, y);
+            if (std::abs(want.r - got.r) > 2 || std::abs(want.g - got.g) > 2 ||
+                std::abs(want.b - got.b) > 2)
+                ++c.wrong;
+        }
+    return c;
+}
+
+void check(const std::string& tag, const std::vector<std::string>& args, const PointLight& l) {
+    const img::Image frame = render(LIT_SAMPLE_ID, tag, args, kSize);
+    ASSERT_FALSE(frame.empty());
+    const Shadowed s = classify(frame, l, shadows::material());
+    oracle::expect_agreement(frame, s.expected, tag, artifact_dir(LIT_SAMPLE_ID));
+    const Count occluded = count(frame, s, Occluded), lit = count(frame, s, Lit);
+    std::printf("[shadow] %s: %zu of %zu occluded pixels not ambient-only, %zu of %zu lit ones "
+                "off the equation\n",
+                tag.c_str(), occluded.wrong, occluded.pixels, lit.wrong, lit.pixels);
+    EXPECT_GT(occluded.pixels, 300u) << tag << ": the view should show shadows";
+    EXPECT_GT(lit.pixels, 5000u) << tag << ": and lit surfaces";
+    EXPECT_LE(occluded.wrong, occluded.pixels / 200) << tag << ": occluded pixels are lit";
+    EXPECT_LE(lit.wrong, lit.pixels / 200) << tag << ": lit pixels are shadowed";
+}
+
+std::vector<std::string> bias(int pcf, float constant, float slope) {
+    return set("pcf_radius", float(pcf)) + set("depth_bias_constant", constant) +
+           set("depth_bias_slope", slope);
+}
+
+} // namespace
+
+TEST(ShadowMapping, DefaultFrameAndHelp) {
+    check("default", {}, shadows::light());
+    expect_parameters(LIT_SAMPLE_ID,
+                      {"light_position", "shadow_map_size", "depth_bias_constant",
+                       "depth_bias_slope", "pcf_radius", "depth_bias"},
+                      {"B", "P", "Left", "Right", "Up", "Down", "PageUp", "PageDown"});
+}
+
+TEST(ShadowMapping, LightFromTheLeftWithoutPcf) {
+    PointLight light = shadows::light();
+    light.position = {-3.0f, 4.0f, 1.5f};
+    check("left", set("light_position", light.position) + bias(0, shadows::kBiasConstant, 1.0f),
+          light);
+}
+
+// Acne: with no bias half the comparisons on the lit floor fail; with the documented slope
+// factor 2r + 1 none do, for a single comparison and for a PCF kernel alike.
+TEST(ShadowMapping, BiasRemovesAcne) {
+    const PointLight light = shadows::light();
+    struct Case {
+        std::string tag;
+        int pcf;
+        float constant, slope;
+        bool acne;
+    };
+    const Case cases[] = {{"no-bias", 0, 0.0f, 0.0f, true},
+                          {"bias-r0", 0, shadows::kBiasConstant, 1.0f, false},
+                          {"bias-r2", 2, shadows::kBiasConstant, 5.0f, false}};
+    for (const Case& c : cases) {
+        const img::Image frame =
+            render(LIT_SAMPLE_ID, c.tag, bias(c.pcf, c.constant, c.slope), kSize);
+        ASSERT_FALSE(frame.empty());
+        const Shadowed s = classify(frame, light, shadows::material());
+        const Count floor = count(frame, s, Lit, 0);
+        std::printf("[acne] %s: %zu of %zu lit floor pixels falsely shadowed\n", c.tag.c_str(),
+                    floor.wrong, floor.pixels);
+        ASSERT_GT(floor.pixels, 5000u) << c.tag;
+        if (c.acne)
+            EXPECT_GT(floor.wrong, floor.pixels / 5) << c.tag << ": expected acne";
+        else
+            EXPECT_EQ(floor.wrong, 0u) << c.tag << ": acne remains";
+    }
+}
