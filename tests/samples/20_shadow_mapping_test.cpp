@@ -173,3 +173,26 @@ TEST(ShadowMapping, BiasRemovesAcne) {
             EXPECT_EQ(floor.wrong, 0u) << c.tag << ": acne remains";
     }
 }
+
+// Peter-panning: a bias far past the acne-free point pushes the floor's stored depth below the
+// cube's foot, so floor pixels a ray finds blocked by the cube are lit; at the default none are.
+TEST(ShadowMapping, TooMuchBiasDetachesTheShadow) {
+    const PointLight light = shadows::light();
+    size_t wrong[2] = {};
+    const float slopes[2] = {shadows::kBiasSlope, 150.0f};
+    for (int i = 0; i < 2; ++i) {
+        const std::string tag = "slope-" + text(slopes[i]);
+        const img::Image frame =
+            render(LIT_SAMPLE_ID, tag, bias(shadows::kPcfRadius, shadows::kBiasConstant, slopes[i]),
+                   kSize);
+        ASSERT_FALSE(frame.empty());
+        const Shadowed s = classify(frame, light, shadows::material());
+        const Count floor = count(frame, s, Occluded, 0);
+        std::printf("[peter-panning] %s: %zu of %zu occluded floor pixels lit\n", tag.c_str(),
+                    floor.wrong, floor.pixels);
+        ASSERT_GT(floor.pixels, 200u) << tag;
+        wrong[i] = floor.wrong;
+    }
+    EXPECT_EQ(wrong[0], 0u) << "the default bias should keep the shadow attached";
+    EXPECT_GT(wrong[1], 20u) << "a huge bias should let light into the shadows";
+}
