@@ -125,8 +125,9 @@ TEST(ProgrammableLighting, PerPixelMatchesWherePerVertexCannot) {
     EXPECT_LE(levels.size(), size_t(programmable::kBands + 4)) << "toon shading has few colours";
 
     expect_parameters(LIT_SAMPLE_ID,
-                      {"light_position", "material_diffuse", "material_specular", "shininess",
-                       "equation", "bands"},
+                      {"light_position", "light_ambient", "light_diffuse", "light_specular",
+                       "material_ambient", "material_diffuse", "material_specular", "shininess",
+                       "kc", "kl", "kq", "equation", "bands"},
                       {"E", "T", "Left", "Right", "Up", "Down", "PageUp", "PageDown"});
 }
 
@@ -154,4 +155,25 @@ TEST(ProgrammableLighting, HalfLambertWrapsPastTheTerminator) {
     }
     EXPECT_GT(dark, 2000u) << "the case should show much of the unlit side";
     EXPECT_GT(brighter, dark / 2) << "wrap lighting should reach past the terminator";
+}
+
+TEST(ProgrammableLighting, SharpHighlightWithAttenuation) {
+    PointLight l = lighting::light();
+    Material m = lighting::material();
+    l.kc = 0.5f, l.kl = 0.1f, l.kq = 0.03f;
+    l.diffuse = {0.9f, 1.0f, 0.8f};
+    m.shininess = 128.0f;
+    const img::Image frame =
+        render_case("sharp", set("kc", l.kc) + set("kl", l.kl) + set("kq", l.kq) +
+                                 set("light_diffuse", l.diffuse) + set("shininess", m.shininess));
+    ASSERT_FALSE(frame.empty());
+    const OrbitCamera camera = programmable::camera();
+    const oracle::Shader equation = oracle::equation(to_oracle(l), to_oracle(m), {}, camera.eye());
+    const std::filesystem::path artifacts = artifact_dir(LIT_SAMPLE_ID);
+    oracle::expect_agreement(
+        frame, expect_panel(frame, programmable::PerPixel, oracle::Shading::PerPixel, equation),
+        "sharp-per-pixel", artifacts);
+    oracle::expect_agreement(
+        frame, expect_panel(frame, programmable::PerVertex, oracle::Shading::PerVertex, equation),
+        "sharp-per-vertex", artifacts);
 }
