@@ -64,7 +64,8 @@ inline glm::mat4 light_view_proj(glm::vec3 light) {
 // Parameter defaults. The acne-free point: a sample of the map is taken up to half a texel
 // from where the depth pass evaluated the depth, and PCF reaches r texels further, so a
 // surface sloped by m (depth per texel) needs a bias of about (2r + 1) m: slope factor
-// 2r + 1, plus a few units of constant bias for rounding.
+// 2r + 1, plus a few units of constant bias for rounding. That bounds the worst case; less
+// often suffices.
 inline constexpr int kMapSize = 1024, kMaxMapSize = 2048;
 inline constexpr int kPcfRadius = 1;
 inline constexpr float kBiasConstant = 4.0f;
