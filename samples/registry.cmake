@@ -20,3 +20,5 @@ lit_sample(15      bump_to_normal    "Bump Map -> Normal Map"      "Bump Map -> 
 lit_sample(16      normal_mapping    "Normal Mapping"              "Key: Normal / Bump Mapping Example")
 lit_sample(17      specular_map      "Specular Map"                "Specular Map")
 lit_sample(18      ambient_map       "Ambient Map"                 "Ambient Map")
+lit_sample(19      programmable_lighting "Evolution of OpenGL"       "Evolution of OpenGL")
+lit_sample(20      shadow_mapping    "Shadow Mapping"              "Summary: 'we have neglected shadow generation'")
