@@ -36,10 +36,12 @@ public:
 
     void setup(lit::Renderer& renderer) override {
         // Every tessellation is built up front, so `segments` can change while the window runs.
+        // docs:begin spheres
         for (size_t i = 0; i < more_polygons::kSegments.size(); ++i)
             spheres_[i] = renderer.mesh(more_polygons::sphere(more_polygons::kSegments[i]));
         pipeline_ = renderer.pipeline(
             {.vertex = "13_more_polygons.vert", .fragment = "11_smooth_lighting.frag"});
+        // docs:end spheres
     }
 
     void draw(lit::Frame& frame) override {

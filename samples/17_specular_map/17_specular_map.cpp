@@ -48,6 +48,7 @@ public:
         normal_ = lit::make_normal_map(ctx, heights, maps::kStrength);
         color_ = lit::make_texture(ctx, lit::read_image(lit::asset_dir() / maps::kColorMap),
                                    {.srgb = true});
+        // docs:begin maps
         // A data map, not a colour: its values are used as they are stored (no sRGB).
         specular_ = lit::make_texture(ctx, lit::read_image(lit::asset_dir() / maps::kSpecularMap));
         sampler_ = lit::make_sampler(ctx);
@@ -69,6 +70,7 @@ public:
                                                 .fragment = "17_specular_map.frag",
                                                 .sample_sets = {maps_.layout()},
                                                 .constants = {on}});
+        // docs:end maps
     }
 
     void draw(lit::Frame& frame) override {

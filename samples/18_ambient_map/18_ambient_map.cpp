@@ -52,6 +52,7 @@ public:
                                    {.srgb = true});
         // A data map, not a colour: its values are used as they are stored (no sRGB).
         specular_ = lit::make_texture(ctx, lit::read_image(lit::asset_dir() / maps::kSpecularMap));
+        // docs:begin maps
         ambient_ = lit::make_texture(ctx, lit::read_image(lit::asset_dir() / maps::kAmbientMap));
         sampler_ = lit::make_sampler(ctx);
         normal_sampler_ = lit::make_sampler(ctx, maps::kNormalSampler);
@@ -67,6 +68,7 @@ public:
         maps_.write_image(LIT_BINDING_NORMAL_MAP, normal_.view, normal_sampler_, layout);
         maps_.write_image(LIT_BINDING_SPECULAR_MAP, specular_.view, sampler_, layout);
         maps_.write_image(LIT_BINDING_AMBIENT_MAP, ambient_.view, sampler_, layout);
+        // docs:end maps
 
         plane_ = renderer.mesh(maps::plane());
         for (int32_t on : {0, 1})

@@ -28,6 +28,7 @@ vec3 mapped_normal(vec3 N, vec4 tangent, vec3 texel, bool green_down) {
 }
 // docs:end tbn
 
+// docs:begin with-maps
 // The lecture's equation at P with unit normal N, where the maps scale each material term per
 // texel: ambient_material x ambient_scale, diffuse_material x diffuse_scale (the colour map),
 // specular_material x specular_scale.
@@ -46,5 +47,6 @@ vec3 lighting_with_maps(Scene scene, vec3 P, vec3 N, vec3 ambient_scale, vec3 di
     return scene.terms.x * ambient + attenuation(d, scene.attenuation.xyz) *
                                          (scene.terms.y * diffuse + scene.terms.z * specular);
 }
+// docs:end with-maps
 
 #endif
