@@ -21,6 +21,28 @@ std::array<uint32_t, 3> corners(const MeshData& mesh, uint32_t triangle) {
             mesh.indices[3 * triangle + 2]};
 }
 
+std::optional<TriangleHit> intersect_triangle(const Ray& ray, glm::vec3 p0, glm::vec3 p1,
+                                              glm::vec3 p2) {
+    // Moller-Trumbore; a non-positive determinant is a back face (or one seen edge-on).
+    const glm::vec3 e1 = p1 - p0, e2 = p2 - p0;
+    const glm::vec3 p = glm::cross(ray.direction, e2);
+    const float det = glm::dot(e1, p);
+    if (det <= 1e-12f)
+        return std::nullopt;
+    const glm::vec3 s = ray.origin - p0;
+    const float u = glm::dot(s, p) / det;
+    if (u < 0 || u > 1)
+        return std::nullopt;
+    const glm::vec3 q = glm::cross(s, e1);
+    const float v = glm::dot(ray.direction, q) / det;
+    if (v < 0 || u + v > 1)
+        return std::nullopt;
+    const float d = glm::dot(e2, q) / det;
+    if (d <= 0)
+        return std::nullopt;
+    return TriangleHit{d, {1 - u - v, u, v}};
+}
+
 std::optional<Hit> intersect(const MeshData& mesh, const glm::mat4& model, const Ray& ray) {
     std::optional<Hit> best;
     const uint32_t triangles = uint32_t(mesh.indices.size() / 3);
@@ -29,25 +51,10 @@ std::optional<Hit> intersect(const MeshData& mesh, const glm::mat4& model, const
         const glm::vec3 p0 = model * glm::vec4(mesh.vertices[i0].position, 1);
         const glm::vec3 p1 = model * glm::vec4(mesh.vertices[i1].position, 1);
         const glm::vec3 p2 = model * glm::vec4(mesh.vertices[i2].position, 1);
-        // Moller-Trumbore, keeping only triangles wound counter-clockwise towards the ray
-        // (the GPU culls back faces).
-        const glm::vec3 e1 = p1 - p0, e2 = p2 - p0;
-        const glm::vec3 p = glm::cross(ray.direction, e2);
-        const float det = glm::dot(e1, p);
-        if (det <= 1e-12f)
+        const auto hit = intersect_triangle(ray, p0, p1, p2);
+        if (!hit || (best && hit->distance >= best->distance))
             continue;
-        const glm::vec3 s = ray.origin - p0;
-        const float u = glm::dot(s, p) / det;
-        if (u < 0 || u > 1)
-            continue;
-        const glm::vec3 q = glm::cross(s, e1);
-        const float v = glm::dot(ray.direction, q) / det;
-        if (v < 0 || u + v > 1)
-            continue;
-        const float d = glm::dot(e2, q) / det;
-        if (d <= 0 || (best && d >= best->distance))
-            continue;
-        best = Hit{d, t, {1 - u - v, u, v}, ray.origin + d * ray.direction};
+        best = Hit{hit->distance, t, hit->barycentric, ray.origin + hit->distance * ray.direction};
     }
     return best;
 }

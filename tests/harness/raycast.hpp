@@ -31,6 +31,16 @@ struct Hit {
     glm::vec3 position;    // world space
 };
 
+// Where `ray` meets triangle (p0, p1, p2), if the triangle faces it (counter-clockwise as seen
+// along the ray; the GPU culls back faces): the distance, and the barycentric weights of the
+// three corners.
+struct TriangleHit {
+    float distance;
+    glm::vec3 barycentric;
+};
+std::optional<TriangleHit> intersect_triangle(const Ray& ray, glm::vec3 p0, glm::vec3 p1,
+                                              glm::vec3 p2);
+
 // The nearest front-facing triangle of `mesh` placed at `model` along `ray`.
 std::optional<Hit> intersect(const MeshData& mesh, const glm::mat4& model, const Ray& ray);
 

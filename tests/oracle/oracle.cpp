@@ -169,8 +169,7 @@ private:
     std::vector<std::vector<std::pair<int, int>>> cells_; // (object, triangle)
 };
 
-// The nearest front-facing candidate along the ray (Moller-Trumbore; back faces are culled on
-// the GPU, so they are skipped here).
+// The nearest front-facing candidate along the ray.
 std::optional<RayHit> cast(const std::vector<WorldObject>& world, const Tiles& tiles,
                            const test::Ray& ray, float px, float py) {
     std::optional<RayHit> best;
@@ -178,23 +177,10 @@ std::optional<RayHit> cast(const std::vector<WorldObject>& world, const Tiles& t
         const auto& idx = world[o].object->mesh->indices;
         const auto& pos = world[o].position;
         const glm::vec3 p0 = pos[idx[3 * t]], p1 = pos[idx[3 * t + 1]], p2 = pos[idx[3 * t + 2]];
-        const glm::vec3 e1 = p1 - p0, e2 = p2 - p0;
-        const glm::vec3 p = glm::cross(ray.direction, e2);
-        const float det = glm::dot(e1, p);
-        if (det <= 1e-12f)
+        const auto hit = test::intersect_triangle(ray, p0, p1, p2);
+        if (!hit || (best && hit->distance >= best->distance))
             continue;
-        const glm::vec3 s = ray.origin - p0;
-        const float u = glm::dot(s, p) / det;
-        if (u < 0 || u > 1)
-            continue;
-        const glm::vec3 q = glm::cross(s, e1);
-        const float v = glm::dot(ray.direction, q) / det;
-        if (v < 0 || u + v > 1)
-            continue;
-        const float d = glm::dot(e2, q) / det;
-        if (d <= 0 || (best && d >= best->distance))
-            continue;
-        best = RayHit{d, o, t, {1 - u - v, u, v}};
+        best = RayHit{hit->distance, o, t, hit->barycentric};
     }
     return best;
 }
