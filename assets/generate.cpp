@@ -1,6 +1,6 @@
 // The asset generator: writes every texture and mesh the samples load, deterministically.
 //
-//   lit_assets DIR            write them into DIR (textures/, meshes/)
+//   lit_assets DIR            write them into DIR (textures/, meshes/, models/)
 //   lit_assets --check DIR    exit 1 naming each file in DIR that differs from what it would write
 //
 // Textures are procedural (integer hashes, no random state), so the same source gives the same
@@ -135,6 +135,33 @@ ImageData floor_baked_shadow() {
     });
 }
 
+// The tiles' normal map, from the height map as 15_bump_to_normal computes it (central
+// differences, clamped at the border, strength 4), in glTF's tangent space: x along u, y up the
+// image, stored as n / 2 + 0.5.
+ImageData tiles_normal() {
+    const auto height = [](int x, int y) {
+        x = std::clamp(x, 0, int(kSize) - 1);
+        y = std::clamp(y, 0, int(kSize) - 1);
+        return tile_height((x + 0.5f) / kSize, (y + 0.5f) / kSize);
+    };
+    return image([&](float, float, uint32_t x, uint32_t y) {
+        const int i = int(x), j = int(y);
+        const float du = (height(i + 1, j) - height(i - 1, j)) / 2;
+        const float dv = (height(i, j + 1) - height(i, j - 1)) / 2;
+        return glm::normalize(glm::vec3(-4.0f * du, 4.0f * dv, 1.0f)) * 0.5f + 0.5f;
+    });
+}
+
+// glTF's metallic-roughness map: roughness in green, metalness in blue. The glazed tops are
+// smooth, the bevels less so, the grout fully rough; nothing is metal.
+ImageData tiles_metallic_roughness() {
+    return image([](float u, float v, uint32_t, uint32_t) {
+        const float e = cell(u, v).edge;
+        const float roughness = e < kGrout ? 1.0f : e < kGrout + kBevel ? 0.6f : 0.2f;
+        return glm::vec3(0.0f, roughness, 0.0f);
+    });
+}
+
 struct TextureAsset {
     const char* name;
     ImageData (*make)();
@@ -160,6 +187,80 @@ const MeshAsset kMeshes[] = {{"sphere.glb", [] { return lit::make_sphere(1.0f, 4
                              {"torus.glb", [] { return lit::make_torus(0.7f, 0.3f, 48, 24); }},
                              {"slab.glb", slab}};
 
+// A cube of side 2 with its edges and corners rounded (radius kRound): each face a grid whose
+// points are pushed out from the inner box of side 2 (1 - kRound), so the faces stay flat in the
+// middle and turn smoothly into their neighbours. Every face carries the whole texture, with
+// tangents from its UVs.
+lit::MeshData rounded_box() {
+    constexpr float kRound = 0.3f;
+    constexpr int kBend = 3, kFlat = 4; // grid steps across each rounded strip and the flat part
+    // Grid coordinates along a face: the flat part evenly, the rounded strips at even angles
+    // (the strip of a face covers 45 degrees of its edge's 90).
+    std::vector<float> s;
+    for (int k = kBend; k > 0; --k)
+        s.push_back(-(1 - kRound) - kRound * std::tan(float(k) / kBend * 0.7853982f));
+    for (int k = 0; k <= kFlat; ++k)
+        s.push_back(-(1 - kRound) + 2 * (1 - kRound) * float(k) / kFlat);
+    for (int k = 1; k <= kBend; ++k)
+        s.push_back((1 - kRound) + kRound * std::tan(float(k) / kBend * 0.7853982f));
+    const uint32_t n = uint32_t(s.size());
+
+    lit::MeshData mesh;
+    // Each face: its normal, the direction of increasing u and that of increasing v (down the
+    // image). u x v = -normal on every face, so the triangles below wind counter-clockwise seen
+    // from outside.
+    const glm::vec3 faces[6][3] = {
+        {{0, 0, 1}, {1, 0, 0}, {0, -1, 0}},  {{0, 0, -1}, {-1, 0, 0}, {0, -1, 0}},
+        {{1, 0, 0}, {0, 0, -1}, {0, -1, 0}}, {{-1, 0, 0}, {0, 0, 1}, {0, -1, 0}},
+        {{0, 1, 0}, {1, 0, 0}, {0, 0, 1}},   {{0, -1, 0}, {1, 0, 0}, {0, 0, -1}}};
+    for (const auto& f : faces) {
+        const uint32_t first = uint32_t(mesh.vertices.size());
+        for (uint32_t j = 0; j < n; ++j)
+            for (uint32_t i = 0; i < n; ++i) {
+                const glm::vec3 p = f[0] + s[i] * f[1] + s[j] * f[2];
+                const glm::vec3 inner =
+                    glm::clamp(p, glm::vec3(-(1 - kRound)), glm::vec3(1 - kRound));
+                const glm::vec3 out = glm::normalize(p - inner);
+                lit::Vertex v;
+                v.position = inner + kRound * out;
+                v.normal = out;
+                v.uv = {(s[i] + 1) / 2, (s[j] + 1) / 2};
+                mesh.vertices.push_back(v);
+            }
+        for (uint32_t j = 0; j + 1 < n; ++j)
+            for (uint32_t i = 0; i + 1 < n; ++i) {
+                const uint32_t a = first + j * n + i, b = a + 1, c = a + n, d = c + 1;
+                // u right, v down the face as seen from outside: a b / c d, counter-clockwise.
+                mesh.indices.insert(mesh.indices.end(), {a, c, b, b, c, d});
+            }
+    }
+    lit::generate_tangents(mesh);
+    return mesh;
+}
+
+// The bundled glTF model: the rounded box with the tiles' four maps, beside it in models/.
+struct ModelMap {
+    const char* file;
+    ImageData (*make)();
+};
+const ModelMap kModelMaps[] = {{"tiled_box_color.png", tiles_color},
+                               {"tiled_box_normal.png", tiles_normal},
+                               {"tiled_box_metallic_roughness.png", tiles_metallic_roughness},
+                               {"tiled_box_occlusion.png", tiles_ambient}};
+constexpr const char* kModel = "tiled_box.gltf";
+
+lit::MaterialFiles model_material(const fs::path& dir) {
+    lit::MaterialFiles m;
+    m.factors.name = "tiles";
+    m.factors.metallic = 0.0f;
+    m.factors.roughness = 1.0f;
+    m.base_color = dir / kModelMaps[0].file;
+    m.normal = dir / kModelMaps[1].file;
+    m.metallic_roughness = dir / kModelMaps[2].file;
+    m.occlusion = dir / kModelMaps[3].file;
+    return m;
+}
+
 std::vector<char> bytes_of(const fs::path& p) {
     std::ifstream in(p, std::ios::binary);
     return {std::istreambuf_iterator<char>(in), {}};
@@ -171,12 +272,11 @@ int generate(const fs::path& dir, bool check) {
     fs::create_directories(dir / "meshes");
     const fs::path scratch = fs::temp_directory_path() / ("lit-assets-" + std::to_string(getpid()));
     fs::create_directories(scratch);
-    for (const TextureAsset& t : kTextures) {
-        const fs::path path = dir / "textures" / t.name;
-        const ImageData pixels = t.make();
+    fs::create_directories(dir / "models");
+    auto texture = [&](const fs::path& path, const ImageData& pixels) {
         if (!check) {
             lit::write_image(path, pixels.width, pixels.height, pixels.rgba);
-            continue;
+            return;
         }
         // Compare pixels, not bytes: another libpng may compress the same pixels differently.
         try {
@@ -190,7 +290,11 @@ int generate(const fs::path& dir, bool check) {
             std::fprintf(stderr, "%s\n", e.what());
             ++differing;
         }
-    }
+    };
+    for (const TextureAsset& t : kTextures)
+        texture(dir / "textures" / t.name, t.make());
+    for (const ModelMap& m : kModelMaps)
+        texture(dir / "models" / m.file, m.make());
     for (const MeshAsset& m : kMeshes) {
         const fs::path path = dir / "meshes" / m.name;
         const fs::path target = check ? scratch / m.name : path;
@@ -200,6 +304,22 @@ int generate(const fs::path& dir, bool check) {
             ++differing;
         }
     }
+    // The model's .gltf and .bin are compared as bytes; its maps, above, as pixels. In --check
+    // mode it is written beside copies of the maps, so its relative references are the same.
+    const fs::path model_dir = check ? scratch / "models" : dir / "models";
+    fs::create_directories(model_dir);
+    if (check)
+        for (const ModelMap& m : kModelMaps)
+            if (fs::exists(dir / "models" / m.file))
+                fs::copy_file(dir / "models" / m.file, model_dir / m.file);
+    const lit::MaterialFiles material = model_material(model_dir);
+    lit::save_gltf(model_dir / kModel, rounded_box(), "tiled_box", &material);
+    if (check)
+        for (const char* file : {kModel, "tiled_box.bin"})
+            if (bytes_of(model_dir / file) != bytes_of(dir / "models" / file)) {
+                std::fprintf(stderr, "out of date: %s\n", (dir / "models" / file).c_str());
+                ++differing;
+            }
     fs::remove_all(scratch);
     if (check && differing)
         std::fprintf(stderr,

@@ -7,6 +7,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
+#include <iterator>
 #include <tiny_gltf.h>
 
 namespace lit {
@@ -375,7 +376,9 @@ ModelData load_gltf(const fs::path& path) {
     return out;
 }
 
-void save_gltf(const fs::path& path, const MeshData& mesh, const std::string& name) {
+void save_gltf(const fs::path& path, const MeshData& mesh, const std::string& name,
+               const MaterialFiles* material) {
+    const bool binary = path.extension() == ".glb";
     tinygltf::Model model;
     tinygltf::Buffer buffer;
     auto append = [&](const void* data, size_t bytes) {
@@ -446,6 +449,58 @@ void save_gltf(const fs::path& path, const MeshData& mesh, const std::string& na
     model.accessors.push_back(indices);
     prim.indices = int(model.accessors.size() - 1);
 
+    if (material) {
+        const MaterialData& f = material->factors;
+        tinygltf::Material mat;
+        mat.name = f.name.empty() ? name : f.name;
+        mat.pbrMetallicRoughness.baseColorFactor = {f.base_color.r, f.base_color.g, f.base_color.b,
+                                                    f.base_color.a};
+        mat.pbrMetallicRoughness.metallicFactor = f.metallic;
+        mat.pbrMetallicRoughness.roughnessFactor = f.roughness;
+        // One texture per map file, referring to the file (.gltf) or to its bytes in the
+        // buffer (.glb); -1 where the material has no map.
+        auto texture = [&](const fs::path& file) {
+            if (file.empty())
+                return -1;
+            tinygltf::Image image;
+            if (binary) {
+                std::ifstream in(file, std::ios::binary);
+                const std::vector<char> bytes{std::istreambuf_iterator<char>(in), {}};
+                if (!in && !in.eof())
+                    throw Error("cannot read " + file.string());
+                if (bytes.empty())
+                    throw Error("cannot read " + file.string() + ": missing or empty");
+                tinygltf::BufferView view;
+                view.buffer = 0;
+                view.byteOffset = append(bytes.data(), bytes.size());
+                view.byteLength = bytes.size();
+                buffer.data.resize((buffer.data.size() + 3) / 4 * 4); // keep views aligned
+                model.bufferViews.push_back(view);
+                image.bufferView = int(model.bufferViews.size() - 1);
+                image.mimeType = file.extension() == ".jpg" ? "image/jpeg" : "image/png";
+            } else {
+                image.uri = fs::relative(file, path.parent_path()).generic_string();
+            }
+            model.images.push_back(image);
+            tinygltf::Texture t;
+            t.source = int(model.images.size() - 1);
+            model.textures.push_back(t);
+            return int(model.textures.size() - 1);
+        };
+        mat.pbrMetallicRoughness.baseColorTexture.index = texture(material->base_color);
+        mat.pbrMetallicRoughness.metallicRoughnessTexture.index =
+            texture(material->metallic_roughness);
+        mat.normalTexture.index = texture(material->normal);
+        mat.normalTexture.scale = f.normal_scale;
+        mat.occlusionTexture.index = texture(material->occlusion);
+        mat.occlusionTexture.strength = f.occlusion_strength;
+        model.materials.push_back(mat);
+        prim.material = 0;
+    }
+    // A .gltf with a material keeps its buffer beside it, as models made to be edited do.
+    const bool external_buffer = material && !binary;
+    if (external_buffer)
+        buffer.uri = path.stem().string() + ".bin";
     model.buffers.push_back(std::move(buffer));
     tinygltf::Mesh m;
     m.name = name;
@@ -462,9 +517,13 @@ void save_gltf(const fs::path& path, const MeshData& mesh, const std::string& na
     model.asset.version = "2.0";
     model.asset.generator = "lit asset generator";
 
-    const bool binary = path.extension() == ".glb";
     tinygltf::TinyGLTF gltf;
-    if (!gltf.WriteGltfSceneToFile(&model, path.string(), true, true, !binary, binary))
+    // Images are never re-encoded: a .gltf refers to the files as they are, a .glb holds their
+    // bytes. A writer that declines keeps each image's uri.
+    gltf.SetImageWriter([](const std::string*, const std::string*, const tinygltf::Image*, bool,
+                           std::string*, void*) { return false; },
+                        nullptr);
+    if (!gltf.WriteGltfSceneToFile(&model, path.string(), true, !external_buffer, !binary, binary))
         throw Error("cannot write model " + path.string());
 }
 

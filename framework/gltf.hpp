@@ -49,9 +49,19 @@ struct ModelData {
 // (missing, truncated, malformed JSON, a missing buffer, no triangles at all).
 ModelData load_gltf(const std::filesystem::path& path);
 
-// Writes `mesh` as a .gltf (buffers embedded) or .glb, by extension: positions, normals, UVs,
-// tangents and indices. Used by the asset generator.
-void save_gltf(const std::filesystem::path& path, const MeshData& mesh, const std::string& name);
+// A material to save with a mesh: its factors (texture indices ignored) and its maps as image
+// files; an empty path means no map.
+struct MaterialFiles {
+    MaterialData factors;
+    std::filesystem::path base_color, metallic_roughness, normal, occlusion;
+};
+
+// Writes `mesh` as a .gltf or .glb, by extension: positions, normals, UVs, tangents and indices,
+// and `material` when given. A .gltf without a material embeds its buffer; with one, it refers
+// to <stem>.bin beside it and to the map files by their paths relative to it (they must be in
+// or below its directory). A .glb embeds everything, the maps' file bytes included.
+void save_gltf(const std::filesystem::path& path, const MeshData& mesh, const std::string& name,
+               const MaterialFiles* material = nullptr);
 
 // Per-vertex tangents from UV derivatives, orthogonalised against the normal (Gram-Schmidt), with
 // the handedness in w as lit::Vertex::tangent defines it.
