@@ -3,6 +3,8 @@
 // decoded x and y, roughness in green, occlusion in red with its strength) to the lecture's
 // equation; each map, and each switch, changes what it should. The .glb form of the model, with
 // its maps embedded, renders the same frame, and a moved, hundredfold model is framed the same.
+// Broken models, written here at test time, either render with the documented fallback (which
+// the oracle reproduces) or end with a one-line error naming the file.
 #include "cpu_texture.hpp"
 #include "gltf.hpp"
 #include "lighting_case.hpp"
@@ -12,6 +14,7 @@
 #include <fstream>
 #include <gtest/gtest.h>
 #include <optional>
+#include <sstream>
 
 using namespace lit;
 using namespace lit::test;
@@ -229,6 +232,184 @@ TEST(GltfModel, MovedAndScaledModelIsFramedTheSame) {
     const img::Image original = render(LIT_SAMPLE_ID, "default", {}, kSize);
     const img::DiffReport d = img::diff(frame, original, 2);
     EXPECT_LT(d.over_tolerance, size_t(frame.width * frame.height) / 200) << d.describe();
+}
+
+// ---------------------------------------------------------------------------------------------
+// Broken models: a square written by hand here, so each lacks exactly what the case says.
+
+// The square facing +z, side 2, v down the image, wound counter-clockwise from the front.
+MeshData square() {
+    MeshData m;
+    const glm::vec2 corners[4] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+    for (glm::vec2 c : corners) {
+        Vertex v;
+        v.position = {c.x, c.y, 0.0f};
+        v.normal = {0, 0, 1};
+        v.uv = {(c.x + 1) / 2, (1 - c.y) / 2};
+        v.tangent = {1, 0, 0, 1};
+        m.vertices.push_back(v);
+    }
+    m.indices = {0, 1, 2, 0, 2, 3};
+    return m;
+}
+
+struct SquareFile {
+    bool normals = true, uvs = true;
+    std::string texture = "color.png"; // the base colour map's uri, beside the file
+};
+
+// Writes <dir>/<name>.gltf and <name>.bin: the square, with a material whose base colour map is
+// `texture` and whose roughness is 0.4.
+fs::path write_square(const std::string& name, const SquareFile& file) {
+    const fs::path dir = artifact_dir(LIT_SAMPLE_ID) / "broken";
+    fs::create_directories(dir);
+    fs::copy_file(asset("models/tiled_box_color.png"), dir / "color.png",
+                  fs::copy_options::overwrite_existing);
+    const MeshData m = square();
+    std::vector<float> data;
+    for (const Vertex& v : m.vertices)
+        data.insert(data.end(), {v.position.x, v.position.y, v.position.z});
+    for (const Vertex& v : m.vertices)
+        data.insert(data.end(), {v.normal.x, v.normal.y, v.normal.z});
+    for (const Vertex& v : m.vertices)
+        data.insert(data.end(), {v.uv.x, v.uv.y});
+    std::vector<uint16_t> indices(m.indices.begin(), m.indices.end());
+    {
+        std::ofstream bin(dir / (name + ".bin"), std::ios::binary);
+        bin.write(reinterpret_cast<const char*>(data.data()), std::streamsize(data.size() * 4));
+        bin.write(reinterpret_cast<const char*>(indices.data()), 12);
+    }
+    std::string attributes = R"("POSITION": 0)";
+    if (file.normals)
+        attributes += R"(, "NORMAL": 1)";
+    if (file.uvs)
+        attributes += R"(, "TEXCOORD_0": 2)";
+    std::ofstream(dir / (name + ".gltf")) << R"({
+  "asset": {"version": "2.0"},
+  "scene": 0,
+  "scenes": [{"nodes": [0]}],
+  "nodes": [{"mesh": 0}],
+  "meshes": [{"primitives": [{"attributes": {)"
+                                          << attributes << R"(}, "indices": 3, "material": 0}]}],
+  "materials": [{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0},
+                 "metallicFactor": 0.0, "roughnessFactor": 0.4}}],
+  "textures": [{"source": 0}],
+  "images": [{"uri": ")" << file.texture << R"("}],
+  "buffers": [{"uri": ")" << name << R"(.bin", "byteLength": 140}],
+  "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 48},
+                  {"buffer": 0, "byteOffset": 48, "byteLength": 48},
+                  {"buffer": 0, "byteOffset": 96, "byteLength": 32},
+                  {"buffer": 0, "byteOffset": 128, "byteLength": 12}],
+  "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3",
+                 "min": [-1, -1, 0], "max": [1, 1, 0]},
+                {"bufferView": 1, "componentType": 5126, "count": 4, "type": "VEC3"},
+                {"bufferView": 2, "componentType": 5126, "count": 4, "type": "VEC2"},
+                {"bufferView": 3, "componentType": 5123, "count": 6, "type": "SCALAR"}]
+}
+)";
+    return dir / (name + ".gltf");
+}
+
+// The sample's stderr lines that are its warnings.
+std::vector<std::string> warnings(const std::string& err) {
+    std::vector<std::string> out;
+    std::istringstream in(err);
+    for (std::string line; std::getline(in, line);)
+        if (line.rfind(std::string(LIT_SAMPLE_ID) + ": warning: ", 0) == 0)
+            out.push_back(line);
+    return out;
+}
+
+bool has_warning(const std::vector<std::string>& lines, const std::string& text) {
+    return std::any_of(lines.begin(), lines.end(),
+                       [&](const std::string& l) { return l.find(text) != std::string::npos; });
+}
+
+// Renders the broken model (any validation message or crash fails), checks the warning it must
+// print, and compares the frame with the oracle's square lit with the maps that remain.
+void expect_fallback(const std::string& name, const SquareFile& file, const std::string& warning,
+                     bool base_color_map) {
+    const fs::path path = write_square(name, file);
+    const fs::path output = artifact_dir(LIT_SAMPLE_ID) / (name + ".ppm");
+    // Exit 0 also means no validation message (that would be exit 3).
+    const RunResult r = run(LIT_SAMPLE_ID, {"--headless", "--validation", "--size", kSize,
+                                            "--output", output.string(), "--model", path.string()});
+    ASSERT_EQ(r.exit_code, 0) << r.command << "\n" << r.err;
+    const std::vector<std::string> lines = warnings(r.err);
+    EXPECT_TRUE(has_warning(lines, warning)) << "no warning \"" << warning << "\" in:\n" << r.err;
+    const img::Image frame = img::load(output);
+
+    // The oracle's square is the test's own, with what the file left out filled in as glTF
+    // says: the flat normal +z (the square is flat anyway), and no maps without coordinates.
+    ModelData data;
+    data.parts.push_back({square(), 0});
+    MaterialData material;
+    material.metallic = 0.0f;
+    material.roughness = 0.4f;
+    if (base_color_map) {
+        material.base_color_texture = 0;
+        data.images.push_back(read_image(asset("models/tiled_box_color.png")));
+    }
+    data.materials.push_back(material);
+    oracle::expect_agreement(frame, expect_model(frame, data, {-1, -1, 0}, {1, 1, 0}), name,
+                             artifact_dir(LIT_SAMPLE_ID));
+}
+
+TEST(GltfModel, NoNormalsRendersWithFlatNormals) {
+    expect_fallback("no-normals", {.normals = false}, "no normals: flat normals were computed",
+                    true);
+}
+
+TEST(GltfModel, NoTextureCoordinatesRendersWithoutMaps) {
+    expect_fallback("no-uvs", {.uvs = false}, "no texture coordinates: its textures are ignored",
+                    false);
+}
+
+TEST(GltfModel, MissingTextureFileFallsBackToItsFactor) {
+    expect_fallback("missing-texture", {.texture = "no_such_map.png"},
+                    "texture no_such_map.png is missing", false);
+}
+
+// The file is named on the one line of the error, and the run ends with exit 1.
+void expect_error(const fs::path& path, const std::string& why) {
+    const RunResult r = run(
+        LIT_SAMPLE_ID, {"--headless", "--validation", "--size", "64x48", "--model", path.string()});
+    EXPECT_EQ(r.exit_code, 1) << r.command << "\n" << r.err;
+    std::string err = r.err;
+    while (!err.empty() && err.back() == '\n')
+        err.pop_back();
+    EXPECT_EQ(err.find('\n'), std::string::npos) << "not one line:\n" << r.err;
+    EXPECT_NE(err.find(path.string()), std::string::npos) << "does not name the file: " << err;
+    EXPECT_NE(err.find(why), std::string::npos) << "does not say \"" << why << "\": " << err;
+}
+
+TEST(GltfModel, TruncatedGlbIsAnError) {
+    const fs::path whole = artifact_dir(LIT_SAMPLE_ID) / "broken" / "whole.glb";
+    fs::create_directories(whole.parent_path());
+    save_gltf(whole, square(), "square");
+    std::ifstream in(whole, std::ios::binary);
+    const std::vector<char> bytes{std::istreambuf_iterator<char>(in), {}};
+    ASSERT_GT(bytes.size(), 100u);
+    const fs::path cut = whole.parent_path() / "truncated.glb";
+    std::ofstream(cut, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size() / 2));
+    expect_error(cut, "cannot read model");
+}
+
+TEST(GltfModel, MissingBufferFileIsAnError) {
+    const fs::path path = write_square("no-bin", {});
+    fs::remove(path.parent_path() / "no-bin.bin");
+    expect_error(path, "cannot read model");
+}
+
+TEST(GltfModel, MalformedJsonIsAnError) {
+    const fs::path path = artifact_dir(LIT_SAMPLE_ID) / "broken" / "malformed.gltf";
+    fs::create_directories(path.parent_path());
+    std::ofstream(path) << R"({"asset": {"version": "2.0"}, "meshes": [{"primitives": )";
+    expect_error(path, "cannot read model");
+}
+
+TEST(GltfModel, MissingModelFileIsAnError) {
+    expect_error(artifact_dir(LIT_SAMPLE_ID) / "no_such_model.glb", "no such file");
 }
 
 TEST(GltfModel, Help) {
