@@ -91,7 +91,7 @@ add_test(NAME loaders_test COMMAND loaders_test)
 
 add_executable(soak_test soak_test.cpp)
 target_link_libraries(soak_test PRIVATE lit_harness GTest::gtest_main)
-add_dependencies(soak_test 15_bump_to_normal)
+add_dependencies(soak_test 21_gltf_model)
 add_test(NAME soak_test COMMAND soak_test)
 set_tests_properties(soak_test PROPERTIES ENVIRONMENT "${LIT_TEST_ENVIRONMENT}" LABELS "soak"
     TIMEOUT 600)

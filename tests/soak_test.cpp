@@ -1,6 +1,7 @@
-// Soak: thousands of frames of the busiest sample (a compute pass, its barriers and two draws
-// per frame) with validation on. After warm-up, resident memory may not grow by a MiB, and the
-// framework's count of live Vulkan objects may not grow at all.
+// Soak: thousands of frames of the most complex sample (a loaded glTF model, four maps and a
+// uniform block per material, updated every frame) with validation on. After warm-up, resident
+// memory may not grow by a MiB, and the framework's count of live Vulkan objects may not grow at
+// all.
 #include "harness.hpp"
 
 #include <gtest/gtest.h>
@@ -10,8 +11,8 @@ using namespace lit::test;
 
 TEST(Soak, FiveThousandFramesHoldMemoryAndObjectsSteady) {
     const std::string out = (artifact_dir("soak") / "last.ppm").string();
-    const RunResult r = run("15_bump_to_normal", {"--headless", "--validation", "--size", "64x64",
-                                                  "--frames", "5000", "--stats", "--output", out});
+    const RunResult r = run("21_gltf_model", {"--headless", "--validation", "--size", "64x64",
+                                              "--frames", "5000", "--stats", "--output", out});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(r.err.find("validation"), std::string::npos) << r.err;
     std::smatch m;
