@@ -7,7 +7,7 @@ target_link_libraries(lit_assets PRIVATE lit_framework)
 
 add_custom_target(assets
     COMMAND lit_assets ${CMAKE_CURRENT_SOURCE_DIR}
-    COMMENT "Writing assets/textures and assets/meshes")
+    COMMENT "Writing assets/textures, assets/meshes and assets/models")
 if(LIT_BUILD_TESTS)
     add_test(NAME assets_current COMMAND lit_assets --check ${CMAKE_CURRENT_SOURCE_DIR})
 endif()

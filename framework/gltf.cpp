@@ -466,8 +466,6 @@ void save_gltf(const fs::path& path, const MeshData& mesh, const std::string& na
             if (binary) {
                 std::ifstream in(file, std::ios::binary);
                 const std::vector<char> bytes{std::istreambuf_iterator<char>(in), {}};
-                if (!in && !in.eof())
-                    throw Error("cannot read " + file.string());
                 if (bytes.empty())
                     throw Error("cannot read " + file.string() + ": missing or empty");
                 tinygltf::BufferView view;

@@ -199,6 +199,48 @@ TEST(GltfLoader, TextFormatRoundTrips) {
     EXPECT_NEAR(model.bounds_min.y, -0.3f, 1e-5f);
 }
 
+// A material saved with its maps comes back with the same factors and pixels: as files beside a
+// .gltf (with its buffer in a .bin), and as bytes inside a .glb.
+TEST(GltfLoader, MaterialsRoundTripInBothForms) {
+    fs::copy_file(kAssets / "textures" / "uv_checker.png", scratch("map_color.png"),
+                  fs::copy_options::overwrite_existing);
+    fs::copy_file(kAssets / "textures" / "tiles_ambient.png", scratch("map_occlusion.png"),
+                  fs::copy_options::overwrite_existing);
+    MaterialFiles files;
+    files.factors.base_color = {0.5f, 0.25f, 1.0f, 1.0f};
+    files.factors.metallic = 0.0f;
+    files.factors.roughness = 0.75f;
+    files.factors.occlusion_strength = 0.5f;
+    files.base_color = scratch("map_color.png");
+    files.occlusion = scratch("map_occlusion.png");
+    const ImageData color = read_image(files.base_color);
+    const ImageData occlusion = read_image(files.occlusion);
+    for (const char* name : {"material.gltf", "material.glb"}) {
+        const fs::path path = scratch(name);
+        fs::remove(scratch("material.bin"));
+        save_gltf(path, make_cube(1.0f), "cube", &files);
+        EXPECT_EQ(fs::exists(scratch("material.bin")), path.extension() == ".gltf") << name;
+        const ModelData model = load_gltf(path);
+        EXPECT_TRUE(model.warnings.empty()) << name << ": " << model.warnings[0];
+        ASSERT_EQ(model.materials.size(), 1u) << name;
+        const MaterialData& m = model.materials[0];
+        EXPECT_EQ(m.base_color, files.factors.base_color) << name;
+        EXPECT_EQ(m.metallic, 0.0f) << name;
+        EXPECT_EQ(m.roughness, 0.75f) << name;
+        EXPECT_EQ(m.occlusion_strength, 0.5f) << name;
+        EXPECT_EQ(m.normal_texture, -1) << name;
+        EXPECT_EQ(m.metallic_roughness_texture, -1) << name;
+        ASSERT_GE(m.base_color_texture, 0) << name;
+        ASSERT_GE(m.occlusion_texture, 0) << name;
+        EXPECT_EQ(model.images[size_t(m.base_color_texture)]->rgba, color.rgba) << name;
+        EXPECT_EQ(model.images[size_t(m.occlusion_texture)]->rgba, occlusion.rgba) << name;
+        EXPECT_EQ(model.parts.at(0).material, 0) << name;
+    }
+    // The .gltf refers to its maps by relative paths, so it moves with them.
+    EXPECT_NE(read_file(scratch("material.gltf")).find(R"("uri": "map_color.png")"),
+              std::string::npos);
+}
+
 TEST(GltfLoader, MissingAttributesAreMadeUpAndReported) {
     const fs::path path = scratch("bare.gltf");
     write_file(path, triangle_gltf(false));
