@@ -4,10 +4,11 @@
 // What to look at: a rounded box of tiles from a glTF 2.0 file, with the four maps of 16, 17
 //   and 18 at once: base colour (the diffuse material), a normal map (the bevels catch the
 //   light though the box's faces are flat), roughness as the specular map (the glaze shines,
-//   the grout does not) and occlusion as the ambient map (the grout stays darker where the
-//   direct light does not reach). The equation is the lecture's; glTF only supplies the maps.
-//   N, S and O switch the normal, specular and occlusion maps off to compare; 2 and 3 switch
-//   the diffuse and specular terms off to see the ambient term and its occlusion alone.
+//   the grout does not) and occlusion as the ambient map (the grout stays darker in the
+//   ambient light, which the tiles around it shade). The equation is the lecture's; glTF
+//   only supplies the maps. N, S and O switch the normal, specular and occlusion maps off to
+//   compare; 2 and 3 switch the diffuse and specular terms off to see the ambient term and its
+//   occlusion alone.
 //   --model PATH lights any glTF 2.0 file the same way, framed by its bounds; what a file
 //   lacks (normals, texture coordinates, tangents, maps) is made up and named on stderr.
 // See also: shaders/21_gltf_model.frag, framework/gltf.hpp, 16_normal_mapping,
