@@ -287,6 +287,8 @@ ModelData load_gltf(const fs::path& path) {
     std::error_code ec;
     if (!fs::exists(path, ec))
         throw Error("cannot read model " + what + ": no such file");
+    if (fs::is_directory(path, ec))
+        throw Error("cannot read model " + what + ": it is a directory");
     if (fs::file_size(path, ec) == 0)
         throw Error("cannot read model " + what + ": the file is empty");
 

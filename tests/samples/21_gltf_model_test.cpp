@@ -410,6 +410,7 @@ TEST(GltfModel, MalformedJsonIsAnError) {
 
 TEST(GltfModel, MissingModelFileIsAnError) {
     expect_error(artifact_dir(LIT_SAMPLE_ID) / "no_such_model.glb", "no such file");
+    expect_error(artifact_dir(LIT_SAMPLE_ID), "it is a directory");
 }
 
 TEST(GltfModel, Help) {
