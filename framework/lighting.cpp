@@ -50,4 +50,10 @@ void add_switch(Params& params, int key, const std::string& name, bool& on,
     });
 }
 
+void add_term_switches(Params& params, Terms& terms) {
+    add_switch(params, '1', "ambient_term", terms.ambient, "the ambient term on or off");
+    add_switch(params, '2', "diffuse_term", terms.diffuse, "the diffuse term on or off");
+    add_switch(params, '3', "specular_term", terms.specular, "the specular term on or off");
+}
+
 } // namespace lit

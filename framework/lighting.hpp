@@ -45,4 +45,8 @@ void bind_light_keys(Params& params, glm::vec3& position, float step = 0.25f);
 void add_switch(Params& params, int key, const std::string& name, bool& on,
                 const std::string& help);
 
+// The three term switches of the full equation: ambient_term, diffuse_term and specular_term on
+// keys 1, 2 and 3.
+void add_term_switches(Params& params, Terms& terms);
+
 } // namespace lit

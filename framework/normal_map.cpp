@@ -1,6 +1,7 @@
 #include "normal_map.hpp"
 
 #include "descriptors.hpp"
+#include "paths.hpp"
 #include "pipeline.hpp"
 #include "texture.hpp"
 
@@ -11,6 +12,7 @@ Image make_normal_map(const Context& ctx, const ImageData& heights, float streng
     const Image height = make_texture(ctx, heights, {.mipmaps = false});
     Image normal =
         make_image(ctx, {.extent = {heights.width, heights.height},
+                         .format = kNormalMapFormat,
                          .usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
                                   VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
     const UniqueSampler sampler = make_sampler(ctx, {.use_mipmaps = false});
@@ -46,6 +48,29 @@ Image make_normal_map(const Context& ctx, const ImageData& heights, float streng
                       .new_layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
     });
     return normal;
+}
+
+void NormalMapOptions::declare(Params& params) {
+    params.option("--height-map", "PATH", height_path_,
+                  "height map the normal map is computed from (red channel)");
+    params.option("--output-normal-map", "PATH", output_path_,
+                  "write the normal map the sample lights with there");
+}
+
+Image NormalMapOptions::make(const Context& ctx, float strength) const {
+    if (!output_path_.empty())
+        check_writable(output_path_);
+    const ImageData heights =
+        read_image(height_path_.empty() ? asset_dir() / default_heights_
+                                        : std::filesystem::path(height_path_));
+    return make_normal_map(ctx, heights, strength);
+}
+
+void NormalMapOptions::write(const Context& ctx, const Image& normals) const {
+    if (output_path_.empty())
+        return;
+    const ImageData texels = download(ctx, normals, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+    write_image(output_path_, texels.width, texels.height, texels.rgba);
 }
 
 } // namespace lit

@@ -1,7 +1,9 @@
 #include "texture.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <glm/gtc/packing.hpp>
 
 namespace lit {
 
@@ -94,8 +96,10 @@ Image make_texture(const Context& ctx, const ImageData& pixels, const TextureDes
 ImageData download(const Context& ctx, const Image& image, VkImageLayout layout) {
     const VkExtent2D extent = image.desc.extent;
     ImageData out{extent.width, extent.height, {}};
-    Buffer buffer = make_host_buffer(ctx, VkDeviceSize(extent.width) * extent.height * 4,
-                                     VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+    const bool half = image.desc.format == VK_FORMAT_R16G16B16A16_SFLOAT;
+    const VkDeviceSize texels = VkDeviceSize(extent.width) * extent.height;
+    Buffer buffer =
+        make_host_buffer(ctx, texels * (half ? 8 : 4), VK_BUFFER_USAGE_TRANSFER_DST_BIT);
     ctx.submit_now([&](VkCommandBuffer cmd) {
         // Whatever wrote the image before (any stage), the copy comes after it.
         barrier(cmd, {.image = image,
@@ -127,8 +131,17 @@ ImageData download(const Context& ctx, const Image& image, VkImageLayout layout)
                              .pMemoryBarriers = &to_host};
         vkCmdPipelineBarrier2(cmd, &dep);
     });
-    const auto* bytes = static_cast<const uint8_t*>(buffer.mapped);
-    out.rgba.assign(bytes, bytes + buffer.size);
+    if (!half) {
+        const auto* bytes = static_cast<const uint8_t*>(buffer.mapped);
+        out.rgba.assign(bytes, bytes + buffer.size);
+        return out;
+    }
+    const auto* halves = static_cast<const uint16_t*>(buffer.mapped);
+    out.rgba.resize(texels * 4);
+    for (size_t i = 0; i < out.rgba.size(); ++i) {
+        const float c = std::clamp(glm::unpackHalf1x16(halves[i]), 0.0f, 1.0f);
+        out.rgba[i] = uint8_t(std::lround(c * 255.0f));
+    }
     return out;
 }
 

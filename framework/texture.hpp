@@ -27,9 +27,10 @@ struct TextureDesc {
 // A shader-readable image in SHADER_READ_ONLY_OPTIMAL layout.
 Image make_texture(const Context& ctx, const ImageData& pixels, const TextureDesc& desc = {});
 
-// Copies mip level 0 of an RGBA8 image back to the CPU, for a sample that writes a computed
-// texture out. One-off work after the frames: it waits for the device. `layout` is the image's
-// layout now, and it is left in it.
+// Copies mip level 0 of an RGBA8 or RGBA16F image back to the CPU as 8-bit RGBA (16-bit floats
+// clamped to [0, 1] and rounded to the nearest of 255 steps, as an 8-bit UNORM store would), for
+// a sample that writes a computed texture out. One-off work after the frames: it waits for the
+// device. `layout` is the image's layout now, and it is left in it.
 ImageData download(const Context& ctx, const Image& image, VkImageLayout layout);
 
 } // namespace lit

@@ -1,10 +1,11 @@
 #version 460
 // A height map's tangent-space normal map: central differences of the heights, clamped at the
-// image's edges, encoded as n / 2 + 0.5.
+// image's edges, encoded as n / 2 + 0.5 (in 16-bit floats, lit::kNormalMapFormat, so that 0.5
+// is exact).
 
 layout(local_size_x = 8, local_size_y = 8) in; // bump_to_normal::kGroup
 layout(set = 0, binding = 0) uniform sampler2D height_map;
-layout(set = 0, binding = 1, rgba8) uniform writeonly image2D normal_map;
+layout(set = 0, binding = 1, rgba16f) uniform writeonly image2D normal_map;
 layout(push_constant) uniform Push { float strength; };
 
 // Height at a texel; outside the image, the nearest edge texel's (clamp to edge).

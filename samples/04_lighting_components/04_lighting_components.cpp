@@ -36,10 +36,7 @@ public:
                          "specular_material: the surface's specular colour");
         params.add("shininess", material_.shininess, 1.0f, 512.0f,
                    "specular exponent: the larger, the smaller the highlight");
-        lit::add_switch(params, '1', "ambient_term", terms_.ambient, "the ambient term on or off");
-        lit::add_switch(params, '2', "diffuse_term", terms_.diffuse, "the diffuse term on or off");
-        lit::add_switch(params, '3', "specular_term", terms_.specular,
-                        "the specular term on or off");
+        lit::add_term_switches(params, terms_);
         lit::bind_light_keys(params, light_.position);
     }
 

@@ -39,10 +39,7 @@ public:
         params.add("kc", light_.kc, 0.05f, 10.0f, "constant attenuation (> 0: a finite factor)");
         params.add("kl", light_.kl, 0.0f, 10.0f, "linear attenuation");
         params.add("kq", light_.kq, 0.0f, 10.0f, "quadratic attenuation");
-        lit::add_switch(params, '1', "ambient_term", terms_.ambient, "the ambient term on or off");
-        lit::add_switch(params, '2', "diffuse_term", terms_.diffuse, "the diffuse term on or off");
-        lit::add_switch(params, '3', "specular_term", terms_.specular,
-                        "the specular term on or off");
+        lit::add_term_switches(params, terms_);
         lit::add_switch(params, 'A', "attenuation", terms_.attenuation,
                         "the attenuation factor on, or off (factor 1)");
         lit::bind_light_keys(params, light_.position);

@@ -13,6 +13,7 @@
 // converts a height map of your own.
 #include "app.hpp"
 #include "image_io.hpp"
+#include "normal_map.hpp"
 #include "scene.hpp"
 #include "texture.hpp"
 
@@ -38,8 +39,10 @@ public:
                                  : std::filesystem::path(height_path_));
         // Exact texels for the compute shader: no mip levels, read with texelFetch.
         height_ = lit::make_texture(ctx, heights, {.mipmaps = false});
+        // The format make_normal_map uses for 16-18: 16-bit floats store a flat 0.5 exactly.
         normal_ =
             lit::make_image(ctx, {.extent = {heights.width, heights.height},
+                                  .format = lit::kNormalMapFormat,
                                   .usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
                                            VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
         sampler_ = lit::make_sampler(ctx, {.use_mipmaps = false});

@@ -15,6 +15,7 @@
 // See also: shaders/16_normal_mapping.frag, shaders/common/normal_mapping.glsl,
 //   15_bump_to_normal (where the map comes from), docs/16_normal_mapping.md.
 #include "app.hpp"
+#include "gltf.hpp"
 #include "image_io.hpp"
 #include "maps.h"
 #include "normal_map.hpp"
@@ -36,28 +37,21 @@ public:
                         "light the left panel with the normal map (off: the geometric normal)");
         lit::add_switch(params, 'G', "flip_green", flip_green_,
                         "read the map's green as pointing down the image, not up");
-        lit::add_switch(params, '1', "ambient_term", terms_.ambient, "the ambient term on or off");
-        lit::add_switch(params, '2', "diffuse_term", terms_.diffuse, "the diffuse term on or off");
-        lit::add_switch(params, '3', "specular_term", terms_.specular,
-                        "the specular term on or off");
+        lit::add_term_switches(params, terms_);
         lit::bind_light_keys(params, light_.position);
-        params.option("--height-map", "PATH", height_path_,
-                      "height map the normal map is computed from (red channel)");
-        params.option("--output-normal-map", "PATH", output_path_,
-                      "write the normal map the sample lights with there");
+        normal_map_options_.declare(params);
+        params.option("--model", "PATH", model_path_,
+                      "glTF model to light instead of the square (its first primitive, with its "
+                      "normals, UVs and tangents)");
     }
 
     void setup(lit::Renderer& renderer) override {
         const lit::Context& ctx = renderer.context();
-        if (!output_path_.empty())
-            lit::check_writable(output_path_);
-        const lit::ImageData heights =
-            lit::read_image(height_path_.empty() ? lit::asset_dir() / maps::kHeightMap
-                                                 : std::filesystem::path(height_path_));
         // docs:begin maps
-        // The normal map is computed once, by 15's compute shader; the colour map is authored
-        // in sRGB, so sampling it returns linear values for the lighting.
-        normal_ = lit::make_normal_map(ctx, heights, maps::kStrength);
+        // The normal map is computed once from the height map (the bundled one, or --height-map)
+        // by 15's compute shader; the colour map is authored in sRGB, so sampling it returns
+        // linear values for the lighting.
+        normal_ = normal_map_options_.make(ctx, maps::kStrength);
         color_ = lit::make_texture(ctx, lit::read_image(lit::asset_dir() / maps::kColorMap),
                                    {.srgb = true});
         // docs:end maps
@@ -74,7 +68,8 @@ public:
         maps_.write_image(LIT_BINDING_NORMAL_MAP, normal_.view, normal_sampler_,
                           VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
 
-        plane_ = renderer.mesh(maps::plane());
+        surface_ = renderer.mesh(
+            model_path_.empty() ? maps::plane() : lit::load_gltf(model_path_).parts.front().mesh);
         // One shader, one pipeline per choice of normal (a specialization constant).
         for (int32_t n : {maps::Geometric, maps::GreenUp, maps::GreenDown})
             pipelines_[n] = renderer.pipeline({.vertex = "16_normal_mapping.vert",
@@ -99,28 +94,23 @@ public:
                                     LIT_SET_SAMPLE, 1, &set, 0, nullptr);
             frame.push(pipeline, glm::mat4(1.0f),
                        float(area.extent.width) / float(area.extent.height));
-            plane_.draw(frame.cmd);
+            surface_.draw(frame.cmd);
         }
     }
 
-    void finish(const lit::Context& ctx) override {
-        if (output_path_.empty())
-            return;
-        const lit::ImageData normals =
-            lit::download(ctx, normal_, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
-        lit::write_image(output_path_, normals.width, normals.height, normals.rgba);
-    }
+    void finish(const lit::Context& ctx) override { normal_map_options_.write(ctx, normal_); }
 
 private:
     lit::PointLight light_ = maps::light();
     lit::Material material_ = maps::material();
     lit::Terms terms_;
     bool normal_map_ = true, flip_green_ = false;
-    std::string height_path_, output_path_;
+    lit::NormalMapOptions normal_map_options_{maps::kHeightMap};
+    std::string model_path_;
     lit::Image normal_, color_;
     lit::UniqueSampler sampler_, normal_sampler_;
     lit::DescriptorSets maps_;
-    lit::Mesh plane_;
+    lit::Mesh surface_;
     lit::Pipeline pipelines_[3];
 };
 

@@ -29,25 +29,14 @@ public:
                          "ambient_material: the ambient colour where the map is 1");
         lit::add_switch(params, 'M', "ambient_map", ambient_map_,
                         "scale the ambient term by the ambient map (off: the same everywhere)");
-        lit::add_switch(params, '1', "ambient_term", terms_.ambient, "the ambient term on or off");
-        lit::add_switch(params, '2', "diffuse_term", terms_.diffuse, "the diffuse term on or off");
-        lit::add_switch(params, '3', "specular_term", terms_.specular,
-                        "the specular term on or off");
+        lit::add_term_switches(params, terms_);
         lit::bind_light_keys(params, light_.position);
-        params.option("--height-map", "PATH", height_path_,
-                      "height map the normal map is computed from (red channel)");
-        params.option("--output-normal-map", "PATH", output_path_,
-                      "write the normal map the sample lights with there");
+        normal_map_options_.declare(params);
     }
 
     void setup(lit::Renderer& renderer) override {
         const lit::Context& ctx = renderer.context();
-        if (!output_path_.empty())
-            lit::check_writable(output_path_);
-        const lit::ImageData heights =
-            lit::read_image(height_path_.empty() ? lit::asset_dir() / maps::kHeightMap
-                                                 : std::filesystem::path(height_path_));
-        normal_ = lit::make_normal_map(ctx, heights, maps::kStrength);
+        normal_ = normal_map_options_.make(ctx, maps::kStrength);
         color_ = lit::make_texture(ctx, lit::read_image(lit::asset_dir() / maps::kColorMap),
                                    {.srgb = true});
         // A data map, not a colour: its values are used as they are stored (no sRGB).
@@ -89,20 +78,14 @@ public:
         plane_.draw(frame.cmd);
     }
 
-    void finish(const lit::Context& ctx) override {
-        if (output_path_.empty())
-            return;
-        const lit::ImageData normals =
-            lit::download(ctx, normal_, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
-        lit::write_image(output_path_, normals.width, normals.height, normals.rgba);
-    }
+    void finish(const lit::Context& ctx) override { normal_map_options_.write(ctx, normal_); }
 
 private:
     lit::PointLight light_ = maps::light();
     lit::Material material_ = maps::material();
     lit::Terms terms_;
     bool ambient_map_ = true;
-    std::string height_path_, output_path_;
+    lit::NormalMapOptions normal_map_options_{maps::kHeightMap};
     lit::Image normal_, color_, specular_, ambient_;
     lit::UniqueSampler sampler_, normal_sampler_;
     lit::DescriptorSets maps_;

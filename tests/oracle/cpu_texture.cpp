@@ -14,11 +14,26 @@ float srgb_to_linear(float c) {
 } // namespace
 
 CpuTexture::CpuTexture(const ImageData& pixels, bool mipmaps, bool srgb, const SamplerDesc& sampler)
-    : levels_(mipmaps ? mip_chain(pixels) : std::vector<ImageData>{pixels}), srgb_(srgb),
-      sampler_(sampler) {}
+    : sampler_(sampler) {
+    for (const ImageData& img : mipmaps ? mip_chain(pixels) : std::vector<ImageData>{pixels}) {
+        Level& level = levels_.emplace_back(Level{img.width, img.height, {}});
+        level.texels.reserve(size_t(img.width) * img.height);
+        for (size_t i = 0; i < img.rgba.size(); i += 4) {
+            const uint8_t* p = &img.rgba[i];
+            glm::vec4 c{p[0] / 255.0f, p[1] / 255.0f, p[2] / 255.0f, p[3] / 255.0f};
+            if (srgb)
+                c = {srgb_to_linear(c.r), srgb_to_linear(c.g), srgb_to_linear(c.b), c.a};
+            level.texels.push_back(c);
+        }
+    }
+}
+
+CpuTexture::CpuTexture(uint32_t width, uint32_t height, std::vector<glm::vec4> texels,
+                       const SamplerDesc& sampler)
+    : levels_{Level{width, height, std::move(texels)}}, sampler_(sampler) {}
 
 glm::vec4 CpuTexture::texel(uint32_t level, int x, int y) const {
-    const ImageData& img = levels_[level];
+    const Level& img = levels_[level];
     const int w = int(img.width), h = int(img.height);
     if (sampler_.address == VK_SAMPLER_ADDRESS_MODE_REPEAT) {
         x = ((x % w) + w) % w;
@@ -27,15 +42,11 @@ glm::vec4 CpuTexture::texel(uint32_t level, int x, int y) const {
         x = std::clamp(x, 0, w - 1);
         y = std::clamp(y, 0, h - 1);
     }
-    const uint8_t* p = &img.rgba[(size_t(y) * img.width + size_t(x)) * 4];
-    glm::vec4 c{p[0] / 255.0f, p[1] / 255.0f, p[2] / 255.0f, p[3] / 255.0f};
-    if (srgb_)
-        c = {srgb_to_linear(c.r), srgb_to_linear(c.g), srgb_to_linear(c.b), c.a};
-    return c;
+    return img.texels[size_t(y) * img.width + size_t(x)];
 }
 
 glm::vec4 CpuTexture::filtered(uint32_t level, glm::vec2 uv, VkFilter filter) const {
-    const ImageData& img = levels_[level];
+    const Level& img = levels_[level];
     const glm::vec2 size{float(img.width), float(img.height)};
     if (filter == VK_FILTER_NEAREST) {
         const glm::ivec2 i{int(std::floor(uv.x * size.x)), int(std::floor(uv.y * size.y))};

@@ -16,6 +16,10 @@ class CpuTexture {
 public:
     // As lit::make_texture(pixels, {mipmaps, srgb}) and lit::make_sampler(sampler) set it up.
     CpuTexture(const ImageData& pixels, bool mipmaps, bool srgb, const SamplerDesc& sampler = {});
+    // One level of floating-point texels (row-major, width x height), sampled as stored: as a
+    // float image such as lit::kNormalMapFormat holds them.
+    CpuTexture(uint32_t width, uint32_t height, std::vector<glm::vec4> texels,
+               const SamplerDesc& sampler = {});
 
     // texture(sampler2D, uv) in a fragment shader whose uv changes by duv_dx, duv_dy per pixel.
     glm::vec4 sample(glm::vec2 uv, glm::vec2 duv_dx, glm::vec2 duv_dy) const;
@@ -31,8 +35,12 @@ public:
 private:
     glm::vec4 filtered(uint32_t level, glm::vec2 uv, VkFilter filter) const;
 
-    std::vector<ImageData> levels_;
-    bool srgb_;
+    // Each level decoded once (8-bit to [0, 1], sRGB to linear): filtering blends decoded texels.
+    struct Level {
+        uint32_t width = 0, height = 0;
+        std::vector<glm::vec4> texels;
+    };
+    std::vector<Level> levels_;
     SamplerDesc sampler_;
 };
 

@@ -1,6 +1,8 @@
-// 16_normal_mapping: a flat height map lights the left panel exactly as the geometric normal
-// does; with the bundled map, every pixel agrees with the oracle, which decodes the same
-// normal-map texels and applies the same tangent frame; the green convention matters.
+// 16_normal_mapping: a flat height map lights the frame as the geometric normal does, within
+// 1/255, highlight included; with the bundled map, every pixel agrees with the oracle, which
+// computes the normal map from the heights itself, stores it as the GPU does (16-bit floats)
+// and applies the same tangent frame; the green convention matters.
+#include "gltf.hpp"
 #include "maps_case.hpp"
 
 #include <cstring>
@@ -16,7 +18,7 @@ const std::string kSize = "400x200"; // two 200 x 200 panels
 
 struct Render {
     img::Image frame;
-    ImageData normals; // the texels the sample lit with, as it wrote them out
+    ImageData normals; // the normal map as the sample wrote it out (8-bit, n / 2 + 0.5)
 };
 
 Render render_with(const std::string& tag, std::vector<std::string> args) {
@@ -31,12 +33,14 @@ Render render_with(const std::string& tag, std::vector<std::string> args) {
     return r;
 }
 
-// The oracle's frame of panel `panel`, lit with `maps`.
+// The oracle's frame of panel `panel`, lit with `maps`, of the square or of `mesh`.
 oracle::Expected expect_panel(const img::Image& frame, uint32_t panel,
-                              std::shared_ptr<const Maps> maps, const oracle::Terms& terms = {}) {
+                              std::shared_ptr<const Maps> maps, const oracle::Terms& terms = {},
+                              const MeshData* mesh = nullptr) {
     static const MeshData plane = maps::plane();
     const OrbitCamera camera = maps::camera();
-    return oracle::expect(camera, column(frame, panel, 2), frame.width, frame.height, {{&plane}},
+    return oracle::expect(camera, column(frame, panel, 2), frame.width, frame.height,
+                          {{mesh ? mesh : &plane}},
                           equation_with_maps(to_oracle(maps::light()), to_oracle(maps::material()),
                                              terms, camera.eye(), std::move(maps)));
 }
@@ -47,9 +51,10 @@ std::shared_ptr<Maps> colour_only() {
     return m;
 }
 
-std::shared_ptr<Maps> with_normals(const ImageData& normals, bool green_down) {
+// Lit with the oracle's normal map of the bundled height map.
+std::shared_ptr<Maps> with_normals(bool green_down) {
     auto m = colour_only();
-    m->normal = normal_map(normals);
+    m->normal = computed_normal_map(read_asset(maps::kHeightMap));
     m->green_down = green_down;
     return m;
 }
@@ -67,28 +72,26 @@ size_t pixels_differing(const img::Image& a, const img::Image& b, const oracle::
 
 TEST(NormalMapping, FlatHeightMapIsPlainLighting) {
     const std::string flat = flat_height_map(LIT_SAMPLE_ID).string();
-    const Render r = render_with("flat", std::vector<std::string>{"--height-map", flat} +
-                                             set("specular_term", false));
+    const Render r = render_with("flat", {"--height-map", flat});
     ASSERT_FALSE(r.frame.empty());
-    // The sample's map is (0.5, 0.5, 1) up to 8-bit rounding: straight out of the surface.
+    // The map written out is (0.5, 0.5, 1) in 8 bits: straight out of the surface.
     for (size_t i = 0; i < r.normals.rgba.size(); i += 4) {
         ASSERT_NEAR(r.normals.rgba[i], 127.5, 0.5);
         ASSERT_EQ(r.normals.rgba[i + 2], 255);
     }
-    // Both panels are plain lighting with the colour map, within 1/255.
+    // The whole frame, highlight included, is the frame lit with the geometric normal, within
+    // 1/255: the map the sample lights with stores 0.5 exactly, so the flat normal decodes to
+    // exactly (0, 0, 1).
+    const img::Image plain =
+        render(LIT_SAMPLE_ID, "flat-plain",
+               std::vector<std::string>{"--height-map", flat} + set("normal_map", false), kSize);
+    ASSERT_FALSE(plain.empty());
+    const img::DiffReport d = img::diff(r.frame, plain, 1);
+    EXPECT_EQ(d.over_tolerance, 0u) << d.describe();
+    // And both panels are the oracle's plain lighting with the colour map.
     for (uint32_t panel : {0u, 1u})
-        oracle::expect_agreement(
-            r.frame, expect_panel(r.frame, panel, colour_only(), {true, true, false}),
-            "flat-panel" + std::to_string(panel), artifact_dir(LIT_SAMPLE_ID), 1);
-
-    // With the highlight, the 8-bit map's one imprecision shows: 0.5 is stored as 128/255, so
-    // the decoded normal leans by atan(sqrt(2) / 255), about 0.3 degrees, and a sharp highlight
-    // amplifies that past 1/255. The oracle decoding the same texel agrees exactly.
-    const Render full = render_with("flat-full", {"--height-map", flat});
-    ASSERT_FALSE(full.frame.empty());
-    oracle::expect_agreement(full.frame,
-                             expect_panel(full.frame, 0, with_normals(full.normals, false)),
-                             "flat-full", artifact_dir(LIT_SAMPLE_ID));
+        oracle::expect_agreement(r.frame, expect_panel(r.frame, panel, colour_only()),
+                                 "flat-panel" + std::to_string(panel), artifact_dir(LIT_SAMPLE_ID));
 }
 
 TEST(NormalMapping, BundledMapAgreesWithTheOracle) {
@@ -107,7 +110,7 @@ TEST(NormalMapping, BundledMapAgreesWithTheOracle) {
     const img::DiffReport d = img::diff(written, reference, 1);
     EXPECT_EQ(d.over_tolerance, 0u) << d.describe();
 
-    const oracle::Expected mapped = expect_panel(r.frame, 0, with_normals(r.normals, false));
+    const oracle::Expected mapped = expect_panel(r.frame, 0, with_normals(false));
     oracle::expect_agreement(r.frame, mapped, "default-mapped", artifact_dir(LIT_SAMPLE_ID));
     // The right panel keeps the geometric normal.
     const oracle::Expected plain = expect_panel(r.frame, 1, colour_only());
@@ -123,7 +126,7 @@ TEST(NormalMapping, FlippingGreenChangesTheFrame) {
     const Render down = render_with("green-down", set("flip_green", true));
     ASSERT_FALSE(up.frame.empty());
     ASSERT_FALSE(down.frame.empty());
-    const oracle::Expected flipped = expect_panel(down.frame, 0, with_normals(down.normals, true));
+    const oracle::Expected flipped = expect_panel(down.frame, 0, with_normals(true));
     oracle::expect_agreement(down.frame, flipped, "green-down", artifact_dir(LIT_SAMPLE_ID));
     EXPECT_GT(pixels_differing(up.frame, down.frame, flipped, 8), 1000u)
         << "reading green the other way should relight the bevels along v";
@@ -131,6 +134,35 @@ TEST(NormalMapping, FlippingGreenChangesTheFrame) {
     const img::Image off = render(LIT_SAMPLE_ID, "off", set("normal_map", false), kSize);
     oracle::expect_agreement(off, expect_panel(off, 0, colour_only()), "off",
                              artifact_dir(LIT_SAMPLE_ID));
+}
+
+TEST(NormalMapping, TangentsAreMadePerpendicularToTheNormal) {
+    // The square with every tangent leaning far out of the surface, as tangents computed for
+    // other normals (before smoothing, say) can: the tangent frame must take the normal's
+    // component out (Gram-Schmidt), and the oracle does. Left in, it would tilt every bevel's
+    // normal towards or away from N.
+    MeshData leaning = maps::plane();
+    for (Vertex& v : leaning.vertices)
+        v.tangent = glm::vec4(glm::vec3(v.tangent) + 0.8f * v.normal, v.tangent.w);
+    const fs::path model = artifact_dir(LIT_SAMPLE_ID) / "leaning-tangents.gltf";
+    save_gltf(model, leaning, "leaning tangents");
+    const img::Image frame = render(LIT_SAMPLE_ID, "leaning", {"--model", model.string()}, kSize);
+    ASSERT_FALSE(frame.empty());
+    oracle::expect_agreement(frame, expect_panel(frame, 0, with_normals(false), {}, &leaning),
+                             "leaning", artifact_dir(LIT_SAMPLE_ID));
+    // Made perpendicular, the tangents are the square's own: the frame is the default one.
+    const img::Image square = render(LIT_SAMPLE_ID, "square", {}, kSize);
+    ASSERT_FALSE(square.empty());
+    const img::DiffReport d = img::diff(frame, square, 1);
+    EXPECT_EQ(d.over_tolerance, 0u) << d.describe();
+}
+
+TEST(NormalMapping, BadModelIsNamed) {
+    const fs::path missing = artifact_dir(LIT_SAMPLE_ID) / "no-such-model.gltf";
+    const RunResult r = run(LIT_SAMPLE_ID, {"--headless", "--model", missing.string(), "--output",
+                                            (artifact_dir(LIT_SAMPLE_ID) / "x.png").string()});
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_NE(r.err.find("no-such-model.gltf"), std::string::npos) << r.err;
 }
 
 TEST(NormalMapping, BadHeightMapIsNamed) {

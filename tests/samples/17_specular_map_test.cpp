@@ -14,7 +14,7 @@ const oracle::Terms kSpecularOnly{false, false, true};
 
 struct Render {
     img::Image frame;
-    ImageData normals; // the texels the sample lit with, as it wrote them out
+    ImageData normals; // the normal map as the sample wrote it out
 };
 
 Render render_with(const std::string& tag, std::vector<std::string> args) {
@@ -29,11 +29,12 @@ Render render_with(const std::string& tag, std::vector<std::string> args) {
     return r;
 }
 
-// The oracle's frame, lit with the normal map the sample used and with the specular map or not.
+// The oracle's frame, lit with its own normal map of the bundled heights and with the specular map
+// or not.
 oracle::Expected expect_frame(const Render& r, bool specular_map, const oracle::Terms& terms) {
     auto m = std::make_shared<Maps>();
     m->color = color_map();
-    m->normal = normal_map(r.normals);
+    m->normal = computed_normal_map(read_asset(maps::kHeightMap));
     if (specular_map)
         m->specular = data_map(maps::kSpecularMap);
     static const MeshData plane = maps::plane();

@@ -67,7 +67,7 @@ TEST(AmbientMap, FullFrameWithAllMaps) {
     ASSERT_TRUE(fs::exists(out));
     auto m = std::make_shared<Maps>();
     m->color = color_map();
-    m->normal = normal_map(read_image(out));
+    m->normal = computed_normal_map(read_asset(maps::kHeightMap));
     m->specular = data_map(maps::kSpecularMap);
     m->ambient = data_map(maps::kAmbientMap);
     static const MeshData plane = maps::plane();

@@ -8,6 +8,7 @@
 #include "lighting_case.hpp"
 #include "scene.hpp"
 
+#include <cmath>
 #include <functional>
 #include <optional>
 
@@ -24,26 +25,41 @@ inline std::filesystem::path flat_height_map(const std::string& id) {
     return path;
 }
 
-// 15's normal map from the formula: central differences with clamped coordinates,
-// n = normalize(-s du, s dv, 1), stored as n / 2 + 0.5 (y flips: rows run down the image).
-inline img::Image normal_map_reference(const ImageData& heights, float strength) {
+// 15's formula for the normal at texel (x, y): central differences with clamped coordinates,
+// n = normalize(-s du, s dv, 1) (y flips: rows run down the image).
+inline glm::vec3 reference_normal(const ImageData& heights, float strength, int x, int y) {
     const int w = int(heights.width), h = int(heights.height);
-    img::Image out = img::Image::filled(w, h, {});
-    auto height = [&](int x, int y) {
-        x = std::clamp(x, 0, w - 1);
-        y = std::clamp(y, 0, h - 1);
-        return heights.rgba[(size_t(y) * w + x) * 4] / 255.0f;
+    auto height = [&](int i, int j) {
+        i = std::clamp(i, 0, w - 1);
+        j = std::clamp(j, 0, h - 1);
+        return heights.rgba[(size_t(j) * w + i) * 4] / 255.0f;
     };
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            const float du = (height(x + 1, y) - height(x - 1, y)) / 2;
-            const float dv = (height(x, y + 1) - height(x, y - 1)) / 2;
-            const glm::vec3 e =
-                glm::normalize(glm::vec3(-strength * du, strength * dv, 1)) * 0.5f + 0.5f;
+    const float du = (height(x + 1, y) - height(x - 1, y)) / 2;
+    const float dv = (height(x, y + 1) - height(x, y - 1)) / 2;
+    return glm::normalize(glm::vec3(-strength * du, strength * dv, 1));
+}
+
+// 15's normal map from the formula as an 8-bit file holds it: n / 2 + 0.5 in 255 steps.
+inline img::Image normal_map_reference(const ImageData& heights, float strength) {
+    img::Image out = img::Image::filled(int(heights.width), int(heights.height), {});
+    for (int y = 0; y < out.height; ++y)
+        for (int x = 0; x < out.width; ++x) {
+            const glm::vec3 e = reference_normal(heights, strength, x, y) * 0.5f + 0.5f;
             out.at(x, y) = {uint8_t(std::lround(e.x * 255)), uint8_t(std::lround(e.y * 255)),
                             uint8_t(std::lround(e.z * 255)), 255};
         }
     return out;
+}
+
+// x rounded to the nearest 16-bit float (ties to even), as a store to an RGBA16F image rounds:
+// 11 significant bits, or steps of 2^-24 below the smallest normal, 2^-14.
+inline float to_half(float x) {
+    if (x == 0.0f)
+        return x;
+    int e = 0;
+    std::frexp(x, &e); // x = m 2^e with 0.5 <= |m| < 1
+    const int step = std::max(e - 11, -24);
+    return std::ldexp(std::nearbyint(std::ldexp(x, -step)), step);
 }
 
 // The world-space normal a normal-map texel describes at surface point s: the tangent made
@@ -72,8 +88,17 @@ inline oracle::CpuTexture color_map() {
 inline oracle::CpuTexture data_map(const std::string& name) {
     return {read_asset(name), true, false};
 }
-inline oracle::CpuTexture normal_map(const ImageData& texels) {
-    return {texels, false, false, maps::kNormalSampler};
+// The normal map 16-18 light with, computed here from the height map: 15's formula in floats,
+// n / 2 + 0.5 stored in lit::kNormalMapFormat's 16-bit floats (so a flat texel is exactly 0.5).
+inline oracle::CpuTexture computed_normal_map(const ImageData& heights,
+                                              float strength = maps::kStrength) {
+    std::vector<glm::vec4> texels;
+    for (int y = 0; y < int(heights.height); ++y)
+        for (int x = 0; x < int(heights.width); ++x) {
+            const glm::vec3 e = reference_normal(heights, strength, x, y) * 0.5f + 0.5f;
+            texels.emplace_back(to_half(e.x), to_half(e.y), to_half(e.z), 1.0f);
+        }
+    return {heights.width, heights.height, std::move(texels), maps::kNormalSampler};
 }
 
 // The lecture's equation with the normal from the normal map and each material term scaled by
