@@ -50,6 +50,39 @@ void add_switch(Params& params, int key, const std::string& name, bool& on,
     });
 }
 
+void declare_light_and_material(Params& params, PointLight& light, Material& material,
+                                const Terms& which) {
+    params.add("light_position", light.position, -20.0f, 20.0f,
+               "where the point light is, in world space");
+    if (which.ambient)
+        params.add_color("light_ambient", light.ambient,
+                         "ambient_light: the light's ambient colour");
+    if (which.diffuse)
+        params.add_color("light_diffuse", light.diffuse,
+                         "diffuse_light: the light's diffuse colour");
+    if (which.specular)
+        params.add_color("light_specular", light.specular,
+                         "specular_light: the light's specular colour");
+    if (which.ambient)
+        params.add_color("material_ambient", material.ambient,
+                         "ambient_material: the surface's ambient colour");
+    if (which.diffuse)
+        params.add_color("material_diffuse", material.diffuse,
+                         "diffuse_material: the surface's diffuse colour");
+    if (which.specular) {
+        params.add_color("material_specular", material.specular,
+                         "specular_material: the surface's specular colour");
+        params.add("shininess", material.shininess, 1.0f, 512.0f,
+                   "specular exponent: the larger, the smaller and sharper the highlight");
+    }
+    if (which.attenuation) {
+        params.add("kc", light.kc, 0.05f, 10.0f, "constant attenuation (> 0: a finite factor)");
+        params.add("kl", light.kl, 0.0f, 10.0f, "linear attenuation");
+        params.add("kq", light.kq, 0.0f, 10.0f, "quadratic attenuation");
+    }
+    bind_light_keys(params, light.position);
+}
+
 void add_term_switches(Params& params, Terms& terms) {
     add_switch(params, '1', "ambient_term", terms.ambient, "the ambient term on or off");
     add_switch(params, '2', "diffuse_term", terms.diffuse, "the diffuse term on or off");

@@ -45,6 +45,13 @@ void bind_light_keys(Params& params, glm::vec3& position, float step = 0.25f);
 void add_switch(Params& params, int key, const std::string& name, bool& on,
                 const std::string& help);
 
+// The parameters of the light and the material for the terms `which` has on: light_position
+// (and the window's keys that move it), the light's and the material's colour of each such
+// term, shininess with the specular term, and kc, kl and kq with attenuation. For the samples
+// that show several terms at once; a sample about one term declares its quantities itself.
+void declare_light_and_material(Params& params, PointLight& light, Material& material,
+                                const Terms& which);
+
 // The three term switches of the full equation: ambient_term, diffuse_term and specular_term on
 // keys 1, 2 and 3.
 void add_term_switches(Params& params, Terms& terms);

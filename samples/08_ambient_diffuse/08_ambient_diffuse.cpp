@@ -21,24 +21,11 @@ public:
     AmbientDiffuse() { camera = together::camera(); }
 
     void declare(lit::Params& params) override {
-        params.add("light_position", light_.position, -20.0f, 20.0f,
-                   "where the point light is, in world space");
-        params.add_color("light_ambient", light_.ambient,
-                         "ambient_light: the light's ambient colour");
-        params.add_color("light_diffuse", light_.diffuse,
-                         "diffuse_light: the light's diffuse colour");
-        params.add_color("material_ambient", material_.ambient,
-                         "ambient_material: the surface's ambient colour");
-        params.add_color("material_diffuse", material_.diffuse,
-                         "diffuse_material: the surface's diffuse colour");
-        params.add("kc", light_.kc, 0.05f, 10.0f, "constant attenuation (> 0: a finite factor)");
-        params.add("kl", light_.kl, 0.0f, 10.0f, "linear attenuation");
-        params.add("kq", light_.kq, 0.0f, 10.0f, "quadratic attenuation");
+        lit::declare_light_and_material(params, light_, material_, {.specular = false});
         lit::add_switch(params, '1', "ambient_term", terms_.ambient, "the ambient term on or off");
         lit::add_switch(params, '2', "diffuse_term", terms_.diffuse, "the diffuse term on or off");
         lit::add_switch(params, 'A', "attenuation", terms_.attenuation,
                         "the attenuation factor on, or off (factor 1)");
-        lit::bind_light_keys(params, light_.position);
     }
 
     // docs:begin setup

@@ -21,28 +21,10 @@ public:
     FullLighting() { camera = together::camera(); }
 
     void declare(lit::Params& params) override {
-        params.add("light_position", light_.position, -20.0f, 20.0f,
-                   "where the point light is, in world space");
-        params.add_color("light_ambient", light_.ambient,
-                         "ambient_light: the light's ambient colour");
-        params.add_color("light_diffuse", light_.diffuse,
-                         "diffuse_light: the light's diffuse colour");
-        params.add_color("light_specular", light_.specular,
-                         "specular_light: the light's specular colour");
-        params.add_color("material_ambient", material_.ambient,
-                         "ambient_material: the surface's ambient colour");
-        params.add_color("material_diffuse", material_.diffuse,
-                         "diffuse_material: the surface's diffuse colour");
-        params.add_color("material_specular", material_.specular,
-                         "specular_material: the surface's specular colour");
-        params.add("shininess", material_.shininess, 1.0f, 512.0f, "specular exponent");
-        params.add("kc", light_.kc, 0.05f, 10.0f, "constant attenuation (> 0: a finite factor)");
-        params.add("kl", light_.kl, 0.0f, 10.0f, "linear attenuation");
-        params.add("kq", light_.kq, 0.0f, 10.0f, "quadratic attenuation");
+        lit::declare_light_and_material(params, light_, material_, {});
         lit::add_term_switches(params, terms_);
         lit::add_switch(params, 'A', "attenuation", terms_.attenuation,
                         "the attenuation factor on, or off (factor 1)");
-        lit::bind_light_keys(params, light_.position);
     }
 
     // docs:begin setup

@@ -22,31 +22,12 @@ public:
     }
 
     void declare(lit::Params& params) override {
-        params.add("light_position", light_.position, -20.0f, 20.0f,
-                   "where the point light is, in world space");
-        params.add_color("light_ambient", light_.ambient,
-                         "ambient_light: the light's ambient colour");
-        params.add_color("light_diffuse", light_.diffuse,
-                         "diffuse_light: the light's diffuse colour");
-        params.add_color("light_specular", light_.specular,
-                         "specular_light: the light's specular colour");
-        params.add_color("material_ambient", material_.ambient,
-                         "ambient_material: the surface's ambient colour");
-        params.add_color("material_diffuse", material_.diffuse,
-                         "diffuse_material: the surface's diffuse colour");
-        params.add_color("material_specular", material_.specular,
-                         "specular_material: the surface's specular colour");
-        params.add("shininess", material_.shininess, 1.0f, 512.0f,
-                   "specular exponent: the sharper the highlight, the more per-vertex misses it");
-        params.add("kc", light_.kc, 0.05f, 10.0f, "constant attenuation (> 0: a finite factor)");
-        params.add("kl", light_.kl, 0.0f, 10.0f, "linear attenuation");
-        params.add("kq", light_.kq, 0.0f, 10.0f, "quadratic attenuation");
+        lit::declare_light_and_material(params, light_, material_, {});
         params.add("equation", equation_, 0, 1,
                    "the right panel's own equation: 0 cel (toon) bands, 1 half-Lambert wrap");
         params.add("bands", bands_, 1, 16, "brightness levels of the toon equation");
         params.key('E', "next equation of the right panel", [this] { equation_ = 1 - equation_; });
         params.key('T', "more toon bands (wraps around)", [this] { bands_ = bands_ % 8 + 1; });
-        lit::bind_light_keys(params, light_.position);
     }
 
     void setup(lit::Renderer& renderer) override {
