@@ -3,8 +3,8 @@
 #   lit_sample(NN id "Title" "Lecture slide")
 #
 # and it creates the executable bin/NN_id from samples/NN_id/NN_id.cpp, its test
-# tests/samples/NN_id_test.cpp (when present) as ctest tests, and its line in the registry
-# file the docs index is generated from.
+# tests/samples/NN_id_test.cpp (when present) as ctest tests, its best_practices.NN_id test,
+# and its line in the registry file the docs index is generated from.
 
 set_property(GLOBAL PROPERTY LIT_REGISTRY "")
 
@@ -26,6 +26,14 @@ function(lit_sample number id title slide)
             add_dependencies(${consumer} ${name})
         endif()
     endforeach()
+
+    if(TARGET best_practices_test)
+        add_dependencies(best_practices_test ${name})
+        add_test(NAME best_practices.${name}
+            COMMAND best_practices_test ${LIT_BEST_PRACTICES_ALLOWED} ${name})
+        set_tests_properties(best_practices.${name} PROPERTIES
+            ENVIRONMENT "${LIT_TEST_ENVIRONMENT}" LABELS "best_practices")
+    endif()
 
     set(test_source ${PROJECT_SOURCE_DIR}/tests/samples/${name}_test.cpp)
     if(LIT_BUILD_TESTS AND EXISTS ${test_source})

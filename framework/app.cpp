@@ -76,6 +76,7 @@ struct Options {
     bool help = false;
     bool headless = false;
     bool validation = false;
+    bool best_practices = false;
     bool stats = false;
     std::optional<fs::path> output;
     VkExtent2D size{}; // the sample's own unless --size
@@ -113,6 +114,8 @@ const char* kUsage = R"(Options:
                       ui NAME=VALUE, ui-state, close (see README)
   --validation        enable VK_LAYER_KHRONOS_validation with synchronization validation;
                       any message makes the sample exit with status 3
+  --validation=best-practices
+                      the same plus the layer's best-practices checks (not the vendor ones)
   --stats             after the last frame, print resident memory and live Vulkan objects,
                       after warm-up (a tenth of the frames) and at the end
   --help              show this help
@@ -192,6 +195,8 @@ Options parse(int argc, char** argv, Params& params, VkExtent2D default_size) {
             o.headless = true;
         } else if (arg == "--validation") {
             o.validation = true;
+        } else if (arg == "--validation=best-practices") {
+            o.validation = o.best_practices = true;
         } else if (arg == "--stats") {
             o.stats = true;
         } else if (arg == "--output") {
@@ -443,12 +448,12 @@ public:
         VkPipelineStageFlags wait_stage = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
         VkSubmitInfo submit{.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO,
                             .waitSemaphoreCount = wait ? 1u : 0u,
-                            .pWaitSemaphores = &wait,
+                            .pWaitSemaphores = wait ? &wait : nullptr,
                             .pWaitDstStageMask = &wait_stage,
                             .commandBufferCount = 1,
                             .pCommandBuffers = &slot.cmd,
                             .signalSemaphoreCount = signal ? 1u : 0u,
-                            .pSignalSemaphores = &signal};
+                            .pSignalSemaphores = signal ? &signal : nullptr};
         check(vkQueueSubmit(ctx_.queue(), 1, &submit, fence), "vkQueueSubmit");
         ++number_;
     }
@@ -537,7 +542,7 @@ void run_headless(const Options& o, const SampleInfo& info, SampleFactory make) 
     const fs::path output = o.output.value_or(fs::path(std::string(info.id) + ".png"));
     check_writable(output);
 
-    Context ctx({.validation = o.validation});
+    Context ctx({.validation = o.validation, .best_practices = o.best_practices});
     const VkFormat color_format = VK_FORMAT_R8G8B8A8_UNORM;
     Renderer renderer(ctx, {color_format, kDepthFormat});
     Instance instance = instantiate(make, o);
@@ -779,6 +784,7 @@ void run_windowed(const Options& o, const SampleInfo& info, SampleFactory make) 
     const std::string title = std::string(info.id) + " - " + info.title;
     Window window(title, o.size);
     ContextOptions context_options{.validation = o.validation,
+                                   .best_practices = o.best_practices,
                                    .instance_extensions = Window::instance_extensions(),
                                    .need_swapchain = true};
     Context ctx(context_options);

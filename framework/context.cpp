@@ -73,7 +73,10 @@ VKAPI_ATTR VkBool32 VKAPI_CALL Context::on_message(VkDebugUtilsMessageSeverityFl
     ++messages_;
     const char* level =
         severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT ? "error" : "warning";
-    std::fprintf(stderr, "validation %s: %s\n", level, data->pMessage);
+    // The message ID leads the line, so a test can tell which check spoke (best_practices_test
+    // compares it with tests/best_practices_allowed.txt).
+    std::fprintf(stderr, "validation %s [%s]: %s\n", level,
+                 data->pMessageIdName ? data->pMessageIdName : "no id", data->pMessage);
     return VK_FALSE;
 }
 
@@ -90,11 +93,14 @@ Context::Context(const ContextOptions& options) {
         }
 
         // Synchronization validation is what catches a missing barrier; core validation alone
-        // does not.
+        // does not. Best practices are opt-in: they flag legal but questionable use, and the
+        // vendor-specific ones (ARM, AMD, NVIDIA) stay off, as lavapipe is none of those GPUs.
         VkValidationFeatureEnableEXT enables[] = {
-            VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT};
+            VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT,
+            VK_VALIDATION_FEATURE_ENABLE_BEST_PRACTICES_EXT};
         VkValidationFeaturesEXT features{.sType = VK_STRUCTURE_TYPE_VALIDATION_FEATURES_EXT,
-                                         .enabledValidationFeatureCount = 1,
+                                         .enabledValidationFeatureCount =
+                                             options.best_practices ? 2u : 1u,
                                          .pEnabledValidationFeatures = enables};
         VkDebugUtilsMessengerCreateInfoEXT messenger_info{
             .sType = VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT,

@@ -12,6 +12,7 @@ namespace lit {
 
 struct ContextOptions {
     bool validation = false;                      // VK_LAYER_KHRONOS_validation + sync validation
+    bool best_practices = false;                  // with validation: the layer's best practices too
     std::vector<const char*> instance_extensions; // e.g. what GLFW needs for a surface
     bool need_swapchain = false;
 };

@@ -13,6 +13,14 @@ struct Buffer {
     VkDeviceSize size = 0;
     void* mapped = nullptr; // host-visible buffers stay mapped for their whole life
 
+    // The buffer goes before the memory bound to it. Members die in reverse order, so without
+    // this the memory would be freed first, which best-practices validation reports; a move
+    // assignment already replaces them in declaration order, buffer first.
+    Buffer() = default;
+    Buffer(Buffer&&) = default;
+    Buffer& operator=(Buffer&&) = default;
+    ~Buffer() { buffer.reset(); }
+
     operator VkBuffer() const { return buffer; }
 };
 
@@ -36,6 +44,15 @@ struct Image {
     UniqueMemory memory;
     UniqueImageView view;
     ImageDesc desc;
+
+    // The view, then the image, then its memory (see Buffer).
+    Image() = default;
+    Image(Image&&) = default;
+    Image& operator=(Image&&) = default;
+    ~Image() {
+        view.reset();
+        image.reset();
+    }
 
     operator VkImage() const { return image; }
 };

@@ -67,6 +67,12 @@ target_link_libraries(validation_test PRIVATE lit_framework GTest::gtest_main)
 gtest_discover_tests(validation_test DISCOVERY_MODE PRE_TEST
     PROPERTIES ENVIRONMENT "${LIT_TEST_ENVIRONMENT}")
 
+# best_practices.<sample>: each sample headless with the layer's best-practices checks, against
+# the commented allow-list best_practices_allowed.txt (lit_sample() adds the tests).
+add_executable(best_practices_test best_practices_test.cpp)
+target_link_libraries(best_practices_test PRIVATE lit_harness)
+set(LIT_BEST_PRACTICES_ALLOWED ${CMAKE_CURRENT_SOURCE_DIR}/best_practices_allowed.txt PARENT_SCOPE)
+
 # The window tests run every sample in the registry (lit_sample() adds each as a dependency)
 # under Xvfb; xclose stands in for a window manager's close button.
 find_package(X11 REQUIRED)

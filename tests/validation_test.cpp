@@ -26,6 +26,15 @@ TEST(Validation, MisuseIsCounted) {
     EXPECT_GT(lit::Context::validation_messages(), before);
 }
 
+TEST(Validation, BestPracticesAreCountedWhenAsked) {
+    lit::Context ctx({.validation = true, .best_practices = true});
+    const int before = lit::Context::validation_messages();
+    // 256 bytes in a VkDeviceMemory of its own: UNASSIGNED-BestPractices-vkAllocateMemory-small-
+    // allocation, which CorrectUseIsSilent shows plain validation does not report.
+    lit::Buffer buffer = lit::make_host_buffer(ctx, 256, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
+    EXPECT_GT(lit::Context::validation_messages(), before);
+}
+
 TEST(Validation, TextureUploadWithMipsIsSilent) {
     lit::Context ctx({.validation = true});
     const int before = lit::Context::validation_messages();
