@@ -77,10 +77,11 @@ if(LIT_BUILD_TESTS)
     add_test(NAME docs_browser
         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/docs/browser_test.py
                 ${CMAKE_BINARY_DIR}/docs-test/site ${CMAKE_BINARY_DIR}/test-output/docs)
+    # COST: started early, so the browser test (about 20 s) is not the suite's tail.
     set_tests_properties(docs_site PROPERTIES FIXTURES_SETUP docs_site SKIP_RETURN_CODE 77
-        LABELS "docs")
+        LABELS "docs" COST 25)
     set_tests_properties(docs_browser PROPERTIES FIXTURES_REQUIRED docs_site SKIP_RETURN_CODE 77
-        LABELS "docs" TIMEOUT 120)
+        LABELS "docs" TIMEOUT 120 COST 20)
     set_tests_properties(docs_index_current docs_pages_current docs_images_referenced
         PROPERTIES LABELS "docs")
 endif()

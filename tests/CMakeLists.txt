@@ -86,7 +86,7 @@ target_compile_definitions(window_test PRIVATE
     LIT_XCLOSE="$<TARGET_FILE:xclose>")
 add_dependencies(window_test xclose)
 gtest_discover_tests(window_test DISCOVERY_MODE PRE_TEST
-    PROPERTIES ENVIRONMENT "${LIT_TEST_ENVIRONMENT}" LABELS "window")
+    PROPERTIES ENVIRONMENT "${LIT_TEST_ENVIRONMENT}" LABELS "window" COST 7) # ~7 s each
 
 add_executable(loaders_test loaders_test.cpp)
 target_link_libraries(loaders_test PRIVATE lit_framework GTest::gtest_main)
@@ -99,8 +99,10 @@ add_executable(soak_test soak_test.cpp)
 target_link_libraries(soak_test PRIVATE lit_harness GTest::gtest_main)
 add_dependencies(soak_test 15_bump_to_normal)
 add_test(NAME soak_test COMMAND soak_test)
+# COST: ctest starts the costliest tests first; without it a fresh build directory (CI's) has
+# no timing history, and a long test started last is a tail the other job cannot share.
 set_tests_properties(soak_test PROPERTIES ENVIRONMENT "${LIT_TEST_ENVIRONMENT}" LABELS "soak"
-    TIMEOUT 600)
+    TIMEOUT 600 COST 15)
 
 # For the asan preset (see tests/sanitizer/no_dlclose.cpp).
 add_library(lit_no_dlclose SHARED sanitizer/no_dlclose.cpp)
@@ -114,4 +116,4 @@ target_link_libraries(docs_images_test PRIVATE lit_harness GTest::gtest_main)
 target_compile_definitions(docs_images_test PRIVATE LIT_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 add_test(NAME docs_images_current COMMAND docs_images_test)
 set_tests_properties(docs_images_current PROPERTIES ENVIRONMENT "${LIT_TEST_ENVIRONMENT}"
-    LABELS "docs")
+    LABELS "docs" COST 45)
