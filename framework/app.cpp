@@ -8,12 +8,15 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
+#include <algorithm>
 #include <atomic>
 #include <charconv>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <ctime>
 #include <functional>
 #include <glm/gtc/matrix_transform.hpp>
 #include <optional>
@@ -87,9 +90,12 @@ struct Options {
     bool no_ui = false;
     std::optional<uint64_t> screenshot_at;
     std::vector<ScriptStep> script;
+    bool benchmark = false;
+    std::optional<double> duration; // seconds measured by --benchmark
 };
 
 constexpr uint32_t kMaxSide = 16384;
+constexpr double kDefaultDuration = 5.0; // seconds --benchmark measures
 
 const char* kUsage = R"(Options:
   --headless          render offscreen, without a window (the default when there is no display)
@@ -115,6 +121,14 @@ const char* kUsage = R"(Options:
                       any message makes the sample exit with status 3
   --stats             after the last frame, print resident memory and live Vulkan objects,
                       after warm-up (a tenth of the frames) and at the end
+  --benchmark         render frames back to back (frames in flight, nothing read back or
+                      written) for --duration seconds after the first frame and half a second
+                      of warm-up, headless or in a window, then print one line:
+                      benchmark: sample=ID size=WxH frames=N fps=F median_ms=M p95_ms=P
+                      startup_ms=S first_frame_ms=J; startup_ms is from process start (as
+                      the kernel records it, to 1/100 s) to the first frame finished,
+                      first_frame_ms is that frame alone (where lavapipe compiles shaders)
+  --duration SECONDS  how long --benchmark measures (default 5; 0.1..3600)
   --help              show this help
 Exit status: 0 success (also when the window is closed, Esc is pressed, or on SIGINT or
 SIGTERM), 1 runtime failure, 2 bad command line, 3 validation messages.
@@ -194,6 +208,17 @@ Options parse(int argc, char** argv, Params& params, VkExtent2D default_size) {
             o.validation = true;
         } else if (arg == "--stats") {
             o.stats = true;
+        } else if (arg == "--benchmark") {
+            o.benchmark = true;
+        } else if (arg == "--duration") {
+            const std::string text = value();
+            char* end = nullptr;
+            const double s = std::strtod(text.c_str(), &end);
+            if (text.empty() || *end != '\0' || !std::isfinite(s))
+                throw UsageError("--duration " + text + ": not a valid number of seconds");
+            if (s < 0.1 || s > 3600)
+                throw UsageError("--duration " + text + ": must be 0.1..3600 seconds");
+            o.duration = s;
         } else if (arg == "--output") {
             const std::string path = value();
             if (path.empty())
@@ -245,6 +270,15 @@ Options parse(int argc, char** argv, Params& params, VkExtent2D default_size) {
         } else {
             throw UsageError("unknown option '" + arg + "'");
         }
+    }
+    if (o.duration && !o.benchmark)
+        throw UsageError("--duration: only --benchmark takes a duration");
+    // A benchmark measures rendering alone: what reads frames back or ends the run early would
+    // be measured with it.
+    if (o.benchmark) {
+        if (o.output || o.frames || o.screenshot_at || !o.script.empty())
+            throw UsageError("--benchmark renders for --duration without reading frames back: "
+                             "it takes no --output, --frames, --screenshot-at or --script");
     }
     if (o.screenshot_at && o.frames && *o.screenshot_at > *o.frames)
         throw UsageError("--screenshot-at " + std::to_string(*o.screenshot_at) +
@@ -518,6 +552,95 @@ void print_stats(uint64_t frames, const Usage& warm, const Usage& end) {
                 static_cast<long long>(end.objects));
 }
 
+// --benchmark: the first frame timed alone, half a second of warm-up, then the interval between
+// consecutive frames for the duration. Each interval is measured after waiting for the frame
+// that last used the slot, so with frames in flight it is the time the device takes per frame,
+// not the (shorter) time to record one.
+class Benchmark {
+public:
+    using Clock = std::chrono::steady_clock;
+    explicit Benchmark(double duration) : duration_(duration) {}
+
+    // The first frame has finished on the device; `began` is when its recording began.
+    void first_frame(Clock::time_point began) {
+        const auto now = Clock::now();
+        first_ms_ = ms(now - began);
+        startup_ms_ = since_process_start_ms();
+        warm_until_ = now + std::chrono::milliseconds(500);
+    }
+
+    // A later frame may begin: false once the measured time is over.
+    bool next() {
+        const auto now = Clock::now();
+        if (now < warm_until_)
+            return true;
+        if (!measuring_) {
+            measuring_ = true;
+            since_ = last_ = now;
+            return true;
+        }
+        intervals_.push_back(ms(now - last_));
+        last_ = now;
+        return ms(now - since_) < duration_ * 1000.0;
+    }
+
+    void print(const SampleInfo& info, VkExtent2D size) const {
+        std::vector<double> sorted = intervals_;
+        std::sort(sorted.begin(), sorted.end());
+        double total = 0;
+        for (double t : sorted)
+            total += t;
+        auto at = [&](double q) {
+            return sorted.empty()
+                       ? 0.0
+                       : sorted[std::min(sorted.size() - 1, size_t(q * double(sorted.size())))];
+        };
+        std::printf("benchmark: sample=%s size=%ux%u frames=%zu fps=%.1f median_ms=%.3f "
+                    "p95_ms=%.3f startup_ms=%.1f first_frame_ms=%.1f\n",
+                    info.id, size.width, size.height, sorted.size(),
+                    total > 0 ? 1000.0 * double(sorted.size()) / total : 0.0, at(0.5), at(0.95),
+                    startup_ms_, first_ms_);
+        std::fflush(stdout);
+    }
+
+private:
+    static double ms(Clock::duration d) {
+        return std::chrono::duration<double, std::milli>(d).count();
+    }
+
+    // From the process's start as the kernel records it (field 22 of /proc/self/stat, in clock
+    // ticks since boot), so the dynamic loader and static initialisers count too; -1 when
+    // /proc cannot say.
+    static double since_process_start_ms() {
+        std::FILE* f = std::fopen("/proc/self/stat", "r");
+        if (!f)
+            return -1;
+        char text[1024] = {};
+        const size_t n = std::fread(text, 1, sizeof text - 1, f);
+        std::fclose(f);
+        // The command name (field 2) is in parentheses and may itself hold spaces.
+        const char* p = std::strrchr(text, ')');
+        if (!p || n == 0)
+            return -1;
+        unsigned long long start = 0;
+        int field = 2;
+        for (const char* c = p + 1; *c && field < 22; ++c)
+            if (*c == ' ' && ++field == 22)
+                start = std::strtoull(c + 1, nullptr, 10);
+        timespec now{};
+        if (field != 22 || clock_gettime(CLOCK_BOOTTIME, &now) != 0)
+            return -1;
+        const double ticks = double(sysconf(_SC_CLK_TCK));
+        return (double(now.tv_sec) + double(now.tv_nsec) * 1e-9 - double(start) / ticks) * 1000.0;
+    }
+
+    double duration_;
+    double first_ms_ = 0, startup_ms_ = 0;
+    Clock::time_point warm_until_, since_, last_;
+    bool measuring_ = false;
+    std::vector<double> intervals_;
+};
+
 struct Instance {
     std::unique_ptr<Sample> sample;
     Params params; // points into *sample
@@ -535,7 +658,8 @@ Instance instantiate(SampleFactory make, const Options& o) {
 
 void run_headless(const Options& o, const SampleInfo& info, SampleFactory make) {
     const fs::path output = o.output.value_or(fs::path(std::string(info.id) + ".png"));
-    check_writable(output);
+    if (!o.benchmark)
+        check_writable(output);
 
     Context ctx({.validation = o.validation});
     const VkFormat color_format = VK_FORMAT_R8G8B8A8_UNORM;
@@ -554,6 +678,28 @@ void run_headless(const Options& o, const SampleInfo& info, SampleFactory make) 
     const Target target{color, color.view, depth, depth.view, o.size};
 
     Loop loop(ctx, renderer, *sample, o.time.value_or(0.0f));
+    if (o.benchmark) {
+        Benchmark bench(o.duration.value_or(kDefaultDuration));
+        const auto began = Benchmark::Clock::now();
+        FrameSlot& first = loop.begin_slot();
+        loop.record(first, target, nullptr, false);
+        loop.submit(first, VK_NULL_HANDLE, VK_NULL_HANDLE);
+        loop.wait(first);
+        bench.first_frame(began);
+        const Usage warm = Usage::now();
+        while (!g_stop) {
+            FrameSlot& slot = loop.begin_slot();
+            if (!bench.next())
+                break;
+            loop.record(slot, target, nullptr, false);
+            loop.submit(slot, VK_NULL_HANDLE, VK_NULL_HANDLE);
+        }
+        check(vkDeviceWaitIdle(ctx.device()), "vkDeviceWaitIdle");
+        bench.print(info, o.size);
+        if (o.stats)
+            print_stats(loop.frames(), warm, Usage::now());
+        return;
+    }
     const uint64_t frames = o.frames.value_or(o.screenshot_at.value_or(1));
     const uint64_t kept = o.screenshot_at.value_or(frames); // the frame written
     Usage warm = Usage::now();
@@ -825,6 +971,10 @@ void run_windowed(const Options& o, const SampleInfo& info, SampleFactory make) 
     WindowHost host(window, overlay, input, swapchain, ready, loop);
     Script script(o.script);
     FrameTimer timer;
+    std::optional<Benchmark> bench;
+    if (o.benchmark)
+        bench.emplace(o.duration.value_or(kDefaultDuration));
+    Benchmark::Clock::time_point first_began;
     while (!window.should_close() && !g_stop && (!o.frames || loop.frames() < *o.frames)) {
         glfwPollEvents();
         script.advance(host);
@@ -840,7 +990,11 @@ void run_windowed(const Options& o, const SampleInfo& info, SampleFactory make) 
         }
 
         const uint32_t slot_index = uint32_t(loop.frames() % kFramesInFlight);
+        if (loop.frames() == 0)
+            first_began = Benchmark::Clock::now();
         FrameSlot& slot = loop.begin_slot();
+        if (bench && loop.frames() > 0 && !bench->next())
+            break;
         uint32_t image = 0;
         const VkResult acquired = vkAcquireNextImageKHR(
             ctx.device(), swapchain.handle(), UINT64_MAX, slot.acquired, VK_NULL_HANDLE, &image);
@@ -894,6 +1048,10 @@ void run_windowed(const Options& o, const SampleInfo& info, SampleFactory make) 
         const VkExtent2D size = window.framebuffer_size();
         if (size.width != swapchain.extent().width || size.height != swapchain.extent().height)
             ready = false;
+        if (bench && loop.frames() == 1) {
+            loop.wait(slot);
+            bench->first_frame(first_began);
+        }
 
         if (copy && (to_wanted || to_next)) {
             loop.wait(slot);
@@ -921,6 +1079,8 @@ void run_windowed(const Options& o, const SampleInfo& info, SampleFactory make) 
         }
     }
     check(vkDeviceWaitIdle(ctx.device()), "vkDeviceWaitIdle");
+    if (bench && loop.frames() > 0)
+        bench->print(info, swapchain.extent());
     if (loop.frames() > 0)
         sample.finish(ctx);
 

@@ -2,7 +2,10 @@
 // exit 2 for a bad command line, 1 for a runtime failure, never a crash or a hang.
 #include "harness.hpp"
 
+#include <chrono>
 #include <gtest/gtest.h>
+#include <map>
+#include <sstream>
 
 using namespace lit;
 using namespace lit::test;
@@ -38,7 +41,8 @@ TEST(CommandLine, HelpListsOptionsAndParameters) {
     EXPECT_EQ(r.exit_code, 0);
     for (const char* option :
          {"--headless", "--output", "--size", "--frames", "--time", "--validation", "--set",
-          "--present-mode", "--no-ui", "--screenshot-at", "--script", "--help"})
+          "--present-mode", "--no-ui", "--screenshot-at", "--script", "--benchmark", "--duration",
+          "--help"})
         EXPECT_NE(r.out.find(option), std::string::npos) << option;
     for (const char* mode : {"fifo", "fifo-relaxed", "mailbox", "immediate"})
         EXPECT_NE(r.out.find(mode), std::string::npos) << mode;
@@ -80,6 +84,60 @@ TEST(CommandLine, BadOptionsAreUsageErrors) {
     expect_usage_error({"--script", "ui nope=1"}, "nope");
     expect_usage_error({"--script", "ui spin=99"}, "out of range");
     expect_usage_error({"--headless", "--script", "frames 1"}, "--script");
+}
+
+TEST(CommandLine, BadBenchmarkOptionsAreUsageErrors) {
+    expect_usage_error({"--benchmark", "--duration"}, "--duration");
+    expect_usage_error({"--benchmark", "--duration", "soon"}, "soon");
+    expect_usage_error({"--benchmark", "--duration", ""}, "--duration");
+    expect_usage_error({"--benchmark", "--duration", "2s"}, "2s");
+    expect_usage_error({"--benchmark", "--duration", "0"}, "--duration 0");
+    expect_usage_error({"--benchmark", "--duration", "-1"}, "--duration -1");
+    expect_usage_error({"--benchmark", "--duration", "0.05"}, "0.05");
+    expect_usage_error({"--benchmark", "--duration", "1e9"}, "1e9");
+    expect_usage_error({"--benchmark", "--duration", "inf"}, "inf");
+    expect_usage_error({"--benchmark", "--duration", "nan"}, "nan");
+    expect_usage_error({"--duration", "1"}, "only --benchmark");
+    expect_usage_error({"--benchmark", "--frames", "3"}, "--benchmark");
+    expect_usage_error({"--benchmark", "--output", "x.png"}, "--benchmark");
+    expect_usage_error({"--benchmark", "--screenshot-at", "2"}, "--benchmark");
+}
+
+// One summary line whose figures agree with each other and with the clock outside the process:
+// the measured frames at the rate given fill the duration, and start-up (from process start)
+// fits inside the process's own wall time, with the warm-up and the measured time after it.
+TEST(CommandLine, HeadlessBenchmarkPrintsOneConsistentSummary) {
+    const fs::path dir = fresh_dir("benchmark");
+    const double duration = 0.3;
+    const auto began = std::chrono::steady_clock::now();
+    const RunResult r =
+        run(kSample,
+            {"--headless", "--validation", "--benchmark", "--duration", "0.3", "--size", "64x48"},
+            {.cwd = dir});
+    const double wall_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - began).count();
+    ASSERT_EQ(r.exit_code, 0) << r.command << "\n" << r.err;
+    EXPECT_TRUE(fs::is_empty(dir)) << "a benchmark writes no frame";
+    const size_t at = r.out.find("benchmark: ");
+    ASSERT_NE(at, std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("benchmark: ", at + 1), std::string::npos) << "one line: " << r.out;
+    std::map<std::string, std::string> f;
+    std::istringstream line(r.out.substr(at + 11, r.out.find('\n', at) - at - 11));
+    for (std::string field; line >> field;)
+        f[field.substr(0, field.find('='))] = field.substr(field.find('=') + 1);
+    EXPECT_EQ(f["sample"], kSample);
+    EXPECT_EQ(f["size"], "64x48");
+    const double frames = std::stod(f["frames"]), fps = std::stod(f["fps"]);
+    const double median = std::stod(f["median_ms"]), p95 = std::stod(f["p95_ms"]);
+    const double startup = std::stod(f["startup_ms"]), first = std::stod(f["first_frame_ms"]);
+    ASSERT_GT(frames, 0);
+    EXPECT_NEAR(frames / fps, duration, 0.02 + 2 * p95 / 1000) << r.out;
+    EXPECT_GT(median, 0);
+    EXPECT_LE(median, p95);
+    EXPECT_GT(first, 0);
+    EXPECT_LT(first, startup);
+    // Process start comes before `began` only by the fork; the kernel's clock counts in 10 ms.
+    EXPECT_LT(startup + 500 + duration * 1000, wall_ms + 20) << r.out;
 }
 
 TEST(CommandLine, HeadlessScreenshotAtWritesThatFrame) {

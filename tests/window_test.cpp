@@ -367,6 +367,19 @@ TEST(PresentMode, EachModeShowsTheHeadlessFrame) {
     }
 }
 
+// --benchmark in a window: frames back to back for the duration, then the same summary line as
+// headless, with validation clean.
+TEST(Benchmark, InAWindowPrintsTheSummaryAndExits) {
+    REQUIRE_XVFB();
+    const RunResult r = run_window(kSample, {"--no-ui", "--present-mode", "immediate", "--size",
+                                             "160x120", "--benchmark", "--duration", "0.3"});
+    expect_clean_exit(r);
+    const std::regex summary("benchmark: sample=01_unlit size=160x120 frames=[1-9][0-9]* "
+                             "fps=[0-9.]+ median_ms=[0-9.]+ p95_ms=[0-9.]+ startup_ms=[0-9.]+ "
+                             "first_frame_ms=[0-9.]+\n");
+    EXPECT_TRUE(std::regex_search(r.out, summary)) << r.out;
+}
+
 // The ways out of a running window, each from outside the process: status 0, no validation
 // message, whatever the window was doing.
 class Exit : public ::testing::TestWithParam<std::string> {};
