@@ -8,7 +8,7 @@ namespace lit {
 
 void write_scene(gpu::Scene& scene, const PointLight& light, const Material& material,
                  const Terms& terms) {
-    scene.light_position = glm::vec4(light.position, 1);
+    scene.light_position = glm::vec4(light.position, light.directional ? 0.0f : 1.0f);
     scene.light_ambient = glm::vec4(light.ambient, 1);
     scene.light_diffuse = glm::vec4(light.diffuse, 1);
     scene.light_specular = glm::vec4(light.specular, 1);

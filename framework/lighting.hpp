@@ -20,6 +20,9 @@ struct PointLight {
     glm::vec3 position{0.0f, 4.0f, 0.0f};
     glm::vec3 ambient{0.2f}, diffuse{1.0f}, specular{1.0f};
     float kc = 1.0f, kl = 0.0f, kq = 0.0f; // attenuation = 1 / (kc + kl d + kq d^2)
+    // At infinity in the direction of `position` (w = 0 in the Scene block), unattenuated:
+    // lighting() in common/lighting.glsl honours it; the samples' own equations assume w = 1.
+    bool directional = false;
 };
 
 struct Material {

@@ -44,16 +44,19 @@ vec3 specular_term(vec3 N, vec3 L, vec3 V, vec3 light_specular, vec3 material_sp
 // docs:begin lighting
 // The whole equation at surface point P with unit normal N, each term switched by scene.terms:
 //   color = ambient + attenuation x (diffuse + specular)
+// A light with w = 0 is at infinity in the direction xyz (a directional light, like the sun):
+// L is the same at every point and the light is not attenuated.
 vec3 lighting(Scene scene, vec3 P, vec3 N) {
-    vec3 L = normalize(scene.light_position.xyz - P);
+    bool infinite = scene.light_position.w == 0.0;
+    vec3 L = normalize(infinite ? scene.light_position.xyz : scene.light_position.xyz - P);
     vec3 V = normalize(scene.eye.xyz - P);
     float d = distance(scene.light_position.xyz, P);
     vec3 ambient = ambient_term(scene.light_ambient.rgb, scene.material_ambient.rgb);
     vec3 diffuse = diffuse_term(N, L, scene.light_diffuse.rgb, scene.material_diffuse.rgb);
     vec3 specular = specular_term(N, L, V, scene.light_specular.rgb, scene.material_specular.rgb,
                                   scene.material_specular.w);
-    return scene.terms.x * ambient + attenuation(d, scene.attenuation.xyz) *
-                                         (scene.terms.y * diffuse + scene.terms.z * specular);
+    float factor = infinite ? 1.0 : attenuation(d, scene.attenuation.xyz);
+    return scene.terms.x * ambient + factor * (scene.terms.y * diffuse + scene.terms.z * specular);
 }
 // docs:end lighting
 

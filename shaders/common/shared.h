@@ -34,7 +34,7 @@ struct Draw {
 // The lecture's one light and one material, plus the camera, per frame.
 struct Scene {
     vec4 eye;               // xyz: camera position in world space
-    vec4 light_position;    // xyz: point light in world space
+    vec4 light_position;    // w = 1: a point light at xyz; w = 0: towards xyz, at infinity
     vec4 light_ambient;     // ambient_light (rgb)
     vec4 light_diffuse;     // diffuse_light (rgb)
     vec4 light_specular;    // specular_light (rgb)

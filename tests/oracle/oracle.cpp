@@ -12,6 +12,8 @@ namespace lit::oracle {
 // The equation
 
 glm::vec3 to_light(const Light& light, const Surface& s) {
+    if (light.directional)
+        return glm::normalize(light.position);
     return glm::normalize(light.position - s.position);
 }
 
@@ -29,6 +31,8 @@ glm::vec3 diffuse_term(const Light& light, const Material& m, const Surface& s) 
 }
 
 float attenuation(const Light& light, float d) {
+    if (light.directional)
+        return 1.0f;
     return 1.0f / (light.kc + light.kl * d + light.kq * d * d);
 }
 

@@ -27,6 +27,9 @@ struct Light {
     glm::vec3 position{0.0f};
     glm::vec3 ambient{0.0f}, diffuse{0.0f}, specular{0.0f};
     float kc = 1.0f, kl = 0.0f, kq = 0.0f;
+    // Infinitely far away in the direction `position`: L is constant and there is no
+    // attenuation (the factor is 1).
+    bool directional = false;
 };
 
 struct Material {

@@ -13,7 +13,7 @@
 namespace lit::test {
 
 inline oracle::Light to_oracle(const PointLight& l, const Terms& terms = {}) {
-    oracle::Light o{l.position, l.ambient, l.diffuse, l.specular, l.kc, l.kl, l.kq};
+    oracle::Light o{l.position, l.ambient, l.diffuse, l.specular, l.kc, l.kl, l.kq, l.directional};
     if (!terms.attenuation) // the sample's switch: the factor is 1
         o.kc = 1, o.kl = 0, o.kq = 0;
     return o;
