@@ -2,6 +2,7 @@
 
 #include "vk.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <glm/gtc/matrix_transform.hpp>
@@ -373,6 +374,31 @@ ModelData load_gltf(const fs::path& path) {
             out.bounds_max = glm::max(out.bounds_max, v.position);
         }
     return out;
+}
+
+MeshData load_fitted_mesh(const fs::path& path, float radius) {
+    const ModelData model = load_gltf(path);
+    const glm::vec3 centre = (model.bounds_min + model.bounds_max) * 0.5f;
+    const float half_diagonal = glm::length(model.bounds_max - model.bounds_min) * 0.5f;
+    // A model of one point has no size to scale: it stays as it is, centred.
+    const float scale = half_diagonal > 0.0f ? radius / half_diagonal : 1.0f;
+    MeshData out;
+    for (const ModelPart& part : model.parts) {
+        const auto base = uint32_t(out.vertices.size());
+        for (Vertex v : part.mesh.vertices) {
+            v.position = (v.position - centre) * scale; // a uniform scale keeps the normals
+            out.vertices.push_back(v);
+        }
+        for (uint32_t i : part.mesh.indices)
+            out.indices.push_back(base + i);
+    }
+    return out;
+}
+
+OrbitCamera unit_sphere_view(OrbitCamera camera) {
+    camera.target = glm::vec3(0.0f);
+    camera.distance = 1.0f / std::tan(camera.fov_y * 0.5f);
+    return camera;
 }
 
 void save_gltf(const fs::path& path, const MeshData& mesh, const std::string& name) {

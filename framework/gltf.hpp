@@ -2,6 +2,7 @@
 // with their materials' texture references. tinygltf is confined to gltf.cpp.
 #pragma once
 
+#include "camera.hpp"
 #include "image_io.hpp"
 #include "mesh.hpp"
 
@@ -48,6 +49,17 @@ struct ModelData {
 // Loads the default scene of a .gltf or .glb file. Throws Error naming the file and the problem
 // (missing, truncated, malformed JSON, a missing buffer, no triangles at all).
 ModelData load_gltf(const std::filesystem::path& path);
+
+// All triangles of a model as one mesh (materials aside), moved and uniformly scaled so that
+// its bounding box is centred at the origin with half a diagonal of `radius`: the box, and so
+// the model, fits in the sphere of that radius. How a sample shows any model given by --model
+// in place of its own object. Throws as load_gltf does.
+MeshData load_fitted_mesh(const std::filesystem::path& path, float radius = 1.0f);
+
+// `camera`'s direction and field of view, turned on the unit sphere at the origin from the
+// distance where the sphere just fills the frame's height (tan(fov_y / 2) = 1 / distance), as
+// glmark2 frames its models: the view of a fitted --model.
+OrbitCamera unit_sphere_view(OrbitCamera camera);
 
 // Writes `mesh` as a .gltf (buffers embedded) or .glb, by extension: positions, normals, UVs,
 // tangents and indices. Used by the asset generator.

@@ -10,10 +10,13 @@
 //   diffuse light it fades with distance, while the ambient colour does not. Keys 1, 2, 3 switch
 //   the terms and A the attenuation factor, so the sum can be taken apart again; the arrow keys
 //   and PageUp/PageDown move the light, and orbiting the camera moves only the highlight.
+//   --model PATH shows any glTF 2.0 model in place of sphere and floor, and
+//   light_directional=on puts the light at infinity, in the direction light_position.
 // See also: shaders/10_full_lighting.frag, lighting() in shaders/common/lighting.glsl,
 //   11_flat_smooth_lighting (the same equation per polygon and per vertex),
 //   docs/10_full_lighting.md.
 #include "app.hpp"
+#include "gltf.hpp"
 #include "scene.hpp"
 
 class FullLighting : public lit::Sample {
@@ -45,13 +48,24 @@ public:
                         "the specular term on or off");
         lit::add_switch(params, 'A', "attenuation", terms_.attenuation,
                         "the attenuation factor on, or off (factor 1)");
+        params.add("light_directional", light_.directional,
+                   "the light at infinity in the direction light_position (w = 0): the same L "
+                   "everywhere, no attenuation");
+        params.option("--model", "PATH", model_path_,
+                      "a glTF 2.0 model (.gltf or .glb) to light instead of sphere and floor, "
+                      "fitted into the unit sphere, which fills the frame's height");
         lit::bind_light_keys(params, light_.position);
     }
 
     // docs:begin setup
     void setup(lit::Renderer& renderer) override {
-        sphere_ = renderer.mesh(together::sphere());
-        floor_ = renderer.mesh(together::floor());
+        if (model_path_.empty()) {
+            sphere_ = renderer.mesh(together::sphere());
+            floor_ = renderer.mesh(together::floor());
+        } else {
+            sphere_ = renderer.mesh(lit::load_fitted_mesh(model_path_));
+            camera = lit::unit_sphere_view(camera);
+        }
         pipeline_ = renderer.pipeline(
             {.vertex = "04_lighting_components.vert", .fragment = "10_full_lighting.frag"});
     }
@@ -61,8 +75,10 @@ public:
         frame.bind(pipeline_);
         frame.push(pipeline_, glm::mat4(1.0f), frame.aspect());
         sphere_.draw(frame.cmd);
-        frame.push(pipeline_, together::floor_model(), frame.aspect());
-        floor_.draw(frame.cmd);
+        if (model_path_.empty()) {
+            frame.push(pipeline_, together::floor_model(), frame.aspect());
+            floor_.draw(frame.cmd);
+        }
     }
     // docs:end setup
 
@@ -70,7 +86,8 @@ private:
     lit::PointLight light_ = together::light();
     lit::Material material_ = together::material();
     lit::Terms terms_;
-    lit::Mesh sphere_, floor_;
+    std::string model_path_;
+    lit::Mesh sphere_, floor_; // with --model, sphere_ holds the model and there is no floor
     lit::Pipeline pipeline_;
 };
 

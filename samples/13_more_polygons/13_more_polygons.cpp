@@ -8,10 +8,12 @@
 //   is a smeared star that jumps from vertex to vertex as the light moves (arrow keys), and the
 //   shading is wrong between vertices. More vertices sample the equation more densely: the
 //   shape, the shading and the highlight settle onto the true sphere's. `--set segments=N`
-//   shows one tessellation alone.
+//   shows one tessellation alone, and `--model PATH` any glTF 2.0 model lit per vertex, alone
+//   (light_directional=on: the light at infinity, in the direction light_position).
 // See also: shaders/13_more_polygons.vert, 11_flat_smooth_lighting, 10_full_lighting (the
 //   equation per pixel, which needs no extra polygons for this), docs/13_more_polygons.md.
 #include "app.hpp"
+#include "gltf.hpp"
 #include "scene.hpp"
 
 class MorePolygons : public lit::Sample {
@@ -31,6 +33,12 @@ public:
                    "specular exponent: sharper highlights need more vertices");
         lit::add_switch(params, '3', "specular_term", terms_.specular,
                         "the specular term on or off");
+        params.add("light_directional", light_.directional,
+                   "the light at infinity in the direction light_position (w = 0): the same L "
+                   "everywhere, no attenuation");
+        params.option("--model", "PATH", model_path_,
+                      "a glTF 2.0 model (.gltf or .glb) lit per vertex in place of the spheres, "
+                      "fitted into the unit sphere, which fills the frame's height");
         lit::bind_light_keys(params, light_.position);
     }
 
@@ -42,11 +50,20 @@ public:
         pipeline_ = renderer.pipeline(
             {.vertex = "13_more_polygons.vert", .fragment = "11_smooth_lighting.frag"});
         // docs:end spheres
+        if (!model_path_.empty()) {
+            model_ = renderer.mesh(lit::load_fitted_mesh(model_path_));
+            camera = lit::unit_sphere_view(camera);
+        }
     }
 
     void draw(lit::Frame& frame) override {
         lit::write_scene(frame.scene, light_, material_, terms_);
         frame.bind(pipeline_);
+        if (!model_path_.empty()) {
+            frame.push(pipeline_, glm::mat4(1.0f), frame.aspect());
+            model_.draw(frame.cmd);
+            return;
+        }
         if (segments_ != 0) {
             frame.push(pipeline_, glm::mat4(1.0f), frame.aspect());
             mesh(more_polygons::tessellation(segments_)).draw(frame.cmd);
@@ -74,7 +91,9 @@ private:
     lit::PointLight light_ = lighting::light();
     lit::Material material_ = lighting::material();
     lit::Terms terms_;
+    std::string model_path_;
     lit::Mesh spheres_[more_polygons::kSegments.size()];
+    lit::Mesh model_;
     lit::Pipeline pipeline_;
 };
 

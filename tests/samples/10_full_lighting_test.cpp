@@ -1,5 +1,6 @@
 // 10_full_lighting: sphere and floor are the lecture's whole equation, as the oracle evaluates
 // it, with the terms and the attenuation factor switched as the sample was told.
+#include "gltf.hpp"
 #include "harness.hpp"
 #include "lighting_case.hpp"
 #include "scene.hpp"
@@ -60,4 +61,39 @@ TEST(FullLighting, TermsSwitchedOff) {
     terms.attenuation = false;
     check("no-ambient-unattenuated", set("ambient_term", false) + set("attenuation", false),
           together::light(), together::material(), terms);
+}
+
+// light_directional: L is the direction light_position alone, the same at every point, and
+// nothing is attenuated, however strong kl and kq are.
+TEST(FullLighting, DirectionalLight) {
+    PointLight light = together::light();
+    light.directional = true;
+    light.position = {-1.0f, 2.0f, 0.5f};
+    light.kl = 2.0f;
+    check("directional",
+          set("light_directional", true) + set("light_position", light.position) +
+              set("kl", light.kl),
+          light, together::material());
+}
+
+// --model lights any glTF model, fitted into the unit sphere, alone: no floor.
+TEST(FullLighting, ModelFromGltf) {
+    const std::filesystem::path path =
+        std::filesystem::path(LIT_SOURCE_ASSET_DIR) / "meshes" / "torus.glb";
+    const img::Image frame = render(LIT_SAMPLE_ID, "model", {"--model", path.string()});
+    ASSERT_FALSE(frame.empty());
+    const MeshData model = load_fitted_mesh(path);
+    const OrbitCamera camera = unit_sphere_view(together::camera());
+    const PointLight l = together::light();
+    const oracle::Expected expected =
+        oracle::expect(camera, full_frame(frame), frame.width, frame.height, {{&model}},
+                       oracle::equation(to_oracle(l), to_oracle(together::material()),
+                                        to_oracle(Terms{}), camera.eye()));
+    oracle::expect_agreement(frame, expected, "model", artifact_dir(LIT_SAMPLE_ID));
+}
+
+TEST(FullLighting, MissingModelIsNamed) {
+    const RunResult r = run(LIT_SAMPLE_ID, {"--headless", "--model", "no-such-model.glb"});
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_NE(r.err.find("no-such-model.glb"), std::string::npos) << r.err;
 }

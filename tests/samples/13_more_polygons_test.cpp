@@ -2,6 +2,7 @@
 // the oracle interpolates it); against the true sphere lit per pixel, the error, max and mean
 // over the object's pixels, falls as the tessellation rises; and the highlight's peak moves
 // onto the analytic point where N = H.
+#include "gltf.hpp"
 #include "harness.hpp"
 #include "lighting_case.hpp"
 #include "scene.hpp"
@@ -130,4 +131,26 @@ TEST(MorePolygons, SegmentsRoundDownToATessellation) {
                                             {{&mesh, glm::mat4(1), oracle::Shading::PerVertex}},
                                             shader()),
                              "segments-100", artifact_dir(LIT_SAMPLE_ID));
+}
+
+// --model: any glTF model, lit per vertex alone; here with the light at infinity.
+TEST(MorePolygons, ModelFromGltfUnderADirectionalLight) {
+    const std::filesystem::path path =
+        std::filesystem::path(LIT_SOURCE_ASSET_DIR) / "meshes" / "torus.glb";
+    PointLight light = lighting::light();
+    light.directional = true;
+    light.position = {1.0f, 2.0f, 1.5f};
+    const img::Image frame =
+        render(LIT_SAMPLE_ID, "model",
+               std::vector<std::string>{"--model", path.string()} + set("light_directional", true) +
+                   set("light_position", light.position),
+               "240x180");
+    ASSERT_FALSE(frame.empty());
+    const MeshData model = load_fitted_mesh(path);
+    const OrbitCamera camera = unit_sphere_view(lighting::camera());
+    const oracle::Expected e = oracle::expect(
+        camera, full_frame(frame), frame.width, frame.height,
+        {{&model, glm::mat4(1), oracle::Shading::PerVertex}},
+        oracle::equation(to_oracle(light), to_oracle(lighting::material()), {}, camera.eye()));
+    oracle::expect_agreement(frame, e, "model", artifact_dir(LIT_SAMPLE_ID));
 }
