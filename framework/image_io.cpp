@@ -8,7 +8,10 @@
 #include <cstring>
 #include <dlfcn.h>
 #include <fstream>
+#include <iterator>
 #include <mutex>
+#include <optional>
+#include <stb_image.h>
 #include <unistd.h>
 
 namespace lit {
@@ -85,6 +88,27 @@ ImageData read_ppm(const fs::path& path) {
     return out;
 }
 
+// 8-bit PNG, the format of the suite's textures, is decoded here with stb_image: loading
+// OpenImageIO costs a second of start-up on a loaded machine, ten times what the decode does.
+// stb_image returns 8-bit PNG samples exactly as they are stored, as OpenImageIO does. Other
+// bit depths, and whatever stb_image cannot decode, go to OpenImageIO, whose errors name the
+// problem.
+std::optional<ImageData> decode_png8(std::span<const uint8_t> bytes) {
+    static constexpr uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    // The IHDR chunk comes first: its bit depth is byte 24 of the file.
+    if (bytes.size() < 33 || std::memcmp(bytes.data(), kSignature, 8) != 0 || bytes[24] != 8)
+        return std::nullopt;
+    int width = 0, height = 0, channels = 0;
+    stbi_uc* pixels =
+        stbi_load_from_memory(bytes.data(), int(bytes.size()), &width, &height, &channels, 4);
+    if (!pixels)
+        return std::nullopt;
+    ImageData out{uint32_t(width), uint32_t(height),
+                  std::vector<uint8_t>(pixels, pixels + size_t(width) * size_t(height) * 4)};
+    stbi_image_free(pixels);
+    return out;
+}
+
 ImageData take(const LitPixels& pixels) {
     ImageData out{pixels.width, pixels.height, {}};
     out.rgba.assign(pixels.rgba, pixels.rgba + size_t(pixels.width) * pixels.height * 4);
@@ -105,6 +129,12 @@ ImageData read_image(const fs::path& path) {
         throw Error("cannot read " + what + ": the file is empty");
     if (is_ppm(path))
         return read_ppm(path);
+    {
+        std::ifstream in(path, std::ios::binary);
+        const std::vector<uint8_t> bytes{std::istreambuf_iterator<char>(in), {}};
+        if (std::optional<ImageData> png = decode_png8(bytes))
+            return std::move(*png);
+    }
     LitPixels pixels{};
     char err[512];
     if (oiio().read(what.c_str(), nullptr, 0, &pixels, err, sizeof err))
@@ -115,6 +145,8 @@ ImageData read_image(const fs::path& path) {
 ImageData decode_image(std::span<const uint8_t> bytes, const std::string& name) {
     if (bytes.empty())
         throw Error("cannot read " + name + ": no data");
+    if (std::optional<ImageData> png = decode_png8(bytes))
+        return std::move(*png);
     LitPixels pixels{};
     char err[512];
     if (oiio().read(name.c_str(), bytes.data(), bytes.size(), &pixels, err, sizeof err))
