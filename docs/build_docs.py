@@ -12,6 +12,8 @@ or repeated tag, or an unclosed region is an error, so a renamed tag fails the d
     build_docs.py pages [--check]      expand docs/pages/*.md into docs/*.md (--check: only
                                        fail when a committed page is out of date)
     build_docs.py check-images         fail when a page shows an image docs/images/ lacks, or
+                                       one docs/images.txt does not list (the plots the bench
+                                       writes into docs/images/performance/ aside), or
                                        docs/images.txt lists one twice
     build_docs.py images --bin DIR [--only NAME...]
                                        render the pictures docs/images.txt lists, headless,
@@ -37,6 +39,9 @@ ROOT = DOCS.parent
 PAGES = DOCS / "pages"
 IMAGES = DOCS / "images"
 IMAGE_LIST = DOCS / "images.txt"
+# Plots bench/bench.py writes with docs/performance.md: measurements, not renders of a sample,
+# so docs/images.txt does not list them and docs_images_current does not re-render them.
+BENCH_IMAGES = "performance/"
 # Pages written by hand (no includes), copied into the site as they are.
 HAND_WRITTEN = ["index.md", "testing.md", "performance.md"]
 
@@ -139,7 +144,7 @@ def cmd_check_images(args) -> int:
             where = page.relative_to(ROOT)
             if not (IMAGES / name).is_file():
                 problems.append(f"{where} shows {ref}, which docs/images/ does not have")
-            if name not in listed:
+            if name not in listed and not name.startswith(BENCH_IMAGES):
                 problems.append(f"{where} shows {ref}, which docs/images.txt does not list")
     if problems:
         raise DocsError("\n".join(problems))

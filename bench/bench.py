@@ -1,0 +1,451 @@
+#!/usr/bin/env python3
+"""Measures the suite and writes docs/performance.md with its plots (Python 3 standard library;
+gnuplot, glmark2, assimp and Xvfb from Debian: `.ci/install-deps --bench`).
+
+    bench/bench.py [--build-dir build] [--duration SECONDS] [--skip-ctest] [--skip-build]
+
+Every sample runs headless with `--benchmark` at 800x600 on Mesa lavapipe, without validation.
+Then: frame time against triangle count (13_more_polygons' tessellations) and against
+resolution (10_full_lighting, 256x256 to 2048x2048); glmark2 on llvmpipe (OpenGL) beside the
+suite on the same horse model; the start-up levers (ICD selection, Mesa's shader cache,
+readback and image encoding); the whole ctest suite; a clean build and a one-shader rebuild.
+Progress goes to stderr; the report replaces docs/performance.md and docs/images/performance/.
+"""
+
+import argparse
+import os
+import platform
+import re
+import resource
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+DOCS = ROOT / "docs"
+PLOTS = DOCS / "images" / "performance"
+LAVAPIPE = "/usr/share/vulkan/icd.d/lvp_icd.x86_64.json"
+GLMARK2_DATA = Path("/usr/share/glmark2")
+SIZE = "800x600"
+# The suite's frame rate over glmark2's that the per-pixel comparison must reach.
+TARGET_RATIO = 1.25
+TARGET_STARTUP_MS = 150
+TARGET_CTEST_S = 10
+TARGET_BUILD_S = 120
+TARGET_REBUILD_S = 3
+
+LINE = re.compile(r"^benchmark: (.*)$", re.M)
+
+
+def progress(text):
+    print(f"[{time.strftime('%H:%M:%S')}] {text}", file=sys.stderr, flush=True)
+
+
+def lavapipe_env(**extra):
+    env = dict(os.environ)
+    if Path(LAVAPIPE).exists():
+        env["VK_DRIVER_FILES"] = LAVAPIPE
+    env.update(extra)
+    return {k: v for k, v in env.items() if v is not None}
+
+
+def children_cpu():
+    """CPU seconds (user + system) of every child process waited for so far."""
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return usage.ru_utime + usage.ru_stime
+
+
+def benchmark(bin_dir, sample, args=(), duration=2.0, size=SIZE, env=None):
+    """Runs one sample's --benchmark and returns its summary as a dict of numbers, with the
+    process's CPU time as cpu_s."""
+    command = [str(bin_dir / sample), "--headless", "--benchmark", "--duration", str(duration),
+               "--size", size, *args]
+    cpu = children_cpu()
+    result = subprocess.run(command, capture_output=True, text=True,
+                            env=env or lavapipe_env(), timeout=duration + 120)
+    cpu = children_cpu() - cpu
+    match = LINE.search(result.stdout)
+    if result.returncode != 0 or not match:
+        raise SystemExit(f"bench: {' '.join(command)} failed ({result.returncode}): "
+                         f"{result.stderr.strip()}")
+    out = {}
+    for field in match.group(1).split():
+        key, value = field.split("=", 1)
+        try:
+            out[key] = float(value)
+        except ValueError:
+            out[key] = value
+    out["cpu_s"] = cpu
+    return out
+
+
+def glmark2(benchmark_text, duration):
+    """glmark2's frame rate for one benchmark, off-screen at 800x600 under Xvfb."""
+    command = ["xvfb-run", "-a", "-s", "-screen 0 1024x768x24", "glmark2", "--off-screen",
+               "-s", SIZE, "-b", f"{benchmark_text}:duration={duration}"]
+    cpu = children_cpu()
+    result = subprocess.run(command, capture_output=True, text=True, timeout=duration + 120)
+    cpu = children_cpu() - cpu
+    match = re.search(r"FPS: (\d+) FrameTime: ([\d.]+) ms", result.stdout)
+    if not match:
+        raise SystemExit(f"bench: {' '.join(command)} gave no FPS line:\n{result.stdout}"
+                         f"{result.stderr}")
+    renderer = re.search(r"GL_RENDERER:\s*(.*)", result.stdout)
+    return {"fps": float(match.group(1)), "ms": float(match.group(2)), "cpu_s": cpu,
+            "frames": float(match.group(1)) * duration,
+            "renderer": renderer.group(1).strip() if renderer else "?",
+            "command": " ".join(command[:4] + [f"'{command[4]}'"] + command[5:])}
+
+
+def timed(command, **kwargs):
+    start = time.monotonic()
+    result = subprocess.run(command, capture_output=True, text=True, **kwargs)
+    return time.monotonic() - start, result
+
+
+def registry():
+    ids = []
+    for line in (ROOT / "samples" / "registry.cmake").read_text().splitlines():
+        m = re.match(r"lit_sample\((\d+)\s+(\w+)", line)
+        if m:
+            ids.append(f"{m.group(1)}_{m.group(2)}")
+    return ids
+
+
+def context():
+    def run(*cmd):
+        try:
+            return subprocess.run(cmd, capture_output=True, text=True).stdout.strip()
+        except OSError:
+            return "?"
+    cpu = "?"
+    for line in Path("/proc/cpuinfo").read_text().splitlines():
+        if line.startswith("model name"):
+            cpu = line.split(":", 1)[1].strip()
+            break
+    return {
+        "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
+        "cpu": cpu,
+        "nproc": os.cpu_count(),
+        "load": Path("/proc/loadavg").read_text().split()[:3],
+        "kernel": platform.release(),
+        "mesa": run("dpkg-query", "-W", "-f=${Version}", "mesa-vulkan-drivers"),
+        "glmark2": run("dpkg-query", "-W", "-f=${Version}", "glmark2-x11"),
+    }
+
+
+def plot(name, title, xlabel, points, logx=False):
+    """A line plot of (x, y) points as docs/images/performance/NAME.png, by gnuplot."""
+    PLOTS.mkdir(parents=True, exist_ok=True)
+    with tempfile.NamedTemporaryFile("w", suffix=".dat", delete=False) as data:
+        for x, y in points:
+            data.write(f"{x} {y}\n")
+    script = "\n".join([
+        "set terminal pngcairo size 720,420 font 'sans,10'",
+        f"set output '{PLOTS / name}'",
+        f"set title '{title}'",
+        f"set xlabel '{xlabel}'",
+        "set ylabel 'median frame time (ms)'",
+        "set grid",
+        "set key off",
+        "set yrange [0:*]",
+        "set logscale x 2" if logx else "",
+        f"plot '{data.name}' using 1:2 with linespoints pt 7 lw 2",
+    ])
+    subprocess.run(["gnuplot"], input=script, text=True, check=True)
+    os.unlink(data.name)
+    return f"images/performance/{name}"
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--build-dir", default=str(ROOT / "build"))
+    parser.add_argument("--duration", type=float, default=2.0,
+                        help="seconds each --benchmark measures (default 2)")
+    parser.add_argument("--skip-ctest", action="store_true", help="do not time the ctest suite")
+    parser.add_argument("--skip-build", action="store_true",
+                        help="do not time a clean build and a one-shader rebuild")
+    args = parser.parse_args()
+    bin_dir = Path(args.build_dir).resolve() / "bin"
+    for tool in ["gnuplot", "glmark2", "assimp", "xvfb-run"]:
+        if not shutil.which(tool):
+            raise SystemExit(f"bench: {tool} is not installed: run `.ci/install-deps --bench`")
+    d = args.duration
+    ctx = context()
+    started = time.monotonic()
+    md = []
+
+    # --- every sample -------------------------------------------------------------------------
+    samples = registry()
+    rows = []
+    for i, sample in enumerate(samples, 1):
+        progress(f"[{i}/{len(samples)}] {sample}")
+        # The first run fills Mesa's shader disk cache, so the measured one starts warm.
+        benchmark(bin_dir, sample, duration=0.1)
+        rows.append((sample, benchmark(bin_dir, sample, duration=d)))
+    startups = [r["startup_ms"] for _, r in rows]
+
+    # --- frame time against triangle count ----------------------------------------------------
+    triangles = []
+    for segments in [4, 8, 16, 32, 64, 128, 256]:
+        progress(f"13_more_polygons segments={segments}")
+        r = benchmark(bin_dir, "13_more_polygons", ["--set", f"segments={segments}"], d)
+        # make_sphere: `segments` around, segments / 2 rings, two triangles per quad.
+        triangles.append((segments * (segments // 2) * 2, r["median_ms"]))
+
+    # --- frame time against resolution --------------------------------------------------------
+    resolution = []
+    for side in [256, 512, 1024, 1536, 2048]:
+        progress(f"10_full_lighting {side}x{side}")
+        r = benchmark(bin_dir, "10_full_lighting", [], d, size=f"{side}x{side}")
+        resolution.append((side, r["median_ms"]))
+
+    # --- glmark2 beside the suite -------------------------------------------------------------
+    progress("converting glmark2's horse.3ds to glTF with assimp")
+    work = Path(tempfile.mkdtemp(prefix="lit-bench-"))
+    horse = work / "horse.gltf"
+    subprocess.run(["assimp", "export", str(GLMARK2_DATA / "models" / "horse.3ds"), str(horse),
+                    "-fgltf2", "-gsn", "-tri"], capture_output=True, check=True)
+    # glmark2's blinn-phong-inf: one light at infinity, white, a shininess-100 highlight.
+    horse_args = ["--model", str(horse), "--set", "light_directional=on",
+                  "--set", "light_position=0,1,1", "--set", "shininess=100"]
+    peers = []
+    comparisons = [
+        ("per-pixel Blinn-Phong, directional light, horse",
+         "shading:shading=blinn-phong-inf:model=horse", "10_full_lighting", horse_args,
+         "the same model and light kind; glmark2 turns the model, the suite holds it still"),
+        ("per-vertex (Gouraud), horse", "shading:shading=gouraud:model=horse",
+         "13_more_polygons", horse_args, "the same model; glmark2's light is a point light"),
+        ("normal mapping", "bump:bump-render=normals", "16_normal_mapping", [],
+         "not the same scene: glmark2 maps an asteroid, the suite its tiled quad"),
+    ]
+    # Three long runs of each, taken in turns, so a change in the machine's load falls on both;
+    # the medians are compared. The CPU time per frame, from the difference between a long and
+    # a short run (start-up cancels), depends less on how busy the machine is than wall time.
+    long_s, short_s = max(d, 3.0), 1.0
+    for label, peer, sample, sample_args, note in comparisons:
+        benchmark(bin_dir, sample, sample_args, 0.1)
+        gs, ss = [], []
+        for rep in range(3):
+            progress(f"[{rep + 1}/3] glmark2 {peer}")
+            gs.append(glmark2(peer, long_s))
+            progress(f"[{rep + 1}/3] {sample} {' '.join(sample_args)}")
+            ss.append(benchmark(bin_dir, sample, sample_args, long_s))
+        g_short = glmark2(peer, short_s)
+        s_short = benchmark(bin_dir, sample, sample_args, short_s)
+        g = dict(gs[0], fps=statistics.median(r["fps"] for r in gs), all=[r["fps"] for r in gs])
+        s = dict(ss[0], fps=statistics.median(r["fps"] for r in ss), all=[r["fps"] for r in ss])
+        g["cpu_ms"] = 1000 * (gs[0]["cpu_s"] - g_short["cpu_s"]) / (gs[0]["frames"] - g_short["frames"])
+        s["cpu_ms"] = 1000 * (ss[0]["cpu_s"] - s_short["cpu_s"]) / (ss[0]["frames"] - s_short["frames"])
+        peers.append((label, peer, g, sample, sample_args, s, note))
+        print(f"{label}: glmark2 {g['fps']:.0f} fps, suite {s['fps']:.0f} fps, "
+              f"ratio {s['fps'] / g['fps']:.2f}x (CPU ms per frame {g['cpu_ms']:.2f} against "
+              f"{s['cpu_ms']:.2f})", flush=True)
+
+    # --- start-up levers ----------------------------------------------------------------------
+    progress("start-up levers")
+    def median_of(n, sample, args=(), env=None, key="startup_ms"):
+        return statistics.median(
+            benchmark(bin_dir, sample, args, 0.1, env=env)[key] for _ in range(n))
+    levers = {}
+    levers["direct"] = median_of(5, "01_unlit")
+    levers["scan"] = median_of(5, "01_unlit", env=lavapipe_env(VK_DRIVER_FILES=None))
+    cache_off = lavapipe_env(MESA_SHADER_CACHE_DISABLE="true")
+    levers["cold_first"] = median_of(3, "10_full_lighting", env=cache_off, key="first_frame_ms")
+    levers["cold_start"] = median_of(3, "10_full_lighting", env=cache_off)
+    levers["warm_first"] = median_of(3, "10_full_lighting", key="first_frame_ms")
+    levers["warm_start"] = median_of(3, "10_full_lighting")
+    one = [str(bin_dir / "10_full_lighting"), "--headless", "--size", SIZE, "--output"]
+    for ext in ["ppm", "png"]:
+        times = [timed(one + [str(work / f"frame.{ext}")], env=lavapipe_env())[0]
+                 for _ in range(3)]
+        levers[ext] = statistics.median(times) * 1000
+    help_time = statistics.median(
+        timed([str(bin_dir / "01_unlit"), "--help"])[0] for _ in range(5)) * 1000
+
+    # --- the ctest suite ----------------------------------------------------------------------
+    ctest = None
+    if not args.skip_ctest:
+        progress("ctest --preset default (the whole suite)")
+        seconds, result = timed(["ctest", "--preset", "default"], cwd=ROOT)
+        summary = re.search(r"(\d+% tests passed, \d+ tests failed out of \d+)", result.stdout)
+        ctest = (seconds, summary.group(1) if summary else "no summary line")
+
+    # --- a clean build and a one-shader rebuild -----------------------------------------------
+    build = None
+    if not args.skip_build:
+        tree = work / "build"
+        progress(f"clean build in {tree}")
+        subprocess.run(["cmake", "--preset", "default", "-B", str(tree)], cwd=ROOT,
+                       capture_output=True, check=True)
+        clean, result = timed(["cmake", "--build", str(tree)])
+        if result.returncode != 0:
+            raise SystemExit(f"bench: the clean build failed:\n{result.stdout[-2000:]}")
+        shader = ROOT / "shaders" / "10_full_lighting.frag"
+        os.utime(shader)
+        progress("rebuild after touching shaders/10_full_lighting.frag")
+        rebuild, _ = timed(["cmake", "--build", str(tree)])
+        build = (clean, rebuild)
+    shutil.rmtree(work, ignore_errors=True)
+
+    # --- plots and the page -------------------------------------------------------------------
+    progress("plots and docs/performance.md")
+    tri_png = plot("triangles.png", "13\\_more\\_polygons at 800x600: one sphere, per-vertex "
+                   "lighting", "triangles", triangles, logx=True)
+    res_png = plot("resolution.png", "10\\_full\\_lighting: per-pixel lighting",
+                   "square frame side (pixels)", resolution)
+    load_end = Path("/proc/loadavg").read_text().split()[:3]
+    total = time.monotonic() - started
+
+    def ok(good):
+        return "met" if good else "**not met**"
+
+    md += [
+        "# Performance",
+        "",
+        "This page is written by the bench, `bench/bench.py` (see the README's Benchmarks "
+        "section); edit the script, not the page. Nothing here is a GPU benchmark: the suite runs "
+        "on Mesa lavapipe, a software Vulkan driver, whose speed matters because every test "
+        "runs samples.",
+        "",
+        "## Where it was measured",
+        "",
+        f"- {ctx['date']}, {ctx['cpu']}, `nproc` {ctx['nproc']}, Linux {ctx['kernel']}",
+        f"- Mesa {ctx['mesa']} (lavapipe for the suite, "
+        f"`VK_DRIVER_FILES={LAVAPIPE}`; llvmpipe for glmark2 {ctx['glmark2']})",
+        f"- load average {' '.join(ctx['load'])} at the start, {' '.join(load_end)} at the end "
+        f"(1, 5, 15 min); the bench took {total:.0f} s. A load above the core count means other "
+        "work shared the CPUs, and every figure below is then an upper bound.",
+        "- build: `cmake --preset default` (RelWithDebInfo), validation off unless stated",
+        "",
+        "## Targets",
+        "",
+        "| target | measured | |",
+        "|---|---|---|",
+    ]
+    pp = peers[0]
+    ratio = pp[5]["fps"] / pp[2]["fps"]
+    md.append(f"| per-pixel Blinn-Phong at least {TARGET_RATIO}x glmark2's fps | "
+              f"{ratio:.2f}x ({pp[5]['fps']:.0f} / {pp[2]['fps']:.0f} fps; by CPU time per frame "
+              f"{pp[2]['cpu_ms'] / pp[5]['cpu_ms']:.2f}x) | {ok(ratio >= TARGET_RATIO)} |")
+    md.append(f"| start-up to first frame at most {TARGET_STARTUP_MS} ms (warm shader cache) | "
+              f"median {statistics.median(startups):.0f} ms, worst {max(startups):.0f} ms over "
+              f"{len(startups)} samples | {ok(max(startups) <= TARGET_STARTUP_MS)} |")
+    if ctest:
+        md.append(f"| whole ctest suite at most {TARGET_CTEST_S} s wall, validation on | "
+                  f"{ctest[0]:.0f} s ({ctest[1]}) | {ok(ctest[0] <= TARGET_CTEST_S)} |")
+    if build:
+        md.append(f"| clean build at most {TARGET_BUILD_S} s | {build[0]:.0f} s | "
+                  f"{ok(build[0] <= TARGET_BUILD_S)} |")
+        md.append(f"| one shader touched: rebuild at most {TARGET_REBUILD_S} s | {build[1]:.1f} s | "
+                  f"{ok(build[1] <= TARGET_REBUILD_S)} |")
+    md += [
+        "",
+        "## Every sample at 800x600",
+        "",
+        "```sh",
+        f"build/bin/NN_name --headless --benchmark --duration {d:g} --size {SIZE}",
+        "```",
+        "",
+        "after one short run that fills Mesa's shader disk cache. Frames are rendered back to "
+        "back, two in flight, nothing read back; the frame time is the interval between "
+        "consecutive frames after half a second of warm-up. Start-up is from process start to "
+        "the first frame finished; the first frame alone is where lavapipe compiles the "
+        "pipelines' shaders (less with the cache warm).",
+        "",
+        "| sample | fps | median frame ms | p95 frame ms | start-up ms | first frame ms |",
+        "|---|---|---|---|---|---|",
+    ]
+    for sample, r in rows:
+        md.append(f"| `{sample}` | {r['fps']:.0f} | {r['median_ms']:.2f} | {r['p95_ms']:.2f} | "
+                  f"{r['startup_ms']:.0f} | {r['first_frame_ms']:.0f} |")
+    md += [
+        "",
+        "## Frame time against triangles and resolution",
+        "",
+        f"`13_more_polygons --set segments=N` for N = 4 to 256 (N x N/2 quads), at {SIZE}, and "
+        "`10_full_lighting` at square sizes from 256 to 2048:",
+        "",
+        f"![Frame time against triangle count]({tri_png})",
+        "",
+        f"![Frame time against resolution]({res_png})",
+        "",
+        "| triangles | median ms |",
+        "|---|---|",
+    ]
+    md += [f"| {t} | {ms:.2f} |" for t, ms in triangles]
+    md += ["", "| frame | median ms |", "|---|---|"]
+    md += [f"| {s}x{s} | {ms:.2f} |" for s, ms in resolution]
+    md += [
+        "",
+        "## Beside glmark2",
+        "",
+        "glmark2 (OpenGL on Mesa's llvmpipe, the same LLVM back end as lavapipe) off-screen "
+        "under Xvfb at 800x600, and the suite headless at 800x600, in the same bench run. The "
+        "horse is glmark2's own `horse.3ds`, converted to glTF by assimp at bench time:",
+        "",
+        "```sh",
+        "assimp export /usr/share/glmark2/models/horse.3ds horse.gltf -fgltf2 -gsn -tri",
+        "```",
+        "",
+        "Each side ran three times, in turns; fps is the median (all three in brackets), and "
+        "the ratio is the suite's fps over glmark2's. CPU ms per frame is the CPU time (user and "
+        "system, every thread) of a long run less that of a 1 s run, over the frames between: "
+        "less sensitive to the other work on the machine than fps.",
+        "",
+        "| what | glmark2 | fps | CPU ms / frame | suite | fps | CPU ms / frame | suite / glmark2 (fps) | note |",
+        "|---|---|---|---|---|---|---|---|---|",
+    ]
+    for label, peer, g, sample, sample_args, s, note in peers:
+        shown = " ".join(a if "/" not in a else "horse.gltf" for a in sample_args)
+        def runs(r):
+            return ", ".join(f"{x:.0f}" for x in r["all"])
+        md.append(f"| {label} | `-b {peer}` | {g['fps']:.0f} ({runs(g)}) | {g['cpu_ms']:.2f} | "
+                  f"`{' '.join([sample, shown]).strip()}` | {s['fps']:.0f} ({runs(s)}) | "
+                  f"{s['cpu_ms']:.2f} | {s['fps'] / g['fps']:.2f}x | {note} |")
+    md += [
+        "",
+        f"glmark2 ran as `{peers[0][2]['command']}` (renderer: {peers[0][2]['renderer']}); the "
+        "suite as `NN_name --headless --benchmark --duration "
+        f"{long_s:g} --size {SIZE} ...`.",
+        "",
+        "## What start-up is made of",
+        "",
+        f"Medians of `01_unlit` and `10_full_lighting` runs with `--benchmark --duration 0.1` at "
+        f"{SIZE}:",
+        "",
+        "| lever | with | without |",
+        "|---|---|---|",
+        f"| select lavapipe directly (`VK_DRIVER_FILES`) instead of the loader trying every "
+        f"installed ICD (`01_unlit` start-up) | {levers['direct']:.0f} ms | {levers['scan']:.0f} ms |",
+        f"| Mesa's shader disk cache (`MESA_SHADER_CACHE_DISABLE=true` without): "
+        f"`10_full_lighting` first frame | {levers['warm_first']:.0f} ms | "
+        f"{levers['cold_first']:.0f} ms |",
+        f"| the same, start-up to first frame | {levers['warm_start']:.0f} ms | "
+        f"{levers['cold_start']:.0f} ms |",
+        f"| one frame read back and written as PPM, against PNG (OpenImageIO loaded on first "
+        f"use), whole process | {levers['ppm']:.0f} ms (PPM) | {levers['png']:.0f} ms (PNG) |",
+        "",
+        f"`01_unlit --help`, which creates no Vulkan instance, takes {help_time:.0f} ms: "
+        "OpenImageIO is a module loaded only to read or write an image other than PPM, and "
+        "tinygltf is confined to `framework/gltf.cpp`.",
+        "",
+    ]
+    if ctest:
+        md += ["## The suite", "", "```sh", "time ctest --preset default", "```", "",
+               f"{ctest[0]:.0f} s of wall time: {ctest[1]}.", ""]
+    if build:
+        md += ["## Building", "", "```sh", "cmake --preset default -B /tmp/b && time cmake --build /tmp/b",
+               "touch shaders/10_full_lighting.frag && time cmake --build /tmp/b", "```", "",
+               f"Clean build {build[0]:.0f} s; rebuild after touching one shader {build[1]:.1f} s.",
+               ""]
+    (DOCS / "performance.md").write_text("\n".join(md))
+    progress(f"wrote {DOCS / 'performance.md'} in {total:.0f} s")
+
+
+if __name__ == "__main__":
+    main()
