@@ -254,6 +254,7 @@ def main():
     levers = {}
     levers["direct"] = median_of(5, "01_unlit")
     levers["scan"] = median_of(5, "01_unlit", env=lavapipe_env(VK_DRIVER_FILES=None))
+    levers["validation"] = median_of(3, "01_unlit", ["--validation"])
     cache_off = lavapipe_env(MESA_SHADER_CACHE_DISABLE="true")
     levers["cold_first"] = median_of(3, "10_full_lighting", env=cache_off, key="first_frame_ms")
     levers["cold_start"] = median_of(3, "10_full_lighting", env=cache_off)
@@ -272,8 +273,12 @@ def main():
     if not args.skip_ctest:
         progress("ctest --preset default (the whole suite)")
         seconds, result = timed(["ctest", "--preset", "default"], cwd=ROOT)
+        log = Path(args.build_dir) / "bench-ctest.log"
+        log.write_text(result.stdout + result.stderr)
+        progress(f"ctest took {seconds:.0f} s; its output is in {log}")
         summary = re.search(r"(\d+% tests passed, \d+ tests failed out of \d+)", result.stdout)
-        ctest = (seconds, summary.group(1) if summary else "no summary line")
+        labels = re.findall(r"^(\w+)\s+=\s+([\d.]+) sec\*proc \((\d+) tests?\)", result.stdout, re.M)
+        ctest = (seconds, summary.group(1) if summary else "no summary line", labels)
 
     # --- a clean build and a one-shader rebuild -----------------------------------------------
     build = None
@@ -427,6 +432,8 @@ def main():
         f"{levers['cold_first']:.0f} ms |",
         f"| the same, start-up to first frame | {levers['warm_start']:.0f} ms | "
         f"{levers['cold_start']:.0f} ms |",
+        f"| `--validation` (the core layer with synchronization validation, as every test runs): "
+        f"`01_unlit` start-up | {levers['validation']:.0f} ms | {levers['direct']:.0f} ms |",
         f"| one frame read back and written as PPM, against PNG (OpenImageIO loaded on first "
         f"use), whole process | {levers['ppm']:.0f} ms (PPM) | {levers['png']:.0f} ms (PNG) |",
         "",
@@ -437,7 +444,11 @@ def main():
     ]
     if ctest:
         md += ["## The suite", "", "```sh", "time ctest --preset default", "```", "",
-               f"{ctest[0]:.0f} s of wall time: {ctest[1]}.", ""]
+               f"{ctest[0]:.0f} s of wall time: {ctest[1]}. Test time by label, summed over "
+               "processes (ctest runs several at once, so this exceeds the wall time):", "",
+               "| label | tests | test time |", "|---|---|---|"]
+        md += [f"| `{name}` | {count} | {float(t):.0f} s |" for name, t, count in ctest[2]]
+        md += [""]
     if build:
         md += ["## Building", "", "```sh", "cmake --preset default -B /tmp/b && time cmake --build /tmp/b",
                "touch shaders/10_full_lighting.frag && time cmake --build /tmp/b", "```", "",
