@@ -418,6 +418,14 @@ def main():
         "suite as `NN_name --headless --benchmark --duration "
         f"{long_s:g} --size {SIZE} ...`.",
         "",
+        "The two per-pixel shaders do not do the same work. glmark2's blinn-phong-inf "
+        "(`light-advanced.frag`) has its light, material and half vector compiled in as "
+        "constants, with the viewer at infinity, so H is the same at every pixel: a pixel costs "
+        "one normalize, two dot products and a pow. The suite's `lighting()` evaluates the "
+        "lecture's equation with a local viewer, V and H at every pixel, from the Scene block's "
+        "light, material, attenuation and term switches. That work is the lesson; the CPU time "
+        "per frame measures what it costs.",
+        "",
         "## What start-up is made of",
         "",
         f"Medians of `01_unlit` and `10_full_lighting` runs with `--benchmark --duration 0.1` at "

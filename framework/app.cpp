@@ -120,7 +120,8 @@ const char* kUsage = R"(Options:
   --validation        enable VK_LAYER_KHRONOS_validation with synchronization validation;
                       any message makes the sample exit with status 3
   --stats             after the last frame, print resident memory and live Vulkan objects,
-                      after warm-up (a tenth of the frames) and at the end
+                      after warm-up (a tenth of the frames; with --benchmark, the first
+                      frame) and at the end
   --benchmark         render frames back to back (frames in flight, nothing read back or
                       written) for --duration seconds after the first frame and half a second
                       of warm-up, headless or in a window, then print one line:
