@@ -80,8 +80,9 @@ if(LIT_BUILD_TESTS)
     # COST: started early, so the browser test (about 20 s) is not the suite's tail.
     set_tests_properties(docs_site PROPERTIES FIXTURES_SETUP docs_site SKIP_RETURN_CODE 77
         LABELS "docs" COST 25)
+    # Chromium runs none of the suite's code, and the asan preset's preloaded library breaks it.
     set_tests_properties(docs_browser PROPERTIES FIXTURES_REQUIRED docs_site SKIP_RETURN_CODE 77
-        LABELS "docs" TIMEOUT 120 COST 20)
+        ENVIRONMENT_MODIFICATION "LD_PRELOAD=unset:" LABELS "docs" TIMEOUT 120 COST 20)
     set_tests_properties(docs_index_current docs_pages_current docs_images_referenced
         PROPERTIES LABELS "docs")
 endif()

@@ -101,7 +101,11 @@ add_dependencies(soak_test 21_gltf_model)
 add_test(NAME soak_test COMMAND soak_test)
 # COST: ctest starts the costliest tests first; without it a fresh build directory (CI's) has
 # no timing history, and a long test started last is a tail the other job cannot share.
+# Under the asan preset, freed memory waits in ASan's quarantine, so resident memory would grow
+# by design; without a quarantine the soak measures the suite again (elsewhere it changes nothing).
 set_tests_properties(soak_test PROPERTIES ENVIRONMENT "${LIT_TEST_ENVIRONMENT}" LABELS "soak"
+    ENVIRONMENT_MODIFICATION
+        "ASAN_OPTIONS=string_append::quarantine_size_mb=0:thread_local_quarantine_size_kb=0"
     TIMEOUT 600 COST 15)
 
 # For the asan preset (see tests/sanitizer/no_dlclose.cpp).

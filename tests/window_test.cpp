@@ -8,6 +8,7 @@
 // sleeps); the ways out come from outside the process, through tests/x_driver.sh.
 #include "harness.hpp"
 
+#include <cstdlib>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <regex>
@@ -20,6 +21,21 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::string kXvfb = "xvfb-run -a -s '-screen 0 1024x768x24 -nolisten tcp'";
+
+// The asan preset preloads a library that keeps every module loaded, so LeakSanitizer can name
+// the driver's leaks and tests/sanitizer/lsan.supp can suppress them. lavapipe's X11 presentation
+// thread crashes at exit when its module stays loaded, so the samples started here run without
+// the preload, and therefore without leak checking (the headless tests check the same code for
+// leaks); AddressSanitizer and UndefinedBehaviorSanitizer still check every run.
+const bool kSamplesRunWithoutThePreload = [] {
+    const char* preload = std::getenv("LD_PRELOAD");
+    if (preload == nullptr || std::string(preload).find("liblit_no_dlclose") == std::string::npos)
+        return false;
+    unsetenv("LD_PRELOAD");
+    const char* asan = std::getenv("ASAN_OPTIONS");
+    setenv("ASAN_OPTIONS", ((asan ? std::string(asan) + ":" : "") + "detect_leaks=0").c_str(), 1);
+    return true;
+}();
 
 bool have_xvfb() {
     return std::system("command -v xvfb-run >/dev/null 2>&1") == 0;
