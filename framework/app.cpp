@@ -63,6 +63,17 @@ void Frame::bind(const Pipeline& pipeline) const {
                             &scene_set, 0, nullptr);
 }
 
+void Frame::bind(const Pipeline& pipeline, const DescriptorSets& sets) const {
+    bind(pipeline);
+    bind_sample_set(pipeline, sets);
+}
+
+void Frame::bind_sample_set(const Pipeline& pipeline, const DescriptorSets& sets) const {
+    VkDescriptorSet set = sets.set(slot);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.layout, LIT_SET_SAMPLE,
+                            1, &set, 0, nullptr);
+}
+
 void Frame::push(const Pipeline& pipeline, const glm::mat4& model, float viewport_aspect) const {
     gpu::Draw draw{camera.projection(viewport_aspect) * camera.view() * model, model};
     vkCmdPushConstants(cmd, pipeline.layout,

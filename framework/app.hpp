@@ -68,6 +68,10 @@ struct Frame {
 
     // Binds `pipeline` and the Scene block at set 0.
     void bind(const Pipeline& pipeline) const;
+    // The same, and this frame's set of `sets` at set 1 (the sample's own resources).
+    void bind(const Pipeline& pipeline, const DescriptorSets& sets) const;
+    // Binds this frame's set of `sets` at set 1 for `pipeline`, already bound.
+    void bind_sample_set(const Pipeline& pipeline, const DescriptorSets& sets) const;
     // Pushes the transforms of an object drawn at `model` through the camera, for a viewport of
     // the given aspect ratio.
     void push(const Pipeline& pipeline, const glm::mat4& model, float viewport_aspect) const;

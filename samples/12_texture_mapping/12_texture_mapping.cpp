@@ -64,10 +64,7 @@ public:
 
     void draw(lit::Frame& frame) override {
         lit::write_scene(frame.scene, light_, material_, terms_);
-        frame.bind(pipeline_);
-        VkDescriptorSet set = sets_[checker_ ? 1 : 0][filter_].set(frame.slot);
-        vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.layout,
-                                LIT_SET_SAMPLE, 1, &set, 0, nullptr);
+        frame.bind(pipeline_, sets_[checker_ ? 1 : 0][filter_]);
         frame.push(pipeline_, glm::mat4(1.0f), frame.aspect());
         floor_.draw(frame.cmd);
     }

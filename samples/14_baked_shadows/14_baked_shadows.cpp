@@ -55,10 +55,7 @@ public:
         light_.position = baked_shadows::light_position(angle_, speed_, frame.time);
         lit::write_scene(frame.scene, light_, material_, terms_);
         // docs:end moving-light
-        frame.bind(floor_pipeline_);
-        VkDescriptorSet set = floor_set_.set(frame.slot);
-        vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, floor_pipeline_.layout,
-                                LIT_SET_SAMPLE, 1, &set, 0, nullptr);
+        frame.bind(floor_pipeline_, floor_set_);
         frame.push(floor_pipeline_, glm::mat4(1.0f), frame.aspect());
         floor_.draw(frame.cmd);
 

@@ -112,9 +112,7 @@ public:
         const lit::DescriptorSets* panels[2] = {&show_height_, &show_normal_};
         for (uint32_t i = 0; i < 2; ++i) {
             frame.viewport(frame.column(i, 2));
-            VkDescriptorSet set = panels[i]->set(frame.slot);
-            vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, quad_.layout,
-                                    LIT_SET_SAMPLE, 1, &set, 0, nullptr);
+            frame.bind_sample_set(quad_, *panels[i]);
             vkCmdDraw(frame.cmd, 6, 1, 0, 0);
         }
     }

@@ -88,10 +88,7 @@ public:
             const lit::Pipeline& pipeline = pipelines_[panels[i]];
             const VkRect2D area = frame.column(i, 2);
             frame.viewport(area);
-            frame.bind(pipeline);
-            VkDescriptorSet set = maps_.set(frame.slot);
-            vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.layout,
-                                    LIT_SET_SAMPLE, 1, &set, 0, nullptr);
+            frame.bind(pipeline, maps_);
             frame.push(pipeline, glm::mat4(1.0f),
                        float(area.extent.width) / float(area.extent.height));
             surface_.draw(frame.cmd);

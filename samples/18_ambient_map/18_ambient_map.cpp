@@ -70,10 +70,7 @@ public:
     void draw(lit::Frame& frame) override {
         lit::write_scene(frame.scene, light_, material_, terms_);
         const lit::Pipeline& pipeline = pipelines_[ambient_map_ ? 1 : 0];
-        frame.bind(pipeline);
-        VkDescriptorSet set = maps_.set(frame.slot);
-        vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.layout,
-                                LIT_SET_SAMPLE, 1, &set, 0, nullptr);
+        frame.bind(pipeline, maps_);
         frame.push(pipeline, glm::mat4(1.0f), frame.aspect());
         plane_.draw(frame.cmd);
     }

@@ -58,11 +58,8 @@ public:
             const VkRect2D panel = frame.column(i, programmable::kPanels);
             frame.viewport(panel);
             frame.bind(panels_[i]);
-            if (i == programmable::Custom) {
-                VkDescriptorSet set = sets_.set(frame.slot);
-                vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
-                                        panels_[i].layout, LIT_SET_SAMPLE, 1, &set, 0, nullptr);
-            }
+            if (i == programmable::Custom)
+                frame.bind_sample_set(panels_[i], sets_);
             frame.push(panels_[i], glm::mat4(1.0f),
                        float(panel.extent.width) / float(panel.extent.height));
             sphere_.draw(frame.cmd);

@@ -158,10 +158,7 @@ public:
 
     void draw(lit::Frame& frame) override {
         lit::write_scene(frame.scene, light_, material_, terms_);
-        frame.bind(lit_);
-        VkDescriptorSet set = sets_.set(frame.slot);
-        vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, lit_.layout,
-                                LIT_SET_SAMPLE, 1, &set, 0, nullptr);
+        frame.bind(lit_, sets_);
         for (const Placed& o : objects_) {
             frame.push(lit_, o.model, frame.aspect());
             o.mesh.draw(frame.cmd);

@@ -124,9 +124,7 @@ public:
             m.use_maps = {use_normal_ ? 1.0f : 0.0f, use_specular_ ? 1.0f : 0.0f,
                           use_occlusion_ ? 1.0f : 0.0f, 0.0f};
             part.sets.update(LIT_BINDING_MODEL_MATERIAL, frame.slot, m);
-            VkDescriptorSet set = part.sets.set(frame.slot);
-            vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.layout,
-                                    LIT_SET_SAMPLE, 1, &set, 0, nullptr);
+            frame.bind_sample_set(pipeline_, part.sets);
             // The loader has applied the node transforms: the parts are in model space.
             frame.push(pipeline_, glm::mat4(1.0f), frame.aspect());
             part.mesh.draw(frame.cmd);
