@@ -154,6 +154,23 @@ double coverage(const Image& image, Rgba background) {
     return double(drawn) / double(image.pixels.size());
 }
 
+Brightest brightest(const Image& image) {
+    Brightest out;
+    double sx = 0, sy = 0;
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) {
+            const Rgba c = image.at(x, y);
+            const int b = c.r + c.g + c.b;
+            if (b > out.value)
+                out.value = b, out.count = 0, sx = sy = 0;
+            if (b == out.value)
+                sx += x + 0.5, sy += y + 0.5, ++out.count;
+        }
+    if (out.count > 0)
+        out.x = float(sx / double(out.count)), out.y = float(sy / double(out.count));
+    return out;
+}
+
 std::string DiffReport::describe() const {
     const double pct = compared ? 100.0 * double(over_tolerance) / double(compared) : 0.0;
     char buf[256];

@@ -73,6 +73,16 @@ RegionStats region_stats(const Image& image, const Mask& mask);
 // Fraction of pixels (RGBA) different from the background: "did anything get drawn".
 double coverage(const Image& image, Rgba background);
 
+// The brightest pixels (largest r + g + b): that sum, how many pixels have it and the centroid
+// of their centres. 8-bit values plateau at a peak, so the centroid, not the first maximum,
+// locates a highlight.
+struct Brightest {
+    int value = -1;
+    size_t count = 0;
+    float x = 0, y = 0;
+};
+Brightest brightest(const Image& image);
+
 struct DiffReport {
     size_t compared = 0, over_tolerance = 0;
     int max_error = 0;

@@ -150,6 +150,23 @@ TEST(Coverage, FractionNotBackground) {
     EXPECT_DOUBLE_EQ(coverage(Image{}, W), 0.0);
 }
 
+TEST(Brightest, CentroidOfThePlateau) {
+    // A 2x2 plateau of the largest sum at columns 3-4, rows 1-2, a brighter single channel
+    // elsewhere (255 in red alone sums lower) and a pixel one step below the plateau.
+    Image image = Image::filled(8, 5, {10, 10, 10, 255});
+    for (int y = 1; y <= 2; ++y)
+        for (int x = 3; x <= 4; ++x)
+            image.at(x, y) = {200, 200, 200, 255};
+    image.at(0, 0) = {255, 0, 0, 255};
+    image.at(7, 4) = {200, 200, 199, 255};
+    const Brightest b = brightest(image);
+    EXPECT_EQ(b.value, 600);
+    EXPECT_EQ(b.count, 4u);
+    EXPECT_FLOAT_EQ(b.x, 4.0f); // centres 3.5 and 4.5
+    EXPECT_FLOAT_EQ(b.y, 2.0f); // centres 1.5 and 2.5
+    EXPECT_EQ(brightest(Image{}).count, 0u);
+}
+
 TEST(RegionStatsTest, OverRect) {
     // K R R / G R R
     const RegionStats s = region_stats(fixture(), Rect{1, 0, 3, 2});

@@ -25,27 +25,15 @@ void check(const std::string& tag, const std::vector<std::string>& args, const P
                        oracle::equation(light, material, {false, false, true}, camera.eye()));
     oracle::expect_agreement(frame, expected, tag, artifact_dir(LIT_SAMPLE_ID));
 
-    // The brightest pixels (their centroid, as 8-bit values plateau at the peak) lie where the
-    // normal is the half vector.
-    int best = -1;
-    glm::vec2 sum(0);
-    int count = 0;
-    for (int y = 0; y < frame.height; ++y)
-        for (int x = 0; x < frame.width; ++x) {
-            const img::Rgba c = frame.at(x, y);
-            const int b = c.r + c.g + c.b;
-            if (b > best)
-                best = b, sum = {}, count = 0;
-            if (b == best)
-                sum += glm::vec2(x + 0.5f, y + 0.5f), ++count;
-        }
+    // The brightest pixels lie where the normal is the half vector.
+    const img::Brightest top = img::brightest(frame);
     const glm::vec3 peak = oracle::highlight_point({0, 0, 0}, 1.0f, l.position, camera.eye());
     ASSERT_GT(glm::dot(peak, camera.eye() - peak), 0.0f) << tag << ": N = H must face the eye";
     const glm::vec2 want = oracle::project(camera, full_frame(frame), peak);
-    EXPECT_LT(glm::length(sum / float(count) - want), 1.5f)
-        << tag << ": brightest pixel at " << sum.x / count << ", " << sum.y / count
-        << "; N = H projects to " << want.x << ", " << want.y;
-    EXPECT_GT(best, 150) << tag << ": the highlight should be bright";
+    EXPECT_LT(glm::length(glm::vec2(top.x, top.y) - want), 1.5f)
+        << tag << ": brightest pixel at " << top.x << ", " << top.y << "; N = H projects to "
+        << want.x << ", " << want.y;
+    EXPECT_GT(top.value, 150) << tag << ": the highlight should be bright";
 
     // Past the terminator: exactly nothing.
     const auto dark = past_terminator(expected, light);

@@ -20,22 +20,6 @@ oracle::Shader shader() {
                             lighting::camera().eye());
 }
 
-// The centroid of the brightest pixels (8-bit values plateau at the peak).
-glm::vec2 brightest(const img::Image& frame) {
-    int best = -1, count = 0;
-    glm::vec2 sum(0);
-    for (int y = 0; y < frame.height; ++y)
-        for (int x = 0; x < frame.width; ++x) {
-            const img::Rgba c = frame.at(x, y);
-            const int b = c.r + c.g + c.b;
-            if (b > best)
-                best = b, sum = {}, count = 0;
-            if (b == best)
-                sum += glm::vec2(x + 0.5f, y + 0.5f), ++count;
-        }
-    return sum / float(count);
-}
-
 } // namespace
 
 TEST(MorePolygons, DefaultPanelsAreGouraudOfTheirMeshesAndHelp) {
@@ -98,8 +82,9 @@ TEST(MorePolygons, ErrorFallsAndHighlightConvergesAsTessellationRises) {
         ASSERT_GT(count, 3000u) << tag;
         max_error.push_back(worst);
         mean_error.push_back(sum / double(count));
-        peak_error.push_back(
-            glm::length(brightest(frame) - oracle::project(camera, full_frame(frame), peak)));
+        const img::Brightest top = img::brightest(frame);
+        peak_error.push_back(glm::length(glm::vec2(top.x, top.y) -
+                                         oracle::project(camera, full_frame(frame), peak)));
         std::printf("%s: error vs the true sphere max %d/255, mean %.3f/255 over %zu pixels; "
                     "highlight %.2f px from N = H\n",
                     tag.c_str(), worst, mean_error.back(), count, peak_error.back());
