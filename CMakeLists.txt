@@ -29,6 +29,17 @@ if(LIT_BUILD_TESTS)
     find_package(GTest REQUIRED)
     enable_testing()
     include(GoogleTest)
+    # What every test executable links instead of GTest::gtest_main. Test files keep line tables
+    # only (-g1: backtraces, no local variables; the debug preset has full debug information):
+    # full -g for them was a quarter of a clean build. Not -O0: the test files' template
+    # instances (glm's) would then be the ones the optimised harness and oracle link to.
+    add_library(lit_test_main INTERFACE)
+    target_link_libraries(lit_test_main INTERFACE GTest::gtest_main)
+    target_compile_options(lit_test_main INTERFACE $<$<CONFIG:RelWithDebInfo>:-g1>)
+    # The precompiled header tests/CMakeLists.txt builds with oracle_test, for test `target`.
+    function(lit_reuse_test_pch target)
+        target_precompile_headers(${target} REUSE_FROM oracle_test)
+    endfunction()
 endif()
 
 include(cmake/LitShaders.cmake)

@@ -46,9 +46,13 @@ def progress(text):
 
 
 def lavapipe_env(**extra):
+    """The environment the suite is measured in, as the test presets run it: lavapipe selected
+    directly, and without Mesa's device-selection layer (an implicit layer that only orders the
+    devices found). A value of None in `extra` removes that variable."""
     env = dict(os.environ)
     if Path(LAVAPIPE).exists():
         env["VK_DRIVER_FILES"] = LAVAPIPE
+    env["NODEVICE_SELECT"] = "1"
     env.update(extra)
     return {k: v for k, v in env.items() if v is not None}
 
@@ -254,6 +258,7 @@ def main():
     levers = {}
     levers["direct"] = median_of(5, "01_unlit")
     levers["scan"] = median_of(5, "01_unlit", env=lavapipe_env(VK_DRIVER_FILES=None))
+    levers["device_select"] = median_of(5, "01_unlit", env=lavapipe_env(NODEVICE_SELECT=None))
     levers["validation"] = median_of(3, "01_unlit", ["--validation"])
     cache_off = lavapipe_env(MESA_SHADER_CACHE_DISABLE="true")
     levers["cold_first"] = median_of(3, "10_full_lighting", env=cache_off, key="first_frame_ms")
@@ -324,7 +329,8 @@ def main():
         "",
         f"- {ctx['date']}, {ctx['cpu']}, `nproc` {ctx['nproc']}, Linux {ctx['kernel']}",
         f"- Mesa {ctx['mesa']} (lavapipe for the suite, "
-        f"`VK_DRIVER_FILES={LAVAPIPE}`; llvmpipe for glmark2 {ctx['glmark2']})",
+        f"`VK_DRIVER_FILES={LAVAPIPE}` and `NODEVICE_SELECT=1`, as the test presets run it; "
+        f"llvmpipe for glmark2 {ctx['glmark2']})",
         f"- load average {' '.join(ctx['load'])} at the start, {' '.join(load_end)} at the end "
         f"(1, 5, 15 min); the bench took {total:.0f} s. A load above the core count means other "
         "work shared the CPUs, and every figure below is then an upper bound.",
@@ -438,6 +444,9 @@ def main():
         "|---|---|---|",
         f"| select lavapipe directly (`VK_DRIVER_FILES`) instead of the loader trying every "
         f"installed ICD (`01_unlit` start-up) | {levers['direct']:.0f} ms | {levers['scan']:.0f} ms |",
+        f"| leave out Mesa's device-selection layer (`NODEVICE_SELECT=1`), an implicit layer that "
+        f"only orders the devices found (`01_unlit` start-up) | {levers['direct']:.0f} ms | "
+        f"{levers['device_select']:.0f} ms |",
         f"| Mesa's shader disk cache (`MESA_SHADER_CACHE_DISABLE=true` without): "
         f"`10_full_lighting` first frame | {levers['warm_first']:.0f} ms | "
         f"{levers['cold_first']:.0f} ms |",
@@ -473,6 +482,14 @@ def main():
         md += ["## Building", "", "```sh", "cmake --preset default -B /tmp/b && time cmake --build /tmp/b",
                "touch shaders/10_full_lighting.frag && time cmake --build /tmp/b", "```", "",
                f"Clean build {build[0]:.0f} s; rebuild after touching one shader {build[1]:.1f} s.",
+               "",
+               "Most of a clean build is the test files: GoogleTest's macros, the harness and the "
+               "oracle in each of some thirty executables. Two levers are kept: the test files "
+               "compile with line tables only (`-g1`; full `-g` cost each about as much again), "
+               "and they share one precompiled header (GoogleTest, the harness, the oracle) built "
+               "once with `oracle_test`. Not kept: `-O0` for the test files, which compiled "
+               "faster but made the optimised harness link to the test files' unoptimised glm "
+               "template instances (one shadow test went from 3 s to 24 s).",
                ""]
     (DOCS / "performance.md").write_text("\n".join(md))
     progress(f"wrote {DOCS / 'performance.md'} in {total:.0f} s")

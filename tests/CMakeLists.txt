@@ -1,7 +1,9 @@
 # The harness: image checks, the CPU ray caster, and running samples as a user would.
 
 # Tests run on Mesa's lavapipe when it is installed: its frames are bit-identical across runs
-# and thread counts, and selecting the driver directly skips probing every installed ICD.
+# and thread counts, and selecting the driver directly skips probing every installed ICD. The
+# test presets also set NODEVICE_SELECT=1 (CMakePresets.json): Mesa's device-selection layer,
+# an implicit layer that only orders the devices found, costs each sample process ~15 ms.
 set(LIT_TEST_DRIVER "/usr/share/vulkan/icd.d/lvp_icd.x86_64.json" CACHE FILEPATH
     "Vulkan ICD manifest the tests run on (empty: the loader's choice)")
 set(LIT_TEST_ENVIRONMENT "")
@@ -29,21 +31,25 @@ target_link_libraries(lit_oracle PUBLIC lit_harness)
 
 # Pure CPU and milliseconds in all: one ctest test, so the suite pays one process start for it.
 add_executable(oracle_test oracle/oracle_test.cpp)
-target_link_libraries(oracle_test PRIVATE lit_oracle GTest::gtest_main)
+target_link_libraries(oracle_test PRIVATE lit_oracle lit_test_main)
+# One precompiled header, built here and reused by every test executable (lit_reuse_test_pch):
+# parsing GoogleTest, the harness and the oracle was about half of what each test file cost.
+target_precompile_headers(oracle_test PRIVATE <gtest/gtest.h>
+    ${CMAKE_CURRENT_SOURCE_DIR}/harness/harness.hpp ${CMAKE_CURRENT_SOURCE_DIR}/oracle/oracle.hpp)
 add_test(NAME oracle_test COMMAND oracle_test)
 
 add_executable(harness_test harness/harness_test.cpp)
-target_link_libraries(harness_test PRIVATE lit_harness GTest::gtest_main)
+target_link_libraries(harness_test PRIVATE lit_harness lit_test_main)
 add_test(NAME harness_test COMMAND harness_test) # fast unit tests: one process
 
 add_executable(cli_test cli_test.cpp)
-target_link_libraries(cli_test PRIVATE lit_harness GTest::gtest_main)
+target_link_libraries(cli_test PRIVATE lit_harness lit_test_main)
 add_dependencies(cli_test 01_unlit 03_smooth_shading)
 gtest_discover_tests(cli_test DISCOVERY_MODE PRE_TEST
     PROPERTIES ENVIRONMENT "${LIT_TEST_ENVIRONMENT}")
 
 add_executable(params_test params_test.cpp)
-target_link_libraries(params_test PRIVATE lit_framework GTest::gtest_main)
+target_link_libraries(params_test PRIVATE lit_framework lit_test_main)
 gtest_discover_tests(params_test DISCOVERY_MODE PRE_TEST)
 
 # Formatting is part of the suite: an unformatted file fails `ctest` (and so CI).
@@ -63,7 +69,7 @@ else()
 endif()
 
 add_executable(validation_test validation_test.cpp)
-target_link_libraries(validation_test PRIVATE lit_framework GTest::gtest_main)
+target_link_libraries(validation_test PRIVATE lit_framework lit_test_main)
 gtest_discover_tests(validation_test DISCOVERY_MODE PRE_TEST
     PROPERTIES ENVIRONMENT "${LIT_TEST_ENVIRONMENT}")
 
@@ -79,7 +85,7 @@ find_package(X11 REQUIRED)
 add_executable(xclose xclose.cpp)
 target_link_libraries(xclose PRIVATE X11::X11)
 add_executable(window_test window_test.cpp)
-target_link_libraries(window_test PRIVATE lit_harness GTest::gtest_main)
+target_link_libraries(window_test PRIVATE lit_harness lit_test_main)
 target_compile_definitions(window_test PRIVATE
     LIT_REGISTRY_FILE="${CMAKE_BINARY_DIR}/registry.json"
     LIT_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
@@ -89,14 +95,14 @@ gtest_discover_tests(window_test DISCOVERY_MODE PRE_TEST
     PROPERTIES ENVIRONMENT "${LIT_TEST_ENVIRONMENT}" LABELS "window" COST 7) # ~7 s each
 
 add_executable(loaders_test loaders_test.cpp)
-target_link_libraries(loaders_test PRIVATE lit_framework GTest::gtest_main)
+target_link_libraries(loaders_test PRIVATE lit_framework lit_test_main)
 target_compile_definitions(loaders_test PRIVATE
     LIT_SOURCE_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets"
     LIT_ARTIFACT_DIR="${CMAKE_BINARY_DIR}/test-output")
 add_test(NAME loaders_test COMMAND loaders_test)
 
 add_executable(soak_test soak_test.cpp)
-target_link_libraries(soak_test PRIVATE lit_harness GTest::gtest_main)
+target_link_libraries(soak_test PRIVATE lit_harness lit_test_main)
 add_dependencies(soak_test 21_gltf_model)
 add_test(NAME soak_test COMMAND soak_test)
 # COST: ctest starts the costliest tests first; without it a fresh build directory (CI's) has
@@ -116,8 +122,13 @@ set_target_properties(lit_no_dlclose PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE
 # dependency). One process for all of them: a test process per picture costs more than the
 # renders on a loaded machine, and a failure names the picture and the line of images.txt.
 add_executable(docs_images_test docs/docs_images_test.cpp)
-target_link_libraries(docs_images_test PRIVATE lit_harness GTest::gtest_main)
+target_link_libraries(docs_images_test PRIVATE lit_harness lit_test_main)
 target_compile_definitions(docs_images_test PRIVATE LIT_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 add_test(NAME docs_images_current COMMAND docs_images_test)
 set_tests_properties(docs_images_current PROPERTIES ENVIRONMENT "${LIT_TEST_ENVIRONMENT}"
     LABELS "docs" COST 45)
+
+foreach(test harness_test cli_test params_test validation_test window_test loaders_test soak_test
+        docs_images_test)
+    lit_reuse_test_pch(${test})
+endforeach()
