@@ -33,6 +33,9 @@ MeshData make_cube(float half) {
 
 MeshData make_sphere(float radius, uint32_t segments, uint32_t rings) {
     MeshData mesh;
+    // Reserved: growing by push_back was most of 13_more_polygons' start-up at 256 segments.
+    mesh.vertices.reserve(size_t(rings + 1) * (segments + 1));
+    mesh.indices.reserve(size_t(rings) * segments * 6);
     const float pi = glm::pi<float>();
     for (uint32_t r = 0; r <= rings; ++r) {
         float v = float(r) / float(rings);
