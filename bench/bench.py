@@ -266,7 +266,7 @@ def main():
     levers["warm_first"] = median_of(3, "10_full_lighting", key="first_frame_ms")
     levers["warm_start"] = median_of(3, "10_full_lighting")
     one = [str(bin_dir / "10_full_lighting"), "--headless", "--size", SIZE, "--output"]
-    for ext in ["ppm", "png"]:
+    for ext in ["ppm", "png", "tif"]:
         times = [timed(one + [str(work / f"frame.{ext}")], env=lavapipe_env())[0]
                  for _ in range(3)]
         levers[ext] = statistics.median(times) * 1000
@@ -454,11 +454,13 @@ def main():
         f"{levers['cold_start']:.0f} ms |",
         f"| `--validation` (the core layer with synchronization validation, as every test runs): "
         f"`01_unlit` start-up | {levers['validation']:.0f} ms | {levers['direct']:.0f} ms |",
-        f"| one frame read back and written as PPM, against PNG (OpenImageIO loaded on first "
-        f"use), whole process | {levers['ppm']:.0f} ms (PPM) | {levers['png']:.0f} ms (PNG) |",
+        f"| one frame read back and written as PNG (stb_image_write) or PPM, against TIFF "
+        f"(OpenImageIO, loaded on first use), whole process | {levers['png']:.0f} ms (PNG), "
+        f"{levers['ppm']:.0f} ms (PPM) | {levers['tif']:.0f} ms (TIFF) |",
         "",
         f"`01_unlit --help`, which creates no Vulkan instance, takes {help_time:.0f} ms: "
-        "OpenImageIO is a module loaded only to read or write an image other than PPM, and "
+        "OpenImageIO is a module loaded only to read or write an image other than PPM and "
+        "8-bit PNG, and "
         "tinygltf is confined to `framework/gltf.cpp`.",
         "",
     ]

@@ -4,6 +4,8 @@
 #include "paths.hpp"
 #include "vk.hpp"
 
+#include <cctype>
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <dlfcn.h>
@@ -12,6 +14,7 @@
 #include <mutex>
 #include <optional>
 #include <stb_image.h>
+#include <stb_image_write.h>
 #include <unistd.h>
 
 namespace lit {
@@ -56,6 +59,15 @@ const Oiio& oiio() {
 // exchanges frames with the samples, fast.
 bool is_ppm(const fs::path& path) {
     return path.extension() == ".ppm";
+}
+
+// PNG, what a sample writes by default, is encoded here with stb_image_write: loading
+// OpenImageIO took half a second of every run that saved a frame.
+bool is_png(const fs::path& path) {
+    std::string ext = path.extension().string();
+    for (char& c : ext)
+        c = char(std::tolower(static_cast<unsigned char>(c)));
+    return ext == ".png";
 }
 
 void write_ppm(const fs::path& path, uint32_t width, uint32_t height,
@@ -166,7 +178,7 @@ void check_writable(const fs::path& path) {
         throw Error("cannot write " + path.string() + ": directory " + dir.string() +
                     " is not writable");
     char err[512];
-    if (!is_ppm(path) && oiio().can_write(path.c_str(), err, sizeof err))
+    if (!is_ppm(path) && !is_png(path) && oiio().can_write(path.c_str(), err, sizeof err))
         throw Error("cannot write " + path.string() + ": " + err);
 }
 
@@ -178,8 +190,14 @@ void write_image(const fs::path& path, uint32_t width, uint32_t height,
         char err[512];
         if (is_ppm(path))
             write_ppm(temp, width, height, rgba);
-        else if (oiio().write(temp.c_str(), path.c_str(), width, height, rgba.data(), err,
-                              sizeof err))
+        else if (is_png(path)) {
+            errno = 0;
+            if (!stbi_write_png(temp.c_str(), int(width), int(height), 4, rgba.data(),
+                                int(width) * 4))
+                throw Error("cannot write " + path.string() + ": " +
+                            (errno ? std::strerror(errno) : "PNG encoding failed"));
+        } else if (oiio().write(temp.c_str(), path.c_str(), width, height, rgba.data(), err,
+                                sizeof err))
             throw Error("cannot write " + path.string() + ": " + err);
         fs::rename(temp, path);
     } catch (const std::exception& e) {
