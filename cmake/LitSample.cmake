@@ -14,11 +14,34 @@ function(lit_sample number id title slide)
     if(NOT EXISTS ${dir}/${name}.cpp)
         message(FATAL_ERROR "registry: ${dir}/${name}.cpp does not exist")
     endif()
-    add_executable(${name} ${dir}/${name}.cpp)
+    # The registry line, compiled into the executable as lit::kThisSample (framework/app.hpp).
+    # Not as macros: the samples share one precompiled header, which needs the same definitions.
+    set(info ${CMAKE_BINARY_DIR}/sample_info/${name}.cpp)
+    set(fields "")
+    foreach(field name title slide)
+        string(REPLACE "\\" "\\\\" value "${${field}}")
+        string(REPLACE "\"" "\\\"" value "${value}")
+        string(APPEND fields "\"${value}\", ")
+    endforeach()
+    string(REGEX REPLACE ", $" "" fields "${fields}")
+    file(GENERATE OUTPUT ${info} CONTENT "// Written by lit_sample() (cmake/LitSample.cmake).
+#include \"app.hpp\"
+
+const lit::SampleInfo lit::kThisSample{${fields}};
+")
+    add_executable(${name} ${dir}/${name}.cpp ${info})
     target_include_directories(${name} PRIVATE ${dir})
     target_link_libraries(${name} PRIVATE lit_framework)
-    target_compile_definitions(${name} PRIVATE
-        LIT_SAMPLE_ID="${name}" LIT_SAMPLE_TITLE="${title}" LIT_SAMPLE_SLIDE="${slide}")
+    # The framework's headers, precompiled once with the first sample and reused by the others:
+    # parsing them was most of what a sample's own file cost to compile.
+    get_property(pch_owner GLOBAL PROPERTY LIT_SAMPLE_PCH_OWNER)
+    if(pch_owner)
+        target_precompile_headers(${name} REUSE_FROM ${pch_owner})
+    else()
+        target_precompile_headers(${name} PRIVATE ${PROJECT_SOURCE_DIR}/framework/app.hpp
+            ${PROJECT_SOURCE_DIR}/framework/lighting.hpp)
+        set_property(GLOBAL PROPERTY LIT_SAMPLE_PCH_OWNER ${name})
+    endif()
     add_dependencies(${name} shaders asset_files)
     # Every sample runs in the window tests, and may have pictures in the docs.
     foreach(consumer window_test docs_images_test docs_images)

@@ -103,13 +103,14 @@ public:
 using SampleFactory = std::unique_ptr<Sample> (*)();
 int run(int argc, char** argv, const SampleInfo& info, SampleFactory make);
 
-#ifdef LIT_SAMPLE_ID // defined by lit_sample() for each sample's executable
+// The registry line of the sample being built (framework/sample_info.cpp, compiled into each
+// sample's executable).
+extern const SampleInfo kThisSample;
+
 // The main() of every sample: `return lit::run<MySample>(argc, argv);`.
 template <typename S>
 int run(int argc, char** argv) {
-    return run(argc, argv, SampleInfo{LIT_SAMPLE_ID, LIT_SAMPLE_TITLE, LIT_SAMPLE_SLIDE},
-               [] { return std::unique_ptr<Sample>(new S()); });
+    return run(argc, argv, kThisSample, [] { return std::unique_ptr<Sample>(new S()); });
 }
-#endif
 
 } // namespace lit

@@ -59,7 +59,7 @@ public:
             lit::load_gltf(model_path_.empty() ? lit::asset_dir() / model::kModel
                                                : std::filesystem::path(model_path_));
         for (const std::string& warning : data.warnings)
-            std::fprintf(stderr, "%s: warning: %s\n", LIT_SAMPLE_ID, warning.c_str());
+            std::fprintf(stderr, "%s: warning: %s\n", lit::kThisSample.id, warning.c_str());
         frame_ = model::frame(data.bounds_min, data.bounds_max);
         camera = model::camera(frame_);
         // docs:end load
