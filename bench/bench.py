@@ -489,7 +489,8 @@ def main():
                "oracle in each of some thirty executables. Two levers are kept: the test files "
                "compile with line tables only (`-g1`; full `-g` cost each about as much again), "
                "and they share one precompiled header (GoogleTest, the harness, the oracle) built "
-               "once with `oracle_test`. Not kept: `-O0` for the test files, which compiled "
+               "once with `oracle_test`; the samples share another, of the framework's headers. "
+               "Not kept: `-O0` for the test files, which compiled "
                "faster but made the optimised harness link to the test files' unoptimised glm "
                "template instances (one shadow test went from 3 s to 24 s).",
                ""]
