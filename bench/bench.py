@@ -250,6 +250,29 @@ def main():
               f"ratio {s['fps'] / g['fps']:.2f}x (CPU ms per frame {g['cpu_ms']:.2f} against "
               f"{s['cpu_ms']:.2f})", flush=True)
 
+    # The floor under the per-pixel comparison: 10_full_lighting on the horse with its fragment
+    # shader replaced by one constant colour, from a copy of the build tree (the samples find
+    # their shaders beside their executable), so only lighting is taken out of the frame.
+    progress("10_full_lighting on the horse, unlit (a constant-colour fragment shader)")
+    floor_tree = work / "floor"
+    (floor_tree / "bin").mkdir(parents=True)
+    shutil.copy2(bin_dir / "10_full_lighting", floor_tree / "bin")
+    shutil.copytree(bin_dir.parent / "shaders", floor_tree / "shaders")
+    for linked in ["assets", "lib"]:
+        (floor_tree / linked).symlink_to(bin_dir.parent / linked)
+    unlit = work / "unlit.frag"
+    unlit.write_text("#version 460\nlayout(location = 0) out vec4 out_color;\n"
+                     "void main() { out_color = vec4(0.8, 0.3, 0.1, 1.0); }\n")
+    subprocess.run(["glslangValidator", "--quiet", "--target-env", "vulkan1.3", "-o",
+                    str(floor_tree / "shaders" / "10_full_lighting.frag.spv"), str(unlit)],
+                   check=True)
+    benchmark(floor_tree / "bin", "10_full_lighting", horse_args, 0.1)
+    floor_fps = statistics.median(
+        benchmark(floor_tree / "bin", "10_full_lighting", horse_args, long_s)["fps"]
+        for _ in range(3))
+    print(f"per-pixel floor (unlit): {floor_fps:.0f} fps, "
+          f"{floor_fps / peers[0][2]['fps']:.2f}x glmark2's lit frame", flush=True)
+
     # --- start-up levers ----------------------------------------------------------------------
     progress("start-up levers")
     def median_of(n, sample, args=(), env=None, key="startup_ms"):
@@ -434,6 +457,17 @@ def main():
         "lecture's equation with a local viewer, V and H at every pixel, from the Scene block's "
         "light, material, attenuation and term switches. That work is the lesson; the CPU time "
         "per frame measures what it costs.",
+        "",
+        f"What is left of the suite's frame without lighting: the same `10_full_lighting` run "
+        f"with its fragment shader replaced by one constant colour (a copy of the build tree, "
+        f"the shader compiled by glslangValidator at bench time) renders {floor_fps:.0f} fps "
+        f"(median of three), {floor_fps / peers[0][2]['fps']:.2f}x glmark2's lit frame: the "
+        f"vertex work, binning, clearing and depth testing take that time whatever the lighting "
+        f"costs. " + (f"{TARGET_RATIO}x glmark2 would need the lit frame faster than the unlit "
+                      f"one." if floor_fps < TARGET_RATIO * peers[0][2]["fps"] else
+                      f"{TARGET_RATIO}x glmark2 leaves the lighting "
+                      f"{1000 / (TARGET_RATIO * peers[0][2]['fps']) - 1000 / floor_fps:.2f} ms "
+                      f"of the frame."),
         "",
         "## What start-up is made of",
         "",
