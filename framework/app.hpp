@@ -103,8 +103,8 @@ public:
 using SampleFactory = std::unique_ptr<Sample> (*)();
 int run(int argc, char** argv, const SampleInfo& info, SampleFactory make);
 
-// The registry line of the sample being built (framework/sample_info.cpp, compiled into each
-// sample's executable).
+// The registry line of the sample being built, defined in a file lit_sample()
+// (cmake/LitSample.cmake) writes for each sample's executable.
 extern const SampleInfo kThisSample;
 
 // The main() of every sample: `return lit::run<MySample>(argc, argv);`.
