@@ -21,14 +21,15 @@ function(lit_sample number id title slide)
     foreach(field name title slide)
         string(REPLACE "\\" "\\\\" value "${${field}}")
         string(REPLACE "\"" "\\\"" value "${value}")
+        string(REPLACE "\n" "\\n" value "${value}")
         string(APPEND fields "\"${value}\", ")
     endforeach()
     string(REGEX REPLACE ", $" "" fields "${fields}")
-    file(GENERATE OUTPUT ${info} CONTENT "// Written by lit_sample() (cmake/LitSample.cmake).
+    file(CONFIGURE OUTPUT ${info} CONTENT "// Written by lit_sample() (cmake/LitSample.cmake).
 #include \"app.hpp\"
 
-const lit::SampleInfo lit::kThisSample{${fields}};
-")
+const lit::SampleInfo lit::kThisSample{@fields@};
+" @ONLY)
     add_executable(${name} ${dir}/${name}.cpp ${info})
     target_include_directories(${name} PRIVATE ${dir})
     target_link_libraries(${name} PRIVATE lit_framework)

@@ -5,7 +5,6 @@
 #include "vk.hpp"
 
 #include <cctype>
-#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <dlfcn.h>
@@ -78,6 +77,24 @@ void write_ppm(const fs::path& path, uint32_t width, uint32_t height,
     for (size_t i = 0, n = size_t(width) * height; i < n; ++i)
         std::memcpy(&rgb[i * 3], &rgba[i * 4], 3);
     out.write(rgb.data(), std::streamsize(rgb.size()));
+    if (!out.flush())
+        throw Error("cannot write " + path.string() + ": write failed");
+}
+
+// Encoded in memory and written here: stbi_write_png does not check its own writes.
+void write_png(const fs::path& path, uint32_t width, uint32_t height,
+               const std::vector<uint8_t>& rgba) {
+    std::vector<char> png;
+    auto append = [](void* context, void* data, int size) {
+        const char* bytes = static_cast<const char*>(data);
+        static_cast<std::vector<char>*>(context)->insert(
+            static_cast<std::vector<char>*>(context)->end(), bytes, bytes + size);
+    };
+    if (!stbi_write_png_to_func(append, &png, int(width), int(height), 4, rgba.data(),
+                                int(width) * 4))
+        throw Error("cannot write " + path.string() + ": PNG encoding failed");
+    std::ofstream out(path, std::ios::binary);
+    out.write(png.data(), std::streamsize(png.size()));
     if (!out.flush())
         throw Error("cannot write " + path.string() + ": write failed");
 }
@@ -190,14 +207,10 @@ void write_image(const fs::path& path, uint32_t width, uint32_t height,
         char err[512];
         if (is_ppm(path))
             write_ppm(temp, width, height, rgba);
-        else if (is_png(path)) {
-            errno = 0;
-            if (!stbi_write_png(temp.c_str(), int(width), int(height), 4, rgba.data(),
-                                int(width) * 4))
-                throw Error("cannot write " + path.string() + ": " +
-                            (errno ? std::strerror(errno) : "PNG encoding failed"));
-        } else if (oiio().write(temp.c_str(), path.c_str(), width, height, rgba.data(), err,
-                                sizeof err))
+        else if (is_png(path))
+            write_png(temp, width, height, rgba);
+        else if (oiio().write(temp.c_str(), path.c_str(), width, height, rgba.data(), err,
+                              sizeof err))
             throw Error("cannot write " + path.string() + ": " + err);
         fs::rename(temp, path);
     } catch (const std::exception& e) {

@@ -1,4 +1,5 @@
-// Image files through OpenImageIO (the only translation unit that includes it).
+// Image files: binary PPM and PNG read and written directly (8-bit PNG with stb_image and
+// stb_image_write), every other format through OpenImageIO, loaded as a module on first use.
 #pragma once
 
 #include <cstdint>
@@ -16,8 +17,8 @@ struct ImageData {
     std::vector<uint8_t> rgba;
 };
 
-// Reads any format OpenImageIO reads; throws Error naming the file and what is wrong with it
-// (missing, empty, truncated, not an image).
+// Reads PPM, PNG and any format OpenImageIO reads; throws Error naming the file and what is wrong
+// with it (missing, empty, truncated, not an image).
 ImageData read_image(const std::filesystem::path& path);
 
 // Decodes an image file held in memory (a glTF's embedded image). `name` says what it is for

@@ -3,7 +3,7 @@
 # Tests run on Mesa's lavapipe when it is installed: its frames are bit-identical across runs
 # and thread counts, and selecting the driver directly skips probing every installed ICD. The
 # test presets also set NODEVICE_SELECT=1 (CMakePresets.json): Mesa's device-selection layer,
-# an implicit layer that only orders the devices found, costs each sample process ~15 ms.
+# an implicit layer that only orders the devices found, is one library less per sample process.
 set(LIT_TEST_DRIVER "/usr/share/vulkan/icd.d/lvp_icd.x86_64.json" CACHE FILEPATH
     "Vulkan ICD manifest the tests run on (empty: the loader's choice)")
 set(LIT_TEST_ENVIRONMENT "")
@@ -128,7 +128,7 @@ add_test(NAME docs_images_current COMMAND docs_images_test)
 set_tests_properties(docs_images_current PROPERTIES ENVIRONMENT "${LIT_TEST_ENVIRONMENT}"
     LABELS "docs" COST 45)
 
-foreach(test harness_test cli_test params_test validation_test window_test loaders_test soak_test
-        docs_images_test)
+# (Not the tests that link only the framework: the header includes the harness and the oracle.)
+foreach(test harness_test cli_test window_test soak_test docs_images_test)
     lit_reuse_test_pch(${test})
 endforeach()

@@ -41,9 +41,9 @@ using Mask = std::function<bool(int x, int y)>;
 // "(r, g, b, a)" for readable assertion messages.
 std::string to_string(Rgba c);
 
-// Reads an image file through the framework (lit::read_image): PPM directly, any other format
-// through OpenImageIO; grey becomes RGB, 16-bit and float become 8-bit.
-// Throws std::runtime_error naming the file and the OIIO error.
+// Reads an image file through the framework (lit::read_image): PPM and 8-bit PNG directly, any
+// other format through OpenImageIO; grey becomes RGB, 16-bit and float become 8-bit.
+// Throws std::runtime_error naming the file and the problem.
 Image load(const std::filesystem::path& file);
 // Writes RGBA8 pixels in the format the extension names; throws std::runtime_error naming
 // the file and the problem.
