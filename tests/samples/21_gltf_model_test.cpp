@@ -315,7 +315,7 @@ std::vector<std::string> warnings(const std::string& err) {
     std::vector<std::string> out;
     std::istringstream in(err);
     for (std::string line; std::getline(in, line);)
-        if (line.rfind(std::string(LIT_SAMPLE_ID) + ": warning: ", 0) == 0)
+        if (line.starts_with(LIT_SAMPLE_ID ": warning: "))
             out.push_back(line);
     return out;
 }

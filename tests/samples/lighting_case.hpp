@@ -44,7 +44,9 @@ std::vector<std::string> set(const std::string& name, T value) {
 }
 
 inline std::vector<std::string> set(const std::string& name, bool on) {
-    return {"--set", name + "=" + (on ? "on" : "off")};
+    std::string assignment = name;
+    assignment += on ? "=on" : "=off"; // not name + "=" + ...: GCC 12's -Warray-bounds misfires
+    return {"--set", assignment};
 }
 
 // The interior object pixels whose surface faces away from the light (L.N <= 0): past the
