@@ -36,10 +36,6 @@ if(LIT_BUILD_TESTS)
     add_library(lit_test_main INTERFACE)
     target_link_libraries(lit_test_main INTERFACE GTest::gtest_main)
     target_compile_options(lit_test_main INTERFACE $<$<CONFIG:RelWithDebInfo>:-g1>)
-    # The precompiled header tests/CMakeLists.txt builds with oracle_test, for test `target`.
-    function(lit_reuse_test_pch target)
-        target_precompile_headers(${target} REUSE_FROM oracle_test)
-    endfunction()
 endif()
 
 include(cmake/LitShaders.cmake)

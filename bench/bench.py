@@ -7,8 +7,10 @@ gnuplot, glmark2, assimp and Xvfb from Debian: `.ci/install-deps --bench`).
 Every sample runs headless with `--benchmark` at 800x600 on Mesa lavapipe, without validation.
 Then: frame time against triangle count (13_more_polygons' tessellations) and against
 resolution (10_full_lighting, 256x256 to 2048x2048); glmark2 on llvmpipe (OpenGL) beside the
-suite on the same horse model; the start-up levers (ICD selection, Mesa's shader cache,
-readback and image encoding); the whole ctest suite; a clean build and a one-shader rebuild.
+suite on the same horse model, and the suite's frame with an unlit fragment shader (the floor
+under the per-pixel comparison); the start-up levers (ICD selection, Mesa's device-selection
+layer, Mesa's shader cache, readback and image encoding); the whole ctest suite; a clean build
+and a one-shader rebuild.
 Progress goes to stderr; the report replaces docs/performance.md and docs/images/performance/.
 """
 

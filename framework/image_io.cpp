@@ -86,9 +86,9 @@ void write_png(const fs::path& path, uint32_t width, uint32_t height,
                const std::vector<uint8_t>& rgba) {
     std::vector<char> png;
     auto append = [](void* context, void* data, int size) {
+        auto* out = static_cast<std::vector<char>*>(context);
         const char* bytes = static_cast<const char*>(data);
-        static_cast<std::vector<char>*>(context)->insert(
-            static_cast<std::vector<char>*>(context)->end(), bytes, bytes + size);
+        out->insert(out->end(), bytes, bytes + size);
     };
     if (!stbi_write_png_to_func(append, &png, int(width), int(height), 4, rgba.data(),
                                 int(width) * 4))

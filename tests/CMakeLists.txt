@@ -32,10 +32,14 @@ target_link_libraries(lit_oracle PUBLIC lit_harness)
 # Pure CPU and milliseconds in all: one ctest test, so the suite pays one process start for it.
 add_executable(oracle_test oracle/oracle_test.cpp)
 target_link_libraries(oracle_test PRIVATE lit_oracle lit_test_main)
-# One precompiled header, built here and reused by every test executable (lit_reuse_test_pch):
+# One precompiled header, built here and reused by the test executables that link the harness
+# (lit_reuse_test_pch, called for them below and by lit_sample() for the sample tests):
 # parsing GoogleTest, the harness and the oracle was about half of what each test file cost.
 target_precompile_headers(oracle_test PRIVATE <gtest/gtest.h>
     ${CMAKE_CURRENT_SOURCE_DIR}/harness/harness.hpp ${CMAKE_CURRENT_SOURCE_DIR}/oracle/oracle.hpp)
+function(lit_reuse_test_pch target)
+    target_precompile_headers(${target} REUSE_FROM oracle_test)
+endfunction()
 add_test(NAME oracle_test COMMAND oracle_test)
 
 add_executable(harness_test harness/harness_test.cpp)
