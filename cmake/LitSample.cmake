@@ -69,10 +69,11 @@ const lit::SampleInfo lit::kThisSample{@fields@};
         target_compile_definitions(${name}_test PRIVATE LIT_SAMPLE_ID="${name}"
             LIT_SOURCE_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
         add_dependencies(${name}_test ${name})
-        gtest_discover_tests(${name}_test
-            TEST_PREFIX "${name}."
-            DISCOVERY_MODE PRE_TEST
-            PROPERTIES ENVIRONMENT "${LIT_TEST_ENVIRONMENT}" LABELS "sample")
+        # One ctest test for the whole file: its frames are rendered by one sample process
+        # (the harness's --batch), which a ctest process per test would start again each time.
+        add_test(NAME ${name} COMMAND ${name}_test)
+        set_tests_properties(${name} PROPERTIES ENVIRONMENT "${LIT_TEST_ENVIRONMENT}"
+            LABELS "sample")
     endif()
 
     string(JSON entry SET "{}" number "\"${number}\"")

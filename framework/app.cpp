@@ -104,6 +104,7 @@ struct Options {
     std::vector<ScriptStep> script;
     bool benchmark = false;
     std::optional<double> duration; // seconds measured by --benchmark
+    bool batch = false;
 };
 
 constexpr uint32_t kMaxSide = 16384;
@@ -144,6 +145,12 @@ const char* kUsage = R"(Options:
                       the kernel records it, to 1/100 s) to the first frame finished,
                       first_frame_ms is that frame alone (where lavapipe compiles shaders)
   --duration SECONDS  how long --benchmark measures (default 5; 0.1..3600)
+  --batch             render headless frames on request, for tests and tools that render many
+                      variants with one device: requests come on standard input, one option
+                      or value per line, a blank line ending each; a request takes --output
+                      PATH (needed), --size, --time and --set, starting from the command
+                      line's values and camera; each is answered on standard output by
+                      'done PATH validation_messages=N' or 'error: REASON'
   --help              show this help
 Exit status: 0 success (also when the window is closed, Esc is pressed, or on SIGINT or
 SIGTERM), 1 runtime failure, 2 bad command line, 3 validation messages.
@@ -227,6 +234,8 @@ Options parse(int argc, char** argv, Params& params, VkExtent2D default_size) {
             o.stats = true;
         } else if (arg == "--benchmark") {
             o.benchmark = true;
+        } else if (arg == "--batch") {
+            o.batch = true;
         } else if (arg == "--duration") {
             const std::string text = value();
             char* end = nullptr;
@@ -297,6 +306,9 @@ Options parse(int argc, char** argv, Params& params, VkExtent2D default_size) {
             throw UsageError("--benchmark renders for --duration without reading frames back: "
                              "it takes no --output, --frames, --screenshot-at or --script");
     }
+    if (o.batch && (o.benchmark || o.output || o.frames || o.screenshot_at || !o.script.empty()))
+        throw UsageError("--batch renders what each request asks for: it takes no --benchmark, "
+                         "--output, --frames, --screenshot-at or --script");
     if (o.screenshot_at && o.frames && *o.screenshot_at > *o.frames)
         throw UsageError("--screenshot-at " + std::to_string(*o.screenshot_at) +
                          ": after the last frame (--frames " + std::to_string(*o.frames) + ")");
@@ -505,6 +517,7 @@ public:
     }
 
     uint64_t frames() const { return number_; }
+    void set_time(std::optional<float> fixed_time) { fixed_time_ = fixed_time; }
 
 private:
     const Context& ctx_;
@@ -673,28 +686,129 @@ Instance instantiate(SampleFactory make, const Options& o) {
     return out;
 }
 
+// The headless frame's images, and the host buffer it is read back into.
+struct Offscreen {
+    static constexpr VkFormat kColorFormat = VK_FORMAT_R8G8B8A8_UNORM;
+    Image color, depth;
+    Buffer readback;
+    VkExtent2D extent;
+
+    Offscreen(const Context& ctx, VkExtent2D size)
+        : color(make_image(ctx, {.extent = size,
+                                 .format = kColorFormat,
+                                 .usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT |
+                                          VK_IMAGE_USAGE_TRANSFER_SRC_BIT})),
+          depth(make_depth(ctx, size)),
+          readback(make_host_buffer(ctx, VkDeviceSize(size.width) * size.height * 4,
+                                    VK_BUFFER_USAGE_TRANSFER_DST_BIT)),
+          extent(size) {}
+
+    Target target() const { return {color, color.view, depth, depth.view, extent}; }
+};
+
+// One line of standard input, or nothing at its end.
+std::optional<std::string> read_line() {
+    std::string line;
+    int c;
+    while ((c = std::getchar()) != EOF && c != '\n')
+        line += char(c);
+    if (c == EOF && line.empty())
+        return std::nullopt;
+    return line;
+}
+
+// --batch: each request is read like a command line, from the parameters and camera the process
+// started with, so a frame does not depend on the requests before it.
+void serve_batch(const Options& o, const SampleInfo& info, Context& ctx, Instance& instance,
+                 Loop& loop) {
+    Sample& sample = *instance.sample;
+    const OrbitCamera initial_camera = sample.camera; // as setup() left it
+    std::vector<std::string> initial_values;
+    for (const Param& p : instance.params.all())
+        initial_values.push_back(p.name + "=" + Params::format(p));
+    std::optional<Offscreen> offscreen;
+    bool rendered = false;
+
+    for (bool more = true; more && !g_stop;) {
+        std::vector<std::string> args{info.id};
+        while (true) {
+            std::optional<std::string> line = read_line();
+            if (!line || line->empty()) {
+                more = line.has_value();
+                break;
+            }
+            args.push_back(*line);
+        }
+        if (args.size() == 1)
+            continue;
+
+        for (const std::string& assignment : initial_values)
+            instance.params.set(assignment);
+        sample.camera = initial_camera;
+        Options request;
+        try {
+            // Checked first, as parsing one would already store its value.
+            for (const std::string& a : args)
+                if (instance.params.find_option(a))
+                    throw UsageError(a + " is read once, at start-up: give it on the command line");
+            std::vector<char*> argv;
+            for (std::string& a : args)
+                argv.push_back(a.data());
+            request = parse(int(argv.size()), argv.data(), instance.params, o.size);
+            const Options plain;
+            if (!request.output || request.help || request.headless || request.validation ||
+                request.stats || request.benchmark || request.batch || request.frames ||
+                request.screenshot_at || !request.script.empty() ||
+                !request.sample_options.empty() || request.no_ui ||
+                request.present_mode != plain.present_mode)
+                throw UsageError("a request takes --output PATH, and --size, --time or --set");
+            check_writable(*request.output);
+        } catch (const std::exception& e) {
+            std::printf("error: %s\n", e.what());
+            std::fflush(stdout);
+            continue;
+        }
+
+        const int messages = Context::validation_messages();
+        if (!offscreen || offscreen->extent.width != request.size.width ||
+            offscreen->extent.height != request.size.height) {
+            check(vkDeviceWaitIdle(ctx.device()), "vkDeviceWaitIdle");
+            offscreen.reset();
+            offscreen.emplace(ctx, request.size);
+        }
+        loop.set_time(request.time ? request.time : o.time.value_or(0.0f));
+        FrameSlot& slot = loop.begin_slot();
+        loop.record(slot, offscreen->target(), &offscreen->readback, false);
+        loop.submit(slot, VK_NULL_HANDLE, VK_NULL_HANDLE);
+        loop.wait(slot);
+        rendered = true;
+        write_image(*request.output, request.size.width, request.size.height,
+                    read_pixels(offscreen->readback, request.size, Offscreen::kColorFormat));
+        std::printf("done %s validation_messages=%d\n", request.output->c_str(),
+                    Context::validation_messages() - messages);
+        std::fflush(stdout);
+    }
+    check(vkDeviceWaitIdle(ctx.device()), "vkDeviceWaitIdle");
+    if (rendered)
+        sample.finish(ctx);
+}
+
 void run_headless(const Options& o, const SampleInfo& info, SampleFactory make) {
     const fs::path output = o.output.value_or(fs::path(std::string(info.id) + ".png"));
-    if (!o.benchmark)
+    if (!o.benchmark && !o.batch)
         check_writable(output);
 
     Context ctx({.validation = o.validation, .best_practices = o.best_practices});
-    const VkFormat color_format = VK_FORMAT_R8G8B8A8_UNORM;
-    Renderer renderer(ctx, {color_format, kDepthFormat});
+    Renderer renderer(ctx, {Offscreen::kColorFormat, kDepthFormat});
     Instance instance = instantiate(make, o);
     Sample* sample = instance.sample.get();
     sample->setup(renderer);
 
-    Image color = make_image(
-        ctx, {.extent = o.size,
-              .format = color_format,
-              .usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
-    Image depth = make_depth(ctx, o.size);
-    Buffer readback = make_host_buffer(ctx, VkDeviceSize(o.size.width) * o.size.height * 4,
-                                       VK_BUFFER_USAGE_TRANSFER_DST_BIT);
-    const Target target{color, color.view, depth, depth.view, o.size};
-
     Loop loop(ctx, renderer, *sample, o.time.value_or(0.0f));
+    if (o.batch)
+        return serve_batch(o, info, ctx, instance, loop);
+    const Offscreen offscreen(ctx, o.size);
+    const Target target = offscreen.target();
     if (o.benchmark) {
         Benchmark bench(o.duration.value_or(kDefaultDuration));
         const auto began = Benchmark::Clock::now();
@@ -725,12 +839,12 @@ void run_headless(const Options& o, const SampleInfo& info, SampleFactory make) 
             warm = Usage::now();
         FrameSlot& slot = loop.begin_slot();
         const bool keep = loop.frames() + 1 == kept;
-        loop.record(slot, target, keep ? &readback : nullptr, false);
+        loop.record(slot, target, keep ? &offscreen.readback : nullptr, false);
         loop.submit(slot, VK_NULL_HANDLE, VK_NULL_HANDLE);
     }
     check(vkDeviceWaitIdle(ctx.device()), "vkDeviceWaitIdle");
     if (loop.frames() >= kept) {
-        save(output, readback, o.size, color_format);
+        save(output, offscreen.readback, o.size, Offscreen::kColorFormat);
         sample->finish(ctx);
     }
     if (o.stats)
@@ -1152,7 +1266,7 @@ int run(int argc, char** argv, const SampleInfo& info, SampleFactory make) {
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
     try {
-        if (options.headless || !has_display())
+        if (options.headless || options.batch || !has_display())
             run_headless(options, info, make);
         else
             run_windowed(options, info, make);

@@ -3,6 +3,7 @@
 #include "harness.hpp"
 
 #include <chrono>
+#include <fstream>
 #include <gtest/gtest.h>
 #include <map>
 #include <sstream>
@@ -42,7 +43,7 @@ TEST(CommandLine, HelpListsOptionsAndParameters) {
     for (const char* option :
          {"--headless", "--output", "--size", "--frames", "--time", "--validation", "--set",
           "--present-mode", "--no-ui", "--screenshot-at", "--script", "--benchmark", "--duration",
-          "--help"})
+          "--batch", "--help"})
         EXPECT_NE(r.out.find(option), std::string::npos) << option;
     for (const char* mode : {"fifo", "fifo-relaxed", "mailbox", "immediate"})
         EXPECT_NE(r.out.find(mode), std::string::npos) << mode;
@@ -217,11 +218,94 @@ TEST(Determinism, IdenticalAcrossRenderingThreadCounts) {
             << img::diff(frames[i], frames[0], 0).describe();
 }
 
+// A frame rendered by a process of its own, without --batch.
+img::Image render_alone(const std::string& id, const std::string& tag,
+                        const std::vector<std::string>& args, const std::string& size) {
+    const fs::path out = artifact_dir("cli") / (tag + ".ppm");
+    std::vector<std::string> full{"--headless", "--validation", "--size", size, "--output", out};
+    full.insert(full.end(), args.begin(), args.end());
+    const RunResult r = run(id, full);
+    EXPECT_EQ(r.exit_code, 0) << r.command << "\n" << r.err;
+    return r.exit_code == 0 ? img::load(out) : img::Image{};
+}
+
 TEST(Determinism, TwoRunsAreBitIdentical) {
-    const img::Image a = render("03_smooth_shading", "run-a", {"--time", "0.8"}, "240x80");
-    const img::Image b = render("03_smooth_shading", "run-b", {"--time", "0.8"}, "240x80");
+    const img::Image a = render_alone("03_smooth_shading", "run-a", {"--time", "0.8"}, "240x80");
+    const img::Image b = render_alone("03_smooth_shading", "run-b", {"--time", "0.8"}, "240x80");
     ASSERT_FALSE(a.empty());
     EXPECT_TRUE(a.pixels == b.pixels) << img::diff(a, b, 0).describe();
+}
+
+// Runs kSample with --batch and `requests` (each a list of options) on standard input.
+RunResult run_batch(const std::vector<std::vector<std::string>>& requests) {
+    const fs::path input = artifact_dir("cli") / "batch-requests.txt";
+    std::ofstream(input) << [&] {
+        std::string text;
+        for (const auto& request : requests) {
+            for (const std::string& arg : request)
+                text += arg + "\n";
+            text += "\n";
+        }
+        return text;
+    }();
+    return run(kSample, {"--batch", "--validation"}, {.input = input});
+}
+
+// Each request is the frame of a command line with the same options: the parameters and the
+// size of one request do not carry over to the next.
+TEST(Batch, EachRequestIsTheFrameOfItsOwnCommandLine) {
+    const fs::path dir = fresh_dir("batch");
+    const std::vector<std::string> red{"--set", "color=1,0,0", "--time", "0.5"};
+    std::vector<std::string> first{"--output", (dir / "red.ppm").string(), "--size", "64x48"};
+    first.insert(first.end(), red.begin(), red.end());
+    const RunResult r = run_batch({first, {"--output", (dir / "default.ppm").string()}});
+    ASSERT_EQ(r.exit_code, 0) << r.command << "\n" << r.err;
+    EXPECT_NE(r.out.find("done " + (dir / "red.ppm").string() + " validation_messages=0\n"),
+              std::string::npos)
+        << r.out;
+
+    const img::Image alone_red = render_alone(kSample, "batch-red", red, "64x48");
+    const img::Image alone_default = render_alone(kSample, "batch-default", {}, "800x600");
+    const img::Image batch_red = img::load(dir / "red.ppm");
+    const img::Image batch_default = img::load(dir / "default.ppm");
+    ASSERT_FALSE(alone_red.empty());
+    ASSERT_FALSE(alone_default.empty());
+    EXPECT_TRUE(batch_red.pixels == alone_red.pixels)
+        << img::diff(batch_red, alone_red, 0).describe();
+    ASSERT_EQ(batch_default.width, 800);
+    EXPECT_TRUE(batch_default.pixels == alone_default.pixels)
+        << img::diff(batch_default, alone_default, 0).describe();
+}
+
+// A request it cannot render is answered with the reason, and the process goes on.
+TEST(Batch, BadRequestIsAnsweredAndTheNextOneRenders) {
+    const fs::path dir = fresh_dir("batch-bad");
+    const std::string good = (dir / "good.ppm").string();
+    const RunResult r = run_batch({{"--output", (dir / "a.ppm").string(), "--set", "bogus=1"},
+                                   {"--size", "64x48"},
+                                   {"--output", (dir / "b.ppm").string(), "--frames", "2"},
+                                   {"--output", "/nonexistent-dir/c.ppm"},
+                                   {"--output", good, "--size", "64x48"}});
+    EXPECT_EQ(r.exit_code, 0) << r.command << "\n" << r.err;
+    std::istringstream replies(r.out);
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(replies, line);)
+        lines.push_back(line);
+    ASSERT_EQ(lines.size(), 5u) << r.out;
+    EXPECT_EQ(lines[0].rfind("error: ", 0), 0u) << lines[0];
+    EXPECT_NE(lines[0].find("bogus"), std::string::npos) << lines[0];
+    for (int i : {1, 2})
+        EXPECT_EQ(lines[size_t(i)].rfind("error: a request takes --output PATH", 0), 0u)
+            << lines[size_t(i)];
+    EXPECT_NE(lines[3].find("/nonexistent-dir"), std::string::npos) << lines[3];
+    EXPECT_EQ(lines[4], "done " + good + " validation_messages=0");
+    EXPECT_TRUE(fs::exists(good));
+    EXPECT_FALSE(fs::exists(dir / "a.ppm") || fs::exists(dir / "b.ppm"));
+}
+
+TEST(Batch, TakesNoOptionsOfAWholeRun) {
+    expect_usage_error({"--batch", "--output", "x.png"}, "--batch");
+    expect_usage_error({"--batch", "--benchmark"}, "--batch");
 }
 
 TEST(RuntimeErrors, MissingShaderIsNamed) {

@@ -1,11 +1,19 @@
 #include "harness.hpp"
 
+#include <algorithm>
 #include <array>
+#include <csignal>
 #include <cstdio>
+#include <fcntl.h>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <list>
+#include <spawn.h>
 #include <sstream>
 #include <sys/wait.h>
+#include <unistd.h>
+
+extern char** environ;
 
 namespace lit::test {
 
@@ -58,7 +66,8 @@ RunResult run_command(const std::string& executable, const std::vector<std::stri
     r.command += " " + quote(executable);
     for (const auto& a : args)
         r.command += " " + quote(a);
-    std::string shell = r.command + " 2>" + quote(err_file.string()) + " </dev/null";
+    std::string shell = r.command + " 2>" + quote(err_file.string()) + " <" +
+                        quote(env.input.empty() ? "/dev/null" : env.input.string());
     if (!env.cwd.empty())
         shell = "cd " + quote(env.cwd.string()) + " && " + shell;
     FILE* pipe = popen(shell.c_str(), "r");
@@ -75,14 +84,188 @@ RunResult run_command(const std::string& executable, const std::vector<std::stri
     return r;
 }
 
+namespace {
+
+// A sample started with --batch, which renders this test process's frames of it one request at
+// a time: one device, one set of pipelines, one start-up of lavapipe and the validation layer for
+// all of them, where a process per frame paid each every time.
+class BatchSample {
+public:
+    explicit BatchSample(std::string id)
+        : id_(std::move(id)), err_file_(fs::temp_directory_path() /
+                                        ("lit-batch-" + id_ + "." + std::to_string(getpid()))) {
+        int in[2], out[2];
+        if (pipe2(in, O_CLOEXEC) != 0 || pipe2(out, O_CLOEXEC) != 0)
+            throw std::runtime_error("cannot make pipes for " + id_);
+        posix_spawn_file_actions_t actions;
+        posix_spawn_file_actions_init(&actions);
+        posix_spawn_file_actions_adddup2(&actions, in[0], 0);
+        posix_spawn_file_actions_adddup2(&actions, out[1], 1);
+        posix_spawn_file_actions_addopen(&actions, 2, err_file_.c_str(),
+                                         O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        const std::string path = sample_path(id_).string();
+        std::vector<std::string> args{path, "--batch", "--validation"};
+        std::vector<char*> argv;
+        for (std::string& a : args)
+            argv.push_back(a.data());
+        argv.push_back(nullptr);
+        const int failed =
+            posix_spawn(&pid_, path.c_str(), &actions, nullptr, argv.data(), environ);
+        posix_spawn_file_actions_destroy(&actions);
+        close(in[0]);
+        close(out[1]);
+        to_ = fdopen(in[1], "w");
+        from_ = fdopen(out[0], "r");
+        if (failed)
+            pid_ = -1;
+    }
+
+    ~BatchSample() {
+        if (to_)
+            std::fclose(to_);
+        if (from_)
+            std::fclose(from_);
+        if (pid_ > 0)
+            waitpid(pid_, nullptr, 0);
+        fs::remove(err_file_);
+    }
+    BatchSample(const BatchSample&) = delete;
+    BatchSample& operator=(const BatchSample&) = delete;
+
+    const std::string& id() const { return id_; }
+
+    // Renders one request; false (with the test failed) when the sample could not.
+    bool render(const fs::path& output, const std::string& size,
+                const std::vector<std::string>& args, const std::string& command) {
+        if (pid_ <= 0) {
+            ADD_FAILURE() << "cannot start " << sample_path(id_);
+            return false;
+        }
+        std::string request = "--output\n" + output.string() + "\n--size\n" + size + "\n";
+        for (const std::string& a : args)
+            request += a + "\n";
+        request += "\n";
+        std::fputs(request.c_str(), to_);
+        std::fflush(to_);
+        std::string reply;
+        while (reply.rfind("done ", 0) != 0 && reply.rfind("error: ", 0) != 0) {
+            reply.clear();
+            for (int c; (c = std::fgetc(from_)) != EOF && c != '\n';)
+                reply += char(c);
+            if (std::feof(from_))
+                break;
+        }
+        const std::string err = new_stderr();
+        if (reply.rfind("done ", 0) != 0) {
+            ADD_FAILURE() << command << "\n"
+                          << id_ << " --batch: " << (reply.empty() ? "exited" : reply) << "\n"
+                          << err << finish();
+            return false;
+        }
+        EXPECT_NE(reply.find(" validation_messages=0"), std::string::npos) << command << "\n"
+                                                                           << err;
+        EXPECT_EQ(err.find("validation"), std::string::npos) << command << "\n" << err;
+        return true;
+    }
+
+    // Ends the process: "" when it exited with status 0, else what went wrong.
+    std::string finish() {
+        if (pid_ <= 0)
+            return "";
+        std::fclose(to_);
+        to_ = nullptr;
+        int status = 0;
+        waitpid(pid_, &status, 0);
+        pid_ = -1;
+        if (WIFEXITED(status) && WEXITSTATUS(status) == 0)
+            return "";
+        return id_ + " --batch ended with " +
+               (WIFEXITED(status) ? "status " + std::to_string(WEXITSTATUS(status))
+                                  : "signal " + std::to_string(WTERMSIG(status))) +
+               "\n" + new_stderr();
+    }
+
+private:
+    std::string new_stderr() {
+        std::ifstream in(err_file_);
+        in.seekg(std::streamoff(err_read_));
+        std::stringstream s;
+        s << in.rdbuf();
+        err_read_ += s.str().size();
+        return s.str();
+    }
+
+    std::string id_;
+    fs::path err_file_;
+    size_t err_read_ = 0;
+    pid_t pid_ = -1;
+    FILE* to_ = nullptr;
+    FILE* from_ = nullptr;
+};
+
+// The batch samples alive, most recently used first. A test suite renders one or two samples,
+// the docs pictures one sample after another: two stay alive, and the others end.
+std::list<BatchSample> g_batch;
+
+void end_batch(std::list<BatchSample>::iterator it) {
+    const std::string failure = it->finish();
+    EXPECT_EQ(failure, "");
+    g_batch.erase(it);
+}
+
+BatchSample& batch_sample(const std::string& id) {
+    auto it = std::find_if(g_batch.begin(), g_batch.end(),
+                           [&](const BatchSample& b) { return b.id() == id; });
+    if (it != g_batch.end())
+        g_batch.splice(g_batch.begin(), g_batch, it);
+    else
+        g_batch.emplace_front(id);
+    while (g_batch.size() > 2)
+        end_batch(std::prev(g_batch.end()));
+    return g_batch.front();
+}
+
+// At the end of the test program every batch sample ends, and one that exits with an error (a
+// validation message its replies missed, a failure in finish) fails the program.
+struct EndBatches : ::testing::Environment {
+    // A batch sample that dies while a request is written to it must fail the test, not end
+    // the test program with SIGPIPE.
+    void SetUp() override { std::signal(SIGPIPE, SIG_IGN); }
+    void TearDown() override {
+        while (!g_batch.empty())
+            end_batch(g_batch.begin());
+    }
+};
+const auto* const g_end_batches = ::testing::AddGlobalTestEnvironment(new EndBatches);
+
+// Options a batch request takes; any other (a sample's own, read at start-up) needs a process.
+bool per_request(const std::vector<std::string>& args) {
+    for (size_t i = 0; i < args.size(); i += 2)
+        if (args[i] != "--set" && args[i] != "--time")
+            return false;
+    return args.size() % 2 == 0;
+}
+
+} // namespace
+
 img::Image render(const std::string& id, const std::string& tag,
                   const std::vector<std::string>& args, const std::string& size) {
-    // PPM: the sample writes it without loading OpenImageIO, which keeps each run fast.
+    // PPM: the sample writes it without loading OpenImageIO, which keeps each frame fast.
     const fs::path output = artifact_dir(id) / (tag + ".ppm");
     fs::remove(output);
     std::vector<std::string> full{"--headless", "--validation", "--size",
                                   size,         "--output",     output.string()};
     full.insert(full.end(), args.begin(), args.end());
+    if (per_request(args)) {
+        std::string command = "the same frame alone: " + quote(sample_path(id).string());
+        for (const auto& a : full)
+            command += " " + quote(a);
+        if (!batch_sample(id).render(output, size, args, command)) {
+            g_batch.pop_front(); // reported; the next render starts it again
+            return {};
+        }
+        return fs::exists(output) ? img::load(output) : img::Image{};
+    }
     RunResult r = run(id, full);
     EXPECT_EQ(r.exit_code, 0) << r.command << "\n" << r.err;
     EXPECT_EQ(r.err.find("validation"), std::string::npos) << r.command << "\n" << r.err;

@@ -22,6 +22,7 @@ struct RunEnv {
     std::vector<std::string> unset; // names removed from it
     std::filesystem::path cwd;      // working directory (default: the test's)
     std::string wrapper;            // a command the sample runs under, e.g. "xvfb-run -a"
+    std::filesystem::path input;    // its standard input (default: /dev/null)
 };
 
 // Runs `executable` with `args` and captures its exit code and output.
@@ -33,7 +34,10 @@ RunResult run(const std::string& id, const std::vector<std::string>& args, const
 
 // Renders one headless frame of `id` at `size` with validation on, into
 // <build dir>/test-output/<id>/<tag>.ppm (kept for inspection), and loads it. A non-zero exit
-// or any validation message fails the calling test with the sample's stderr.
+// or any validation message fails the calling test with the sample's stderr. When `args` are
+// only --set and --time, the frame is a request to the sample running with --batch, started by
+// the first such render of `id` in this test program and kept for the next ones; other options
+// (a sample's own, read at start-up) get a process of their own.
 img::Image render(const std::string& id, const std::string& tag,
                   const std::vector<std::string>& args = {}, const std::string& size = "160x120");
 
