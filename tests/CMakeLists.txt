@@ -84,7 +84,9 @@ target_link_libraries(best_practices_test PRIVATE lit_harness)
 set(LIT_BEST_PRACTICES_ALLOWED ${CMAKE_CURRENT_SOURCE_DIR}/best_practices_allowed.txt PARENT_SCOPE)
 
 # The window tests run every sample in the registry (lit_sample() adds each as a dependency)
-# under Xvfb; xclose stands in for a window manager's close button.
+# under Xvfb; xclose stands in for a window manager's close button. The program runs as a few
+# ctest tests, each a GoogleTest shard with an X server of its own: a ctest test per test would
+# start the program, and its server, for each one.
 find_package(X11 REQUIRED)
 add_executable(xclose xclose.cpp)
 target_link_libraries(xclose PRIVATE X11::X11)
@@ -95,8 +97,14 @@ target_compile_definitions(window_test PRIVATE
     LIT_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     LIT_XCLOSE="$<TARGET_FILE:xclose>")
 add_dependencies(window_test xclose)
-gtest_discover_tests(window_test DISCOVERY_MODE PRE_TEST
-    PROPERTIES ENVIRONMENT "${LIT_TEST_ENVIRONMENT}" LABELS "window" COST 7) # ~7 s each
+set(LIT_WINDOW_SHARDS 3)
+math(EXPR last_shard "${LIT_WINDOW_SHARDS} - 1")
+foreach(shard RANGE ${last_shard})
+    add_test(NAME window_test.${shard} COMMAND window_test)
+    set_tests_properties(window_test.${shard} PROPERTIES
+        ENVIRONMENT "${LIT_TEST_ENVIRONMENT};GTEST_TOTAL_SHARDS=${LIT_WINDOW_SHARDS};GTEST_SHARD_INDEX=${shard}"
+        LABELS "window" COST 10)
+endforeach()
 
 add_executable(loaders_test loaders_test.cpp)
 target_link_libraries(loaders_test PRIVATE lit_framework lit_test_main)

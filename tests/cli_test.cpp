@@ -236,9 +236,10 @@ TEST(Determinism, TwoRunsAreBitIdentical) {
     EXPECT_TRUE(a.pixels == b.pixels) << img::diff(a, b, 0).describe();
 }
 
-// Runs kSample with --batch and `requests` (each a list of options) on standard input.
-RunResult run_batch(const std::vector<std::vector<std::string>>& requests) {
-    const fs::path input = artifact_dir("cli") / "batch-requests.txt";
+// Runs kSample with --batch and `requests` (each a list of options) on standard input, written
+// to `dir`.
+RunResult run_batch(const fs::path& dir, const std::vector<std::vector<std::string>>& requests) {
+    const fs::path input = dir / "requests.txt";
     std::ofstream(input) << [&] {
         std::string text;
         for (const auto& request : requests) {
@@ -258,7 +259,7 @@ TEST(Batch, EachRequestIsTheFrameOfItsOwnCommandLine) {
     const std::vector<std::string> red{"--set", "color=1,0,0", "--time", "0.5"};
     std::vector<std::string> first{"--output", (dir / "red.ppm").string(), "--size", "64x48"};
     first.insert(first.end(), red.begin(), red.end());
-    const RunResult r = run_batch({first, {"--output", (dir / "default.ppm").string()}});
+    const RunResult r = run_batch(dir, {first, {"--output", (dir / "default.ppm").string()}});
     ASSERT_EQ(r.exit_code, 0) << r.command << "\n" << r.err;
     EXPECT_NE(r.out.find("done " + (dir / "red.ppm").string() + " validation_messages=0\n"),
               std::string::npos)
@@ -281,11 +282,11 @@ TEST(Batch, EachRequestIsTheFrameOfItsOwnCommandLine) {
 TEST(Batch, BadRequestIsAnsweredAndTheNextOneRenders) {
     const fs::path dir = fresh_dir("batch-bad");
     const std::string good = (dir / "good.ppm").string();
-    const RunResult r = run_batch({{"--output", (dir / "a.ppm").string(), "--set", "bogus=1"},
-                                   {"--size", "64x48"},
-                                   {"--output", (dir / "b.ppm").string(), "--frames", "2"},
-                                   {"--output", "/nonexistent-dir/c.ppm"},
-                                   {"--output", good, "--size", "64x48"}});
+    const RunResult r = run_batch(dir, {{"--output", (dir / "a.ppm").string(), "--set", "bogus=1"},
+                                        {"--size", "64x48"},
+                                        {"--output", (dir / "b.ppm").string(), "--frames", "2"},
+                                        {"--output", "/nonexistent-dir/c.ppm"},
+                                        {"--output", good, "--size", "64x48"}});
     EXPECT_EQ(r.exit_code, 0) << r.command << "\n" << r.err;
     std::istringstream replies(r.out);
     std::vector<std::string> lines;

@@ -1,13 +1,13 @@
-// The window path, under Xvfb (each run starts its own server with xvfb-run): the presented
-// frame, read back from the swapchain, equals the headless frame; the swapchain survives
-// resizes, hiding and showing; the overlay shows the command line's parameters and its edits
-// change the frame; screenshots; every way out of the window exits 0 without a validation
-// message.
+// The window path, under Xvfb (one server for the test program): the presented frame, read back
+// from the swapchain, equals the headless frame; the swapchain survives resizes, hiding and
+// showing; the overlay shows the command line's parameters and its edits change the frame;
+// screenshots; every way out of the window exits 0 without a validation message.
 //
 // In-window actions are driven by the sample's --script (frame counts and window state, no
 // sleeps); the ways out come from outside the process, through tests/x_driver.sh.
 #include "harness.hpp"
 
+#include <csignal>
 #include <cstdlib>
 #include <fstream>
 #include <gtest/gtest.h>
@@ -19,8 +19,6 @@ using namespace lit::test;
 namespace fs = std::filesystem;
 
 namespace {
-
-const std::string kXvfb = "xvfb-run -a -s '-screen 0 1024x768x24 -nolisten tcp'";
 
 // The asan preset preloads a library that keeps every module loaded, so LeakSanitizer can name
 // the driver's leaks and tests/sanitizer/lsan.supp can suppress them. lavapipe's X11 presentation
@@ -37,9 +35,41 @@ const bool kSamplesRunWithoutThePreload = [] {
     return true;
 }();
 
-bool have_xvfb() {
-    return std::system("command -v xvfb-run >/dev/null 2>&1") == 0;
-}
+// One X server for every test of the program: starting one per run cost more than most runs.
+// Each sample opens its own top-level window, and with no window manager nothing a test leaves
+// on the server (there is nothing: every run waits for its sample to exit) reaches the next.
+class XServer : public ::testing::Environment {
+public:
+    void SetUp() override {
+        if (std::system("command -v Xvfb >/dev/null 2>&1") != 0)
+            return;
+        // -displayfd: the server picks a free display and writes its number once it accepts
+        // clients, so nothing has to wait and guess.
+        FILE* out = popen("Xvfb -displayfd 3 -screen 0 1024x768x24 -nolisten tcp 3>&1 "
+                          ">/dev/null 2>&1 </dev/null & echo $!",
+                          "r");
+        if (!out)
+            return;
+        char line[64];
+        if (std::fgets(line, sizeof line, out))
+            pid_ = std::atoi(line);
+        if (pid_ > 0 && std::fgets(line, sizeof line, out)) {
+            display_ = ":" + std::to_string(std::atoi(line));
+            setenv("DISPLAY", display_.c_str(), 1);
+        }
+        pclose(out);
+    }
+    void TearDown() override {
+        if (pid_ > 0)
+            kill(pid_, SIGTERM);
+    }
+    static bool running() { return !display_.empty(); }
+
+private:
+    pid_t pid_ = -1;
+    static inline std::string display_;
+};
+const auto* const g_x_server = ::testing::AddGlobalTestEnvironment(new XServer);
 
 bool have_xdotool() {
     return std::system("command -v xdotool >/dev/null 2>&1") == 0;
@@ -63,9 +93,9 @@ std::vector<std::string> registry_samples() {
 RunResult run_window(const std::string& id, std::vector<std::string> args, const fs::path& cwd = {},
                      const std::string& driver = {}) {
     args.insert(args.begin(), "--validation");
-    std::string wrapper = kXvfb;
+    std::string wrapper;
     if (!driver.empty())
-        wrapper += " sh " LIT_TESTS_DIR "/x_driver.sh '" + driver + "'";
+        wrapper = "sh " LIT_TESTS_DIR "/x_driver.sh '" + driver + "'";
     return run(id, args, {.unset = {"WAYLAND_DISPLAY"}, .cwd = cwd, .wrapper = wrapper});
 }
 
@@ -113,8 +143,8 @@ bool has_line(const std::vector<std::string>& lines, const std::string& line) {
 }
 
 #define REQUIRE_XVFB()                                                                             \
-    if (!have_xvfb())                                                                              \
-    GTEST_SKIP() << "xvfb-run is not installed"
+    if (!XServer::running())                                                                       \
+    GTEST_SKIP() << "no X server: Xvfb is not installed or did not start"
 
 class Window : public ::testing::TestWithParam<std::string> {};
 

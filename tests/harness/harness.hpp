@@ -21,8 +21,8 @@ struct RunEnv {
     std::vector<std::string> set;   // "NAME=value" added to the environment
     std::vector<std::string> unset; // names removed from it
     std::filesystem::path cwd;      // working directory (default: the test's)
-    std::string wrapper;            // a command the sample runs under, e.g. "xvfb-run -a"
-    std::filesystem::path input;    // its standard input (default: /dev/null)
+    std::string wrapper; // a command the sample runs under, e.g. "sh x_driver.sh key:Escape"
+    std::filesystem::path input; // its standard input (default: /dev/null)
 };
 
 // Runs `executable` with `args` and captures its exit code and output.
