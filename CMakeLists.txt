@@ -84,7 +84,7 @@ if(LIT_BUILD_TESTS)
     add_test(NAME docs_browser
         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/docs/browser_test.py
                 ${CMAKE_BINARY_DIR}/docs-test/site ${CMAKE_BINARY_DIR}/test-output/docs)
-    # COST: started early, so the browser test (about 20 s) is not the suite's tail.
+    # COST: started early, so the browser test (a few seconds of Chromium) is not the tail.
     set_tests_properties(docs_site PROPERTIES FIXTURES_SETUP docs_site SKIP_RETURN_CODE 77
         LABELS "docs" COST 25)
     # Chromium runs none of the suite's code, and the asan preset's preloaded library breaks it.

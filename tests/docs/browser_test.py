@@ -130,13 +130,13 @@ def main() -> int:
         threading.Thread(target=server.serve_forever, daemon=True).start()
         base = f"http://127.0.0.1:{server.server_address[1]}/"
         try:
-            dom = run_chromium(binary, temp / "profile-check", ["--dump-dom"],
-                               base + "check-" + page)
+            # One browser start for both: the DOM once the page has loaded, and how it looks
+            # (the report the check script appends sits below the first screen).
             shot = output / (Path(page).stem + ".png")
             shot.unlink(missing_ok=True)
-            screenshot = run_chromium(binary, temp / "profile-shot",
-                                      [f"--screenshot={shot}", "--window-size=1200,900",
-                                       "--hide-scrollbars"], base + page)
+            dom = run_chromium(binary, temp / "profile",
+                               ["--dump-dom", f"--screenshot={shot}", "--window-size=1200,900",
+                                "--hide-scrollbars"], base + "check-" + page)
         finally:
             server.shutdown()
 
@@ -173,8 +173,8 @@ def main() -> int:
     for request in missing:
         if not request.endswith("/favicon.ico"):
             failures.append(f"the page asked for a file the site lacks: {request}")
-    if screenshot.returncode != 0 or not shot.is_file() or shot.stat().st_size == 0:
-        failures.append(f"no screenshot ({screenshot.returncode}):\n{screenshot.stderr[-2000:]}")
+    if dom.returncode != 0 or not shot.is_file() or shot.stat().st_size == 0:
+        failures.append(f"no screenshot ({dom.returncode}):\n{dom.stderr[-2000:]}")
 
     print(f"{page}: {len(images)} images, {result.get('math', 0)} of "
           f"{result.get('arithmatex', 0)} math blocks typeset, screenshot {shot}")

@@ -26,25 +26,54 @@ struct Shadowed {
     std::vector<bool> compared; // interior and away from every shadow edge
 };
 
+// The scene's triangles in world space, as raycast's intersect() places them, and a sphere
+// around each object's: a shadow ray that misses the sphere skips the object's triangles.
+struct Occluder {
+    std::vector<std::array<glm::vec3, 3>> triangles;
+    glm::vec3 centre{0.0f};
+    float radius = 0;
+};
+
+std::vector<Occluder> occluders(const std::vector<shadows::Object>& objects) {
+    std::vector<Occluder> out;
+    for (const shadows::Object& o : objects) {
+        Occluder& occluder = out.emplace_back();
+        glm::vec3 lo(1e30f), hi(-1e30f);
+        for (uint32_t t = 0; t < o.mesh.indices.size() / 3; ++t) {
+            std::array<glm::vec3, 3>& v = occluder.triangles.emplace_back();
+            const auto c = corners(o.mesh, t);
+            for (int i = 0; i < 3; ++i) {
+                v[size_t(i)] = o.model * glm::vec4(o.mesh.vertices[c[size_t(i)]].position, 1);
+                lo = glm::min(lo, v[size_t(i)]);
+                hi = glm::max(hi, v[size_t(i)]);
+            }
+        }
+        occluder.centre = (lo + hi) * 0.5f;
+        occluder.radius = glm::distance(hi, lo) * 0.5f + 1e-3f;
+    }
+    return out;
+}
+
 // Blocked when the surface itself faces away from the light (its own shadow, which the depth
 // pass records too: its other side is nearer the light), or when the segment from the point to
 // the light crosses any object.
-bool occluded(const std::vector<shadows::Object>& objects, const oracle::Pixel& p,
-              glm::vec3 light) {
-    const shadows::Object& o = objects[size_t(p.object)];
-    const auto c = corners(o.mesh, uint32_t(p.triangle));
-    glm::vec3 v[3];
-    for (int i = 0; i < 3; ++i)
-        v[i] = glm::vec3(o.model * glm::vec4(o.mesh.vertices[c[i]].position, 1.0f));
+bool occluded(const std::vector<Occluder>& scene, const oracle::Pixel& p, glm::vec3 light) {
+    const auto& v = scene[size_t(p.object)].triangles[size_t(p.triangle)];
     const glm::vec3 face = glm::normalize(glm::cross(v[1] - v[0], v[2] - v[0]));
     const glm::vec3 P = p.surface.position;
     if (glm::dot(face, light - P) <= 0.0f)
         return true;
     const Ray ray{P + face * 1e-3f, glm::normalize(light - P)};
     const float d = glm::distance(light, ray.origin);
-    for (const shadows::Object& other : objects)
-        if (auto hit = intersect(other.mesh, other.model, ray); hit && hit->distance < d)
-            return true;
+    for (const Occluder& o : scene) {
+        // Distance from the sphere's centre to the segment.
+        const float along = std::clamp(glm::dot(o.centre - ray.origin, ray.direction), 0.0f, d);
+        if (glm::distance(ray.origin + along * ray.direction, o.centre) > o.radius)
+            continue;
+        for (const auto& t : o.triangles)
+            if (auto hit = intersect_triangle(ray, t[0], t[1], t[2]); hit && hit->distance < d)
+                return true;
+    }
     return false;
 }
 
@@ -61,11 +90,12 @@ Shadowed classify(const img::Image& frame, const PointLight& l, const Material& 
                {},
                {}};
     const int w = frame.width, h = frame.height;
+    const std::vector<Occluder> scene = occluders(objects);
     s.state.assign(size_t(w * h), None);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x)
             if (const oracle::Pixel& p = s.expected.at(x, y); p.object >= 0)
-                s.state[size_t(y * w + x)] = occluded(objects, p, l.position) ? Occluded : Lit;
+                s.state[size_t(y * w + x)] = occluded(scene, p, l.position) ? Occluded : Lit;
     s.compared.assign(size_t(w * h), false);
     const glm::vec3 ambient = oracle::ambient_term(light, material);
     for (int y = 0; y < h; ++y)
