@@ -2,9 +2,10 @@
 #
 #   lit_sample(NN id "Title" "Lecture slide")
 #
-# and it creates the executable bin/NN_id from samples/NN_id/NN_id.cpp, its test
-# tests/samples/NN_id_test.cpp (when present) as ctest tests, its best_practices.NN_id test,
-# and its line in the registry file the docs index is generated from.
+# and it creates the executable bin/NN_id from samples/NN_id/NN_id.cpp; its test program from
+# tests/samples/NN_id_test.cpp (when present) and the checks every sample gets, run as one ctest
+# test NN_id; its best_practices.NN_id test; and its line in the registry file the docs index is
+# generated from.
 
 set_property(GLOBAL PROPERTY LIT_REGISTRY "")
 
@@ -61,10 +62,18 @@ const lit::SampleInfo lit::kThisSample{@fields@};
 
     set(test_source ${PROJECT_SOURCE_DIR}/tests/samples/${name}_test.cpp)
     if(LIT_BUILD_TESTS AND EXISTS ${test_source})
-        add_executable(${name}_test ${test_source})
+        set(under_test ${CMAKE_BINARY_DIR}/sample_info/${name}_test.cpp)
+        file(CONFIGURE OUTPUT ${under_test} CONTENT "// Written by lit_sample() (cmake/LitSample.cmake).
+namespace lit::test {
+extern const char* const kSampleUnderTest;
+const char* const kSampleUnderTest = \"${name}\";
+} // namespace lit::test
+")
+        add_executable(${name}_test ${test_source} ${under_test})
+        set_source_files_properties(${under_test} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
         set_target_properties(${name}_test PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
         target_include_directories(${name}_test PRIVATE ${dir})
-        target_link_libraries(${name}_test PRIVATE lit_oracle lit_test_main)
+        target_link_libraries(${name}_test PRIVATE lit_oracle lit_sample_checks lit_test_main)
         lit_reuse_test_pch(${name}_test)
         target_compile_definitions(${name}_test PRIVATE LIT_SAMPLE_ID="${name}"
             LIT_SOURCE_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")

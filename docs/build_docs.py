@@ -40,7 +40,7 @@ PAGES = DOCS / "pages"
 IMAGES = DOCS / "images"
 IMAGE_LIST = DOCS / "images.txt"
 # Plots bench/bench.py writes with docs/performance.md: measurements, not renders of a sample,
-# so docs/images.txt does not list them and docs_images_current does not re-render them.
+# so docs/images.txt does not list them and the sample tests do not re-render them.
 BENCH_IMAGES = "performance/"
 # Pages written by hand (no includes), copied into the site as they are.
 HAND_WRITTEN = ["index.md", "testing.md", "performance.md"]

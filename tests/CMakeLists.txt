@@ -130,17 +130,24 @@ set_tests_properties(soak_test PROPERTIES ENVIRONMENT "${LIT_TEST_ENVIRONMENT}" 
 add_library(lit_no_dlclose SHARED sanitizer/no_dlclose.cpp)
 set_target_properties(lit_no_dlclose PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
-# The pictures in docs/images/ against fresh renders (lit_sample() adds each sample as a
-# dependency). One process for all of them: a test process per picture costs more than the
-# renders on a loaded machine, and a failure names the picture and the line of images.txt.
+# docs/images.txt names samples that exist; each picture is checked against a fresh render by its
+# sample's test program (lit_sample_checks below).
 add_executable(docs_images_test docs/docs_images_test.cpp)
 target_link_libraries(docs_images_test PRIVATE lit_harness lit_test_main)
+target_include_directories(docs_images_test PRIVATE docs)
 target_compile_definitions(docs_images_test PRIVATE LIT_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
-add_test(NAME docs_images_current COMMAND docs_images_test)
-set_tests_properties(docs_images_current PROPERTIES ENVIRONMENT "${LIT_TEST_ENVIRONMENT}"
-    LABELS "docs" COST 45)
+add_test(NAME docs_images_listed COMMAND docs_images_test)
+set_tests_properties(docs_images_listed PROPERTIES LABELS "docs")
+
+# Checks every sample's test program makes, compiled once and linked into each (lit_sample()):
+# they render through the program's batch sample, which a program of their own would start again.
+# The sample is lit::test::kSampleUnderTest, defined in a file lit_sample() writes.
+add_library(lit_sample_checks OBJECT samples/docs_pictures_test.cpp)
+target_include_directories(lit_sample_checks PRIVATE docs)
+target_link_libraries(lit_sample_checks PRIVATE lit_harness)
+target_compile_definitions(lit_sample_checks PRIVATE LIT_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 
 # (Not the tests that link only the framework: the header includes the harness and the oracle.)
-foreach(test harness_test cli_test window_test soak_test docs_images_test)
+foreach(test harness_test cli_test window_test soak_test docs_images_test lit_sample_checks)
     lit_reuse_test_pch(${test})
 endforeach()
