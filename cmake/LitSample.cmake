@@ -15,7 +15,7 @@ function(lit_sample number id title slide)
     if(NOT EXISTS ${dir}/${name}.cpp)
         message(FATAL_ERROR "registry: ${dir}/${name}.cpp does not exist")
     endif()
-    # The registry line, compiled into the executable as lit::kThisSample (framework/app.hpp).
+    # The registry line, compiled into the executable as lit::kThisSample (sample_info.hpp).
     # Not as macros: the samples share one precompiled header, which needs the same definitions.
     set(info ${CMAKE_BINARY_DIR}/sample_info/${name}.cpp)
     set(fields "")
@@ -27,11 +27,12 @@ function(lit_sample number id title slide)
     endforeach()
     string(REGEX REPLACE ", $" "" fields "${fields}")
     file(CONFIGURE OUTPUT ${info} CONTENT "// Written by lit_sample() (cmake/LitSample.cmake).
-#include \"app.hpp\"
+#include \"sample_info.hpp\"
 
 const lit::SampleInfo lit::kThisSample{@fields@};
 " @ONLY)
     add_executable(${name} ${dir}/${name}.cpp ${info})
+    set_source_files_properties(${info} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
     target_include_directories(${name} PRIVATE ${dir})
     target_link_libraries(${name} PRIVATE lit_framework)
     # The framework's headers, precompiled once with the first sample and reused by the others:

@@ -10,18 +10,12 @@
 #include "mesh.hpp"
 #include "params.hpp"
 #include "pipeline.hpp"
+#include "sample_info.hpp"
 #include "shared.h"
 
 #include <memory>
 
 namespace lit {
-
-// One line of the sample registry (samples/registry.cmake), compiled into each sample.
-struct SampleInfo {
-    const char* id;    // "01_unlit"
-    const char* title; // "Without Lighting or Color"
-    const char* slide; // the lecture slide(s) it comes from
-};
 
 // What setup() may create. Pipelines made here draw into the frame's target and have the
 // frame's Scene block bound at set 0.
@@ -102,10 +96,6 @@ public:
 // the device's lifetime, so its GPU resources are destroyed before the device is.
 using SampleFactory = std::unique_ptr<Sample> (*)();
 int run(int argc, char** argv, const SampleInfo& info, SampleFactory make);
-
-// The registry line of the sample being built, defined in a file lit_sample()
-// (cmake/LitSample.cmake) writes for each sample's executable.
-extern const SampleInfo kThisSample;
 
 // The main() of every sample: `return lit::run<MySample>(argc, argv);`.
 template <typename S>

@@ -3,7 +3,9 @@
 # Tests run on Mesa's lavapipe when it is installed: its frames are bit-identical across runs
 # and thread counts, and selecting the driver directly skips probing every installed ICD. The
 # test presets also set NODEVICE_SELECT=1 (CMakePresets.json): Mesa's device-selection layer,
-# an implicit layer that only orders the devices found, is one library less per sample process.
+# an implicit layer that only orders the devices found, is one library less per sample process;
+# and GLIBC_TUNABLES=glibc.malloc.hugetlb=1: malloc's heap in transparent huge pages, a third
+# fewer page faults per process (on this VM a fault is ~10 us, and faults were half its start).
 set(LIT_TEST_DRIVER "/usr/share/vulkan/icd.d/lvp_icd.x86_64.json" CACHE FILEPATH
     "Vulkan ICD manifest the tests run on (empty: the loader's choice)")
 set(LIT_TEST_ENVIRONMENT "")
@@ -121,9 +123,10 @@ add_test(NAME soak_test COMMAND soak_test)
 # no timing history, and a long test started last is a tail the other job cannot share.
 # Under the asan preset, freed memory waits in ASan's quarantine, so resident memory would grow
 # by design; without a quarantine the soak measures the suite again (elsewhere it changes nothing).
+# And malloc without the test presets' huge pages: resident memory would grow in steps of 2 MiB.
 set_tests_properties(soak_test PROPERTIES ENVIRONMENT "${LIT_TEST_ENVIRONMENT}" LABELS "soak"
     ENVIRONMENT_MODIFICATION
-        "ASAN_OPTIONS=string_append::quarantine_size_mb=0:thread_local_quarantine_size_kb=0"
+        "ASAN_OPTIONS=string_append::quarantine_size_mb=0:thread_local_quarantine_size_kb=0;GLIBC_TUNABLES=unset:"
     TIMEOUT 600 COST 15)
 
 # For the asan preset (see tests/sanitizer/no_dlclose.cpp).

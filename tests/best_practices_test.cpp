@@ -9,7 +9,6 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <set>
 #include <sstream>
 
@@ -60,14 +59,16 @@ int main(int argc, char** argv) {
 
         std::set<std::string> seen;
         int failures = 0;
-        const std::regex message(R"(^validation (warning|error) \[([^\]]+)\]: (.*)$)");
         std::istringstream lines(r.err);
         std::string line;
         while (std::getline(lines, line)) {
-            std::smatch m;
-            if (!std::regex_match(line, m, message))
+            // "validation warning [ID]: text" (or error), as the framework reports a message.
+            const size_t open = line.find(" ["), close = line.find("]: ");
+            if (!(line.starts_with("validation warning [") ||
+                  line.starts_with("validation error [")) ||
+                close == std::string::npos || close < open)
                 continue;
-            const std::string id = m[2];
+            const std::string id = line.substr(open + 2, close - open - 2);
             if (!allowed.count(id) && seen.insert(id).second) {
                 std::printf("not allowed for %s: %s\n", sample.c_str(), line.c_str());
                 ++failures;

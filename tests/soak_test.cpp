@@ -4,8 +4,8 @@
 // all.
 #include "harness.hpp"
 
+#include <cstdio>
 #include <gtest/gtest.h>
-#include <regex>
 
 using namespace lit::test;
 
@@ -15,15 +15,16 @@ TEST(Soak, FiveThousandFramesHoldMemoryAndObjectsSteady) {
                                               "--frames", "5000", "--stats", "--output", out});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(r.err.find("validation"), std::string::npos) << r.err;
-    std::smatch m;
-    ASSERT_TRUE(std::regex_search(r.out, m,
-                                  std::regex(R"(stats: frames (\d+), rss_kib (\d+) -> (\d+), )"
-                                             R"(vulkan_objects (\d+) -> (\d+))")))
+    const size_t at = r.out.find("stats: ");
+    long long frames = 0, rss_warm = 0, rss_end = 0, objects_warm = 0, objects_end = 0;
+    ASSERT_TRUE(at != std::string::npos &&
+                std::sscanf(r.out.c_str() + at,
+                            "stats: frames %lld, rss_kib %lld -> %lld, vulkan_objects %lld -> %lld",
+                            &frames, &rss_warm, &rss_end, &objects_warm, &objects_end) == 5)
         << r.out;
-    EXPECT_EQ(std::stoll(m[1]), 5000);
-    const long long rss_warm = std::stoll(m[2]), rss_end = std::stoll(m[3]);
+    EXPECT_EQ(frames, 5000);
     EXPECT_LT(rss_end - rss_warm, 1024)
         << "resident memory grew from " << rss_warm << " KiB to " << rss_end << " KiB";
-    EXPECT_EQ(std::stoll(m[4]), std::stoll(m[5])) << "live Vulkan objects grew";
-    EXPECT_GT(std::stoll(m[4]), 10) << "the counter should see the sample's objects";
+    EXPECT_EQ(objects_warm, objects_end) << "live Vulkan objects grew";
+    EXPECT_GT(objects_warm, 10) << "the counter should see the sample's objects";
 }

@@ -8,10 +8,10 @@
 #include "harness.hpp"
 
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <gtest/gtest.h>
-#include <regex>
 #include <sstream>
 
 using namespace lit;
@@ -81,11 +81,13 @@ std::vector<std::string> registry_samples() {
     std::stringstream text;
     text << in.rdbuf();
     const std::string json = text.str();
+    // registry.json as lit_write_registry() writes it: `"id" : "NN_name"` in each entry.
     std::vector<std::string> ids;
-    const std::regex id("\"id\"\\s*:\\s*\"([^\"]+)\"");
-    for (auto it = std::sregex_iterator(json.begin(), json.end(), id); it != std::sregex_iterator();
-         ++it)
-        ids.push_back((*it)[1]);
+    for (size_t at = json.find("\"id\""); at != std::string::npos;
+         at = json.find("\"id\"", at + 1)) {
+        const size_t open = json.find('"', json.find(':', at)), close = json.find('"', open + 1);
+        ids.push_back(json.substr(open + 1, close - open - 1));
+    }
     return ids;
 }
 
@@ -420,10 +422,17 @@ TEST(Benchmark, InAWindowPrintsTheSummaryAndExits) {
     const RunResult r = run_window(kSample, {"--no-ui", "--present-mode", "immediate", "--size",
                                              "160x120", "--benchmark", "--duration", "0.3"});
     expect_clean_exit(r);
-    const std::regex summary("benchmark: sample=01_unlit size=160x120 frames=[1-9][0-9]* "
-                             "fps=[0-9.]+ median_ms=[0-9.]+ p95_ms=[0-9.]+ startup_ms=[0-9.]+ "
-                             "first_frame_ms=[0-9.]+\n");
-    EXPECT_TRUE(std::regex_search(r.out, summary)) << r.out;
+    const size_t at = r.out.find("benchmark: ");
+    ASSERT_NE(at, std::string::npos) << r.out;
+    unsigned frames = 0;
+    double fps = 0, median = 0, p95 = 0, startup = 0, first = 0;
+    EXPECT_EQ(std::sscanf(r.out.c_str() + at,
+                          "benchmark: sample=01_unlit size=160x120 frames=%u fps=%lf median_ms=%lf "
+                          "p95_ms=%lf startup_ms=%lf first_frame_ms=%lf\n",
+                          &frames, &fps, &median, &p95, &startup, &first),
+              6)
+        << r.out;
+    EXPECT_GT(frames, 0u) << r.out;
 }
 
 // The ways out of a running window, each from outside the process: status 0, no validation
