@@ -4,8 +4,7 @@
 #
 # and it creates the executable bin/NN_id from samples/NN_id/NN_id.cpp; its test program from
 # tests/samples/NN_id_test.cpp (when present) and the checks every sample gets, run as one ctest
-# test NN_id; its best_practices.NN_id test; and its line in the registry file the docs index is
-# generated from.
+# test NN_id; and its line in the registry file the docs index is generated from.
 
 set_property(GLOBAL PROPERTY LIT_REGISTRY "")
 
@@ -52,14 +51,6 @@ const lit::SampleInfo lit::kThisSample{@fields@};
             add_dependencies(${consumer} ${name})
         endif()
     endforeach()
-
-    if(TARGET best_practices_test)
-        add_dependencies(best_practices_test ${name})
-        add_test(NAME best_practices.${name}
-            COMMAND best_practices_test ${LIT_BEST_PRACTICES_ALLOWED} ${name})
-        set_tests_properties(best_practices.${name} PROPERTIES
-            ENVIRONMENT "${LIT_TEST_ENVIRONMENT}" LABELS "best_practices")
-    endif()
 
     set(test_source ${PROJECT_SOURCE_DIR}/tests/samples/${name}_test.cpp)
     if(LIT_BUILD_TESTS AND EXISTS ${test_source})

@@ -150,7 +150,8 @@ const char* kUsage = R"(Options:
                       or value per line, a blank line ending each; a request takes --output
                       PATH (needed), --size, --time and --set, starting from the command
                       line's values and camera; each is answered on standard output by
-                      'done PATH validation_messages=N' or 'error: REASON'
+                      'done PATH validation_messages=N' (N: messages since the start) or
+                      'error: REASON'
   --help              show this help
 Exit status: 0 success (also when the window is closed, Esc is pressed, or on SIGINT or
 SIGTERM), 1 runtime failure, 2 bad command line, 3 validation messages.
@@ -769,7 +770,6 @@ void serve_batch(const Options& o, const SampleInfo& info, Context& ctx, Instanc
             continue;
         }
 
-        const int messages = Context::validation_messages();
         if (!offscreen || offscreen->extent.width != request.size.width ||
             offscreen->extent.height != request.size.height) {
             check(vkDeviceWaitIdle(ctx.device()), "vkDeviceWaitIdle");
@@ -785,7 +785,7 @@ void serve_batch(const Options& o, const SampleInfo& info, Context& ctx, Instanc
         write_image(*request.output, request.size.width, request.size.height,
                     read_pixels(offscreen->readback, request.size, Offscreen::kColorFormat));
         std::printf("done %s validation_messages=%d\n", request.output->c_str(),
-                    Context::validation_messages() - messages);
+                    Context::validation_messages());
         std::fflush(stdout);
     }
     check(vkDeviceWaitIdle(ctx.device()), "vkDeviceWaitIdle");

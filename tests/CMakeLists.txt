@@ -24,7 +24,8 @@ target_include_directories(lit_harness PUBLIC harness)
 target_link_libraries(lit_harness PUBLIC lit_imagecheck lit_framework GTest::gtest)
 target_compile_definitions(lit_harness PRIVATE
     LIT_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
-    LIT_ARTIFACT_DIR="${CMAKE_BINARY_DIR}/test-output")
+    LIT_ARTIFACT_DIR="${CMAKE_BINARY_DIR}/test-output"
+    LIT_BEST_PRACTICES_ALLOWED="${CMAKE_CURRENT_SOURCE_DIR}/best_practices_allowed.txt")
 
 # The CPU reference of the lighting samples (04 onwards), linked into every sample test.
 add_library(lit_oracle STATIC oracle/oracle.cpp oracle/cpu_texture.cpp)
@@ -78,12 +79,6 @@ add_executable(validation_test validation_test.cpp)
 target_link_libraries(validation_test PRIVATE lit_framework lit_test_main)
 gtest_discover_tests(validation_test DISCOVERY_MODE PRE_TEST
     PROPERTIES ENVIRONMENT "${LIT_TEST_ENVIRONMENT}")
-
-# best_practices.<sample>: each sample headless with the layer's best-practices checks, against
-# the commented allow-list best_practices_allowed.txt (lit_sample() adds the tests).
-add_executable(best_practices_test best_practices_test.cpp)
-target_link_libraries(best_practices_test PRIVATE lit_harness)
-set(LIT_BEST_PRACTICES_ALLOWED ${CMAKE_CURRENT_SOURCE_DIR}/best_practices_allowed.txt PARENT_SCOPE)
 
 # The window tests run every sample in the registry (lit_sample() adds each as a dependency)
 # under Xvfb; xclose stands in for a window manager's close button. The program runs as a few
@@ -142,13 +137,15 @@ target_compile_definitions(docs_images_test PRIVATE LIT_DOCS_DIR="${PROJECT_SOUR
 add_test(NAME docs_images_listed COMMAND docs_images_test)
 set_tests_properties(docs_images_listed PROPERTIES LABELS "docs")
 
-# Checks every sample's test program makes, compiled once and linked into each (lit_sample()):
-# they render through the program's batch sample, which a program of their own would start again.
+# Checks every sample's test program makes (its docs pictures, best practices), compiled once and
+# linked into each (lit_sample()): they render through the program's batch sample, which a
+# program of their own would start again.
 # The sample is lit::test::kSampleUnderTest, defined in a file lit_sample() writes.
-add_library(lit_sample_checks OBJECT samples/docs_pictures_test.cpp)
+add_library(lit_sample_checks OBJECT samples/every_sample_test.cpp)
 target_include_directories(lit_sample_checks PRIVATE docs)
 target_link_libraries(lit_sample_checks PRIVATE lit_harness)
-target_compile_definitions(lit_sample_checks PRIVATE LIT_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
+target_compile_definitions(lit_sample_checks PRIVATE LIT_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs"
+    LIT_BEST_PRACTICES_ALLOWED="${CMAKE_CURRENT_SOURCE_DIR}/best_practices_allowed.txt")
 
 # (Not the tests that link only the framework: the header includes the harness and the oracle.)
 foreach(test harness_test cli_test window_test soak_test docs_images_test lit_sample_checks)

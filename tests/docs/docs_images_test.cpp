@@ -1,5 +1,5 @@
 // docs/images.txt names pictures of samples that exist. Each sample's test program checks its
-// own pictures against fresh renders (tests/samples/docs_pictures_test.cpp).
+// own pictures against fresh renders (tests/samples/every_sample_test.cpp).
 #include "docs_pictures.hpp"
 #include "harness.hpp"
 

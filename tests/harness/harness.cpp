@@ -8,6 +8,8 @@
 #include <fstream>
 #include <gtest/gtest.h>
 #include <list>
+#include <map>
+#include <set>
 #include <spawn.h>
 #include <sstream>
 #include <sys/wait.h>
@@ -84,6 +86,31 @@ RunResult run_command(const std::string& executable, const std::vector<std::stri
     return r;
 }
 
+std::map<std::string, int> allowed_messages(const std::string& id) {
+    std::ifstream in(LIT_BEST_PRACTICES_ALLOWED);
+    if (!in)
+        throw std::runtime_error("cannot read " LIT_BEST_PRACTICES_ALLOWED);
+    std::map<std::string, int> allowed;
+    std::string line;
+    for (int number = 1; std::getline(in, line); ++number) {
+        std::istringstream words(line);
+        std::string message, who;
+        if (!(words >> message) || message[0] == '#')
+            continue;
+        bool applies = false, any = false;
+        while (words >> who) {
+            any = true;
+            applies = applies || who == "all" || who == id;
+        }
+        if (!any)
+            throw std::runtime_error(LIT_BEST_PRACTICES_ALLOWED ":" + std::to_string(number) +
+                                     ": " + message + " names no sample (\"all\" or sample ids)");
+        if (applies)
+            allowed[message] = number;
+    }
+    return allowed;
+}
+
 namespace {
 
 // A sample started with --batch, which renders this test process's frames of it one request at
@@ -92,8 +119,9 @@ namespace {
 class BatchSample {
 public:
     explicit BatchSample(std::string id)
-        : id_(std::move(id)), err_file_(fs::temp_directory_path() /
-                                        ("lit-batch-" + id_ + "." + std::to_string(getpid()))) {
+        : id_(std::move(id)), allowed_(allowed_messages(id_)),
+          err_file_(fs::temp_directory_path() /
+                    ("lit-batch-" + id_ + "." + std::to_string(getpid()))) {
         int in[2], out[2];
         if (pipe2(in, O_CLOEXEC) != 0 || pipe2(out, O_CLOEXEC) != 0)
             throw std::runtime_error("cannot make pipes for " + id_);
@@ -104,7 +132,7 @@ public:
         posix_spawn_file_actions_addopen(&actions, 2, err_file_.c_str(),
                                          O_WRONLY | O_CREAT | O_TRUNC, 0644);
         const std::string path = sample_path(id_).string();
-        std::vector<std::string> args{path, "--batch", "--validation"};
+        std::vector<std::string> args{path, "--batch", "--validation=best-practices"};
         std::vector<char*> argv;
         for (std::string& a : args)
             argv.push_back(a.data());
@@ -162,13 +190,18 @@ public:
                           << err << finish();
             return false;
         }
-        EXPECT_NE(reply.find(" validation_messages=0"), std::string::npos) << command << "\n"
-                                                                           << err;
-        EXPECT_EQ(err.find("validation"), std::string::npos) << command << "\n" << err;
+        EXPECT_EQ(not_allowed(err), "") << command;
+        // The sample's own count: no message went unseen in a form the harness does not read.
+        EXPECT_NE(reply.find(" validation_messages=" + std::to_string(messages_)),
+                  std::string::npos)
+            << command << "\n"
+            << reply << "\n"
+            << err;
         return true;
     }
 
-    // Ends the process: "" when it exited with status 0, else what went wrong.
+    // Ends the process: "" when it exited cleanly, else what went wrong. Status 3 (validation
+    // messages) is clean when every message was an allowed one.
     std::string finish() {
         if (pid_ <= 0)
             return "";
@@ -177,15 +210,44 @@ public:
         int status = 0;
         waitpid(pid_, &status, 0);
         pid_ = -1;
-        if (WIFEXITED(status) && WEXITSTATUS(status) == 0)
+        const std::string err = new_stderr();
+        const std::string bad = not_allowed(err);
+        const bool clean = WIFEXITED(status) && (WEXITSTATUS(status) == 0 ||
+                                                 (WEXITSTATUS(status) == 3 && !seen_.empty()));
+        if (clean && bad.empty())
             return "";
         return id_ + " --batch ended with " +
                (WIFEXITED(status) ? "status " + std::to_string(WEXITSTATUS(status))
                                   : "signal " + std::to_string(WTERMSIG(status))) +
-               "\n" + new_stderr();
+               "\n" + bad + err;
     }
 
+    // The message IDs reported so far, all of them allowed.
+    const std::set<std::string>& seen() const { return seen_; }
+
 private:
+    // The validation messages in `err` ("validation LEVEL [ID]: text" lines) that the allow-list
+    // does not allow for this sample. Counts every message in messages_.
+    std::string not_allowed(const std::string& err) {
+        std::string bad;
+        std::istringstream lines(err);
+        for (std::string line; std::getline(lines, line);) {
+            if (!line.starts_with("validation "))
+                continue;
+            ++messages_;
+            const size_t open = line.find(" ["), close = line.find("]: ");
+            const std::string message = open < close && close != std::string::npos
+                                            ? line.substr(open + 2, close - open - 2)
+                                            : "";
+            if (allowed_.count(message))
+                seen_.insert(message);
+            else
+                bad +=
+                    "not allowed for " + id_ + " by " LIT_BEST_PRACTICES_ALLOWED ": " + line + "\n";
+        }
+        return bad;
+    }
+
     std::string new_stderr() {
         std::ifstream in(err_file_);
         in.seekg(std::streamoff(err_read_));
@@ -196,6 +258,9 @@ private:
     }
 
     std::string id_;
+    std::map<std::string, int> allowed_;
+    std::set<std::string> seen_;
+    size_t messages_ = 0;
     fs::path err_file_;
     size_t err_read_ = 0;
     pid_t pid_ = -1;
@@ -237,6 +302,16 @@ struct EndBatches : ::testing::Environment {
     }
 };
 const auto* const g_end_batches = ::testing::AddGlobalTestEnvironment(new EndBatches);
+
+} // namespace
+
+std::set<std::string> batch_messages(const std::string& id) {
+    auto it = std::find_if(g_batch.begin(), g_batch.end(),
+                           [&](const BatchSample& b) { return b.id() == id; });
+    return it == g_batch.end() ? std::set<std::string>{} : it->seen();
+}
+
+namespace {
 
 // Options a batch request takes; any other (a sample's own, read at start-up) needs a process.
 bool per_request(const std::vector<std::string>& args) {

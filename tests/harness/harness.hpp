@@ -5,6 +5,8 @@
 #include "imagecheck.hpp"
 
 #include <filesystem>
+#include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -34,12 +36,23 @@ RunResult run(const std::string& id, const std::vector<std::string>& args, const
 
 // Renders one headless frame of `id` at `size` with validation on, into
 // <build dir>/test-output/<id>/<tag>.ppm (kept for inspection), and loads it. A non-zero exit
-// or any validation message fails the calling test with the sample's stderr. When `args` are
-// only --set and --time, the frame is a request to the sample running with --batch, started by
-// the first such render of `id` in this test program and kept for the next ones; other options
-// (a sample's own, read at start-up) get a process of their own.
+// or any validation message fails the calling test with the sample's stderr.
+//
+// When `args` are only --set and --time, the frame is a request to the sample running with
+// --batch, started by the first such render of `id` in this test program and kept for the next
+// ones; other options (a sample's own, read at start-up) get a process of their own. The batch
+// sample runs with --validation=best-practices: a best-practices message the allow-list
+// (tests/best_practices_allowed.txt) allows for `id` is no failure.
 img::Image render(const std::string& id, const std::string& tag,
                   const std::vector<std::string>& args = {}, const std::string& size = "160x120");
+
+// The best-practices message IDs tests/best_practices_allowed.txt allows sample `id`, each with
+// the number of the line that allows it.
+std::map<std::string, int> allowed_messages(const std::string& id);
+
+// The allowed message IDs the batch sample of `id` has reported since it started (empty when
+// none is running).
+std::set<std::string> batch_messages(const std::string& id);
 
 // The executable of sample `id`: <build dir>/bin/<id>.
 std::filesystem::path sample_path(const std::string& id);

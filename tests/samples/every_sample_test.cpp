@@ -1,8 +1,13 @@
-// Every sample's test program also checks the sample's pictures in the docs: each line of
-// docs/images.txt for it is rendered again, headless at the same size, time and parameters, and
-// compared with the committed PNG within the harness tolerance (1/255 per channel; lavapipe is
-// bit-identical in practice). A stale picture fails with the command that re-renders it. The
-// frames come from the same sample process as the program's other renders.
+// What every sample's test program checks besides the sample's own tests, with frames from the
+// same batch sample as the program's other renders:
+// - its pictures in the docs: each line of docs/images.txt for it is rendered again, headless at
+//   the same size, time and parameters, and compared with the committed PNG within the harness
+//   tolerance (1/255 per channel; lavapipe is bit-identical in practice). A stale picture fails
+//   with the command that re-renders it;
+// - best practices: the batch sample runs with the layer's best-practices checks, and every
+//   render fails on a message tests/best_practices_allowed.txt does not allow for the sample;
+//   here, an entry for the sample that no message needed fails too, so the list cannot hide
+//   more than it says.
 #include "docs_pictures.hpp"
 #include "harness.hpp"
 
@@ -41,4 +46,16 @@ TEST(DocsPictures, AreCurrent) {
     }
     // The page's first picture, which the index and the README show.
     EXPECT_TRUE(thumbnail) << "docs/images.txt lists no " << id << ".png";
+}
+
+TEST(BestPractices, EveryAllowanceIsNeeded) {
+    const std::string id = kSampleUnderTest;
+    // A few frames, so the frame loop's reuse of its frame slots is checked too.
+    for (int i = 0; i < 3; ++i)
+        ASSERT_FALSE(render(id, "best-practices", {}, "160x120").empty());
+    const std::set<std::string> seen = batch_messages(id);
+    for (const auto& [message, line] : allowed_messages(id))
+        EXPECT_TRUE(seen.count(message))
+            << LIT_BEST_PRACTICES_ALLOWED ":" << line << ": " << message << " is not needed by "
+            << id << ": remove the entry or narrow it";
 }
