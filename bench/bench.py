@@ -9,8 +9,8 @@ Then: frame time against triangle count (13_more_polygons' tessellations) and ag
 resolution (10_full_lighting, 256x256 to 2048x2048); glmark2 on llvmpipe (OpenGL) beside the
 suite on the same horse model, and the suite's frame with an unlit fragment shader (the floor
 under the per-pixel comparison); the start-up levers (ICD selection, Mesa's device-selection
-layer, Mesa's shader cache, readback and image encoding); the whole ctest suite; a clean build
-and a one-shader rebuild.
+layer, huge pages for malloc, Mesa's shader cache, readback and image encoding); the whole ctest
+suite; a clean build and a one-shader rebuild.
 Progress goes to stderr; the report replaces docs/performance.md and docs/images/performance/.
 """
 
@@ -49,12 +49,14 @@ def progress(text):
 
 def lavapipe_env(**extra):
     """The environment the suite is measured in, as the test presets run it: lavapipe selected
-    directly, and without Mesa's device-selection layer (an implicit layer that only orders the
-    devices found). A value of None in `extra` removes that variable."""
+    directly, without Mesa's device-selection layer (an implicit layer that only orders the
+    devices found), and malloc's heap in transparent huge pages. A value of None in `extra`
+    removes that variable."""
     env = dict(os.environ)
     if Path(LAVAPIPE).exists():
         env["VK_DRIVER_FILES"] = LAVAPIPE
     env["NODEVICE_SELECT"] = "1"
+    env["GLIBC_TUNABLES"] = "glibc.malloc.hugetlb=1"
     env.update(extra)
     return {k: v for k, v in env.items() if v is not None}
 
@@ -284,6 +286,7 @@ def main():
     levers["direct"] = median_of(5, "01_unlit")
     levers["scan"] = median_of(5, "01_unlit", env=lavapipe_env(VK_DRIVER_FILES=None))
     levers["device_select"] = median_of(5, "01_unlit", env=lavapipe_env(NODEVICE_SELECT=None))
+    levers["small_pages"] = median_of(5, "01_unlit", env=lavapipe_env(GLIBC_TUNABLES=None))
     levers["validation"] = median_of(3, "01_unlit", ["--validation"])
     cache_off = lavapipe_env(MESA_SHADER_CACHE_DISABLE="true")
     levers["cold_first"] = median_of(3, "10_full_lighting", env=cache_off, key="first_frame_ms")
@@ -354,7 +357,8 @@ def main():
         "",
         f"- {ctx['date']}, {ctx['cpu']}, `nproc` {ctx['nproc']}, Linux {ctx['kernel']}",
         f"- Mesa {ctx['mesa']} (lavapipe for the suite, "
-        f"`VK_DRIVER_FILES={LAVAPIPE}` and `NODEVICE_SELECT=1`, as the test presets run it; "
+        f"`VK_DRIVER_FILES={LAVAPIPE}`, `NODEVICE_SELECT=1` and "
+        "`GLIBC_TUNABLES=glibc.malloc.hugetlb=1`, as the test presets run it; "
         f"llvmpipe for glmark2 {ctx['glmark2']})",
         f"- load average {' '.join(ctx['load'])} at the start, {' '.join(load_end)} at the end "
         f"(1, 5, 15 min); the bench took {total:.0f} s. A load above the core count means other "
@@ -483,6 +487,9 @@ def main():
         f"| leave out Mesa's device-selection layer (`NODEVICE_SELECT=1`), an implicit layer that "
         f"only orders the devices found (`01_unlit` start-up) | {levers['direct']:.0f} ms | "
         f"{levers['device_select']:.0f} ms |",
+        f"| malloc's heap in transparent huge pages (`GLIBC_TUNABLES=glibc.malloc.hugetlb=1`): "
+        f"fewer page faults, which were half of a process's start (`01_unlit` start-up) | "
+        f"{levers['direct']:.0f} ms | {levers['small_pages']:.0f} ms |",
         f"| Mesa's shader disk cache (`MESA_SHADER_CACHE_DISABLE=true` without): "
         f"`10_full_lighting` first frame | {levers['warm_first']:.0f} ms | "
         f"{levers['cold_first']:.0f} ms |",
@@ -510,12 +517,14 @@ def main():
         md += ["", f"The run used {ctest[3]:.0f} s of CPU time (user and system, every process), "
                f"so on {cores} idle cores it cannot take less than {ctest[3] / cores:.0f} s of wall "
                "time. Rendering is a small part of it: a test frame of 160x120 takes a few "
-               "milliseconds, while every sample process pays the start-up measured above "
-               "(instance, validation layer, device, pipelines). A suite near the "
-               f"{TARGET_CTEST_S} s target "
-               "needs an order of magnitude fewer sample processes: a sample rendering several "
-               "parameter sets in one run, one X server per window-test binary, and the docs "
-               "pictures taken from renders the sample tests already make.", ""]
+               "milliseconds, while every process pays the start-up measured above (loading "
+               "lavapipe's LLVM and the validation layer, instance, device, pipelines). Kept, "
+               "to start fewer: each sample test program renders all its frames, its docs "
+               "pictures and its best-practices check through one sample process (`--batch`), "
+               "and is one ctest test; the window tests run as three shards with an X server "
+               "each. What is left is a process per window test (a window of its own, and the "
+               "headless frame it is compared with), the runs that test a sample's own "
+               "start-up options and failures, Chromium and mkdocs for the docs site.", ""]
     if build:
         md += ["## Building", "", "```sh", "cmake --preset default -B /tmp/b && time cmake --build /tmp/b",
                "touch shaders/10_full_lighting.frag && time cmake --build /tmp/b", "```", "",
@@ -525,7 +534,10 @@ def main():
                "oracle in each of some thirty executables. Two levers are kept: the test files "
                "compile with line tables only (`-g1`; full `-g` cost each about as much again), "
                "and they share one precompiled header (GoogleTest, the harness, the oracle) built "
-               "once with `oracle_test`; the samples share another, of the framework's headers. "
+               "once with `oracle_test`; the samples share another, of the framework's headers "
+               "(the generated files with each sample's registry line include neither: loading "
+               "a precompiled header costs about a second). The tests read their few structured "
+               "lines without `<regex>`, whose templates cost seconds per file. "
                "Not kept: `-O0` for the test files, which compiled "
                "faster but made the optimised harness link to the test files' unoptimised glm "
                "template instances (one shadow test went from 3 s to 24 s).",

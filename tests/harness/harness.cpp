@@ -334,7 +334,7 @@ img::Image render(const std::string& id, const std::string& tag,
     if (per_request(args)) {
         std::string command = "the same frame alone: " + quote(sample_path(id).string());
         for (const auto& a : full)
-            command += " " + quote(a);
+            command += " " + quote(a == "--validation" ? "--validation=best-practices" : a);
         if (!batch_sample(id).render(output, size, args, command)) {
             g_batch.pop_front(); // reported; the next render starts it again
             return {};
