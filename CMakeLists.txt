@@ -11,6 +11,10 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
     set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
+# RelWithDebInfo (the default preset) keeps line tables only: backtraces and profiles name
+# functions and lines, and a clean build takes a fifth less than with full -g. The debug preset
+# has full debug information, for stepping through a sample with its variables.
+add_compile_options($<$<CONFIG:RelWithDebInfo>:-g1>)
 
 # Every sample lands in <build dir>/bin and finds its shaders in <build dir>/shaders.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
@@ -29,13 +33,6 @@ if(LIT_BUILD_TESTS)
     find_package(GTest REQUIRED)
     enable_testing()
     include(GoogleTest)
-    # What every test executable links instead of GTest::gtest_main. Test files keep line tables
-    # only (-g1: backtraces, no local variables; the debug preset has full debug information):
-    # full -g for them was a quarter of a clean build. Not -O0: the test files' template
-    # instances (glm's) would then be the ones the optimised harness and oracle link to.
-    add_library(lit_test_main INTERFACE)
-    target_link_libraries(lit_test_main INTERFACE GTest::gtest_main)
-    target_compile_options(lit_test_main INTERFACE $<$<CONFIG:RelWithDebInfo>:-g1>)
 endif()
 
 include(cmake/LitShaders.cmake)

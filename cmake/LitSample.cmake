@@ -65,7 +65,7 @@ const char* const kSampleUnderTest = \"${name}\";
         set_source_files_properties(${under_test} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
         set_target_properties(${name}_test PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
         target_include_directories(${name}_test PRIVATE ${dir})
-        target_link_libraries(${name}_test PRIVATE lit_oracle lit_sample_checks lit_test_main)
+        target_link_libraries(${name}_test PRIVATE lit_oracle lit_sample_checks GTest::gtest_main)
         lit_reuse_test_pch(${name}_test)
         target_compile_definitions(${name}_test PRIVATE LIT_SAMPLE_ID="${name}"
             LIT_SOURCE_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")

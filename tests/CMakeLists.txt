@@ -34,7 +34,7 @@ target_link_libraries(lit_oracle PUBLIC lit_harness)
 
 # Pure CPU and milliseconds in all: one ctest test, so the suite pays one process start for it.
 add_executable(oracle_test oracle/oracle_test.cpp)
-target_link_libraries(oracle_test PRIVATE lit_oracle lit_test_main)
+target_link_libraries(oracle_test PRIVATE lit_oracle GTest::gtest_main)
 # One precompiled header, built here and reused by the test executables that link the harness
 # (lit_reuse_test_pch, called for them below and by lit_sample() for the sample tests):
 # parsing GoogleTest, the harness and the oracle was about half of what each test file cost.
@@ -46,17 +46,17 @@ endfunction()
 add_test(NAME oracle_test COMMAND oracle_test)
 
 add_executable(harness_test harness/harness_test.cpp)
-target_link_libraries(harness_test PRIVATE lit_harness lit_test_main)
+target_link_libraries(harness_test PRIVATE lit_harness GTest::gtest_main)
 add_test(NAME harness_test COMMAND harness_test) # fast unit tests: one process
 
 add_executable(cli_test cli_test.cpp)
-target_link_libraries(cli_test PRIVATE lit_harness lit_test_main)
+target_link_libraries(cli_test PRIVATE lit_harness GTest::gtest_main)
 add_dependencies(cli_test 01_unlit 03_smooth_shading)
 gtest_discover_tests(cli_test DISCOVERY_MODE PRE_TEST
     PROPERTIES ENVIRONMENT "${LIT_TEST_ENVIRONMENT}")
 
 add_executable(params_test params_test.cpp)
-target_link_libraries(params_test PRIVATE lit_framework lit_test_main)
+target_link_libraries(params_test PRIVATE lit_framework GTest::gtest_main)
 gtest_discover_tests(params_test DISCOVERY_MODE PRE_TEST)
 
 # Formatting is part of the suite: an unformatted file fails `ctest` (and so CI).
@@ -76,7 +76,7 @@ else()
 endif()
 
 add_executable(validation_test validation_test.cpp)
-target_link_libraries(validation_test PRIVATE lit_framework lit_test_main)
+target_link_libraries(validation_test PRIVATE lit_framework GTest::gtest_main)
 gtest_discover_tests(validation_test DISCOVERY_MODE PRE_TEST
     PROPERTIES ENVIRONMENT "${LIT_TEST_ENVIRONMENT}")
 
@@ -88,7 +88,7 @@ find_package(X11 REQUIRED)
 add_executable(xclose xclose.cpp)
 target_link_libraries(xclose PRIVATE X11::X11)
 add_executable(window_test window_test.cpp)
-target_link_libraries(window_test PRIVATE lit_harness lit_test_main)
+target_link_libraries(window_test PRIVATE lit_harness GTest::gtest_main)
 target_compile_definitions(window_test PRIVATE
     LIT_REGISTRY_FILE="${CMAKE_BINARY_DIR}/registry.json"
     LIT_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
@@ -104,14 +104,14 @@ foreach(shard RANGE ${last_shard})
 endforeach()
 
 add_executable(loaders_test loaders_test.cpp)
-target_link_libraries(loaders_test PRIVATE lit_framework lit_test_main)
+target_link_libraries(loaders_test PRIVATE lit_framework GTest::gtest_main)
 target_compile_definitions(loaders_test PRIVATE
     LIT_SOURCE_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets"
     LIT_ARTIFACT_DIR="${CMAKE_BINARY_DIR}/test-output")
 add_test(NAME loaders_test COMMAND loaders_test)
 
 add_executable(soak_test soak_test.cpp)
-target_link_libraries(soak_test PRIVATE lit_harness lit_test_main)
+target_link_libraries(soak_test PRIVATE lit_harness GTest::gtest_main)
 add_dependencies(soak_test 21_gltf_model)
 add_test(NAME soak_test COMMAND soak_test)
 # COST: ctest starts the costliest tests first; without it a fresh build directory (CI's) has
@@ -131,7 +131,7 @@ set_target_properties(lit_no_dlclose PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE
 # docs/images.txt names samples that exist; each picture is checked against a fresh render by its
 # sample's test program (lit_sample_checks below).
 add_executable(docs_images_test docs/docs_images_test.cpp)
-target_link_libraries(docs_images_test PRIVATE lit_harness lit_test_main)
+target_link_libraries(docs_images_test PRIVATE lit_harness GTest::gtest_main)
 target_include_directories(docs_images_test PRIVATE docs)
 target_compile_definitions(docs_images_test PRIVATE LIT_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 add_test(NAME docs_images_listed COMMAND docs_images_test)
