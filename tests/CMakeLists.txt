@@ -40,9 +40,14 @@ target_link_libraries(oracle_test PRIVATE lit_oracle GTest::gtest_main)
 # parsing GoogleTest, the harness and the oracle was about half of what each test file cost.
 target_precompile_headers(oracle_test PRIVATE <gtest/gtest.h>
     ${CMAKE_CURRENT_SOURCE_DIR}/harness/harness.hpp ${CMAKE_CURRENT_SOURCE_DIR}/oracle/oracle.hpp)
+# The test files themselves compile at -O1 (the harness, the oracle and the framework keep -O2):
+# a clean build takes a twentieth less and the suite runs as fast. Not -O0: the optimised
+# harness would then call the test files' unoptimised glm instances (a shadow test, 3 s -> 24 s).
 function(lit_reuse_test_pch target)
     target_precompile_headers(${target} REUSE_FROM oracle_test)
+    target_compile_options(${target} PRIVATE $<$<CONFIG:RelWithDebInfo>:-O1>)
 endfunction()
+target_compile_options(oracle_test PRIVATE $<$<CONFIG:RelWithDebInfo>:-O1>)
 add_test(NAME oracle_test COMMAND oracle_test)
 
 add_executable(harness_test harness/harness_test.cpp)
