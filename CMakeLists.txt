@@ -15,6 +15,14 @@ endif()
 # functions and lines, and a clean build takes a fifth less than with full -g. The debug preset
 # has full debug information, for stepping through a sample with its variables.
 add_compile_options($<$<CONFIG:RelWithDebInfo>:-g1>)
+# Ninja runs the core count + 2 jobs unless told otherwise. These compiles are heavy (each test
+# file loads a precompiled header of over 100 MB), and jobs beyond the cores only compete for
+# them: on 2 cores a clean build took 158 s with 4 jobs and 134 s with 2.
+cmake_host_system_information(RESULT lit_cores QUERY NUMBER_OF_LOGICAL_CORES)
+set_property(GLOBAL APPEND PROPERTY JOB_POOLS lit_cores=${lit_cores})
+set(CMAKE_JOB_POOL_COMPILE lit_cores)
+set(CMAKE_JOB_POOL_LINK lit_cores)
+set(CMAKE_JOB_POOL_PRECOMPILE_HEADER lit_cores)
 
 # Every sample lands in <build dir>/bin and finds its shaders in <build dir>/shaders.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
