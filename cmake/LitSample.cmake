@@ -3,8 +3,8 @@
 #   lit_sample(NN id "Title" "Lecture slide")
 #
 # and it creates the executable bin/NN_id from samples/NN_id/NN_id.cpp; its test program from
-# tests/samples/NN_id_test.cpp (when present) and the checks every sample gets, run as one ctest
-# test NN_id; and its line in the registry file the docs index is generated from.
+# tests/samples/NN_id_test.cpp (which must exist) and the checks every sample gets, run as one
+# ctest test NN_id; and its line in the registry file the docs index is generated from.
 
 set_property(GLOBAL PROPERTY LIT_REGISTRY "")
 
@@ -53,7 +53,10 @@ const lit::SampleInfo lit::kThisSample{@fields@};
     endforeach()
 
     set(test_source ${PROJECT_SOURCE_DIR}/tests/samples/${name}_test.cpp)
-    if(LIT_BUILD_TESTS AND EXISTS ${test_source})
+    if(LIT_BUILD_TESTS AND NOT EXISTS ${test_source})
+        message(FATAL_ERROR "registry: ${test_source} does not exist: every sample has tests")
+    endif()
+    if(LIT_BUILD_TESTS)
         set(under_test ${CMAKE_BINARY_DIR}/sample_info/${name}_test.cpp)
         file(CONFIGURE OUTPUT ${under_test} CONTENT "// Written by lit_sample() (cmake/LitSample.cmake).
 namespace lit::test {

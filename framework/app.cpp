@@ -148,10 +148,11 @@ const char* kUsage = R"(Options:
   --batch             render headless frames on request, for tests and tools that render many
                       variants with one device: requests come on standard input, one option
                       or value per line, a blank line ending each; a request takes --output
-                      PATH (needed), --size, --time and --set, starting from the command
-                      line's values and camera; each is answered on standard output by
-                      'done PATH validation_messages=N' (N: messages since the start) or
-                      'error: REASON'
+                      PATH (needed), --size, --time, --set and --frames (N frames, the last
+                      written), starting from the command line's values and camera; each is
+                      answered on standard output by 'done PATH validation_messages=N' (N:
+                      messages since the start) or 'error: REASON'; a Vulkan failure ends the
+                      process (status 1)
   --help              show this help
 Exit status: 0 success (also when the window is closed, Esc is pressed, or on SIGINT or
 SIGTERM), 1 runtime failure, 2 bad command line, 3 validation messages.
@@ -307,9 +308,11 @@ Options parse(int argc, char** argv, Params& params, VkExtent2D default_size) {
             throw UsageError("--benchmark renders for --duration without reading frames back: "
                              "it takes no --output, --frames, --screenshot-at or --script");
     }
-    if (o.batch && (o.benchmark || o.output || o.frames || o.screenshot_at || !o.script.empty()))
-        throw UsageError("--batch renders what each request asks for: it takes no --benchmark, "
-                         "--output, --frames, --screenshot-at or --script");
+    if (o.batch && (o.benchmark || o.output || o.frames || o.screenshot_at || !o.script.empty() ||
+                    o.stats || o.no_ui || o.present_mode != VK_PRESENT_MODE_FIFO_KHR))
+        throw UsageError("--batch renders what each request asks for, headless: it takes no "
+                         "--benchmark, --output, --frames, --screenshot-at, --script, --stats, "
+                         "--no-ui or --present-mode");
     if (o.screenshot_at && o.frames && *o.screenshot_at > *o.frames)
         throw UsageError("--screenshot-at " + std::to_string(*o.screenshot_at) +
                          ": after the last frame (--frames " + std::to_string(*o.frames) + ")");
@@ -707,13 +710,14 @@ struct Offscreen {
     Target target() const { return {color, color.view, depth, depth.view, extent}; }
 };
 
-// One line of standard input, or nothing at its end.
+// One line of standard input, or nothing at its end or once a signal has asked the sample to
+// stop (serve_batch lets the signal interrupt the read).
 std::optional<std::string> read_line() {
     std::string line;
     int c;
     while ((c = std::getchar()) != EOF && c != '\n')
         line += char(c);
-    if (c == EOF && line.empty())
+    if (c == EOF && (line.empty() || g_stop))
         return std::nullopt;
     return line;
 }
@@ -722,6 +726,13 @@ std::optional<std::string> read_line() {
 // started with, so a frame does not depend on the requests before it.
 void serve_batch(const Options& o, const SampleInfo& info, Context& ctx, Instance& instance,
                  Loop& loop) {
+    // Without SA_RESTART (which std::signal sets), SIGINT and SIGTERM also end a wait for the
+    // next request.
+    struct sigaction stop {};
+    stop.sa_handler = on_signal;
+    sigaction(SIGINT, &stop, nullptr);
+    sigaction(SIGTERM, &stop, nullptr);
+
     Sample& sample = *instance.sample;
     const OrbitCamera initial_camera = sample.camera; // as setup() left it
     std::vector<std::string> initial_values;
@@ -729,6 +740,10 @@ void serve_batch(const Options& o, const SampleInfo& info, Context& ctx, Instanc
         initial_values.push_back(p.name + "=" + Params::format(p));
     std::optional<Offscreen> offscreen;
     bool rendered = false;
+    auto reply_error = [](const std::string& reason) {
+        std::printf("error: %s\n", reason.c_str());
+        std::fflush(stdout);
+    };
 
     for (bool more = true; more && !g_stop;) {
         std::vector<std::string> args{info.id};
@@ -740,14 +755,14 @@ void serve_batch(const Options& o, const SampleInfo& info, Context& ctx, Instanc
             }
             args.push_back(*line);
         }
-        if (args.size() == 1)
+        if (args.size() == 1 || g_stop)
             continue;
 
-        for (const std::string& assignment : initial_values)
-            instance.params.set(assignment);
-        sample.camera = initial_camera;
         Options request;
         try {
+            for (const std::string& assignment : initial_values)
+                instance.params.set(assignment);
+            sample.camera = initial_camera;
             // Checked first, as parsing one would already store its value.
             for (const std::string& a : args)
                 if (instance.params.find_option(a))
@@ -758,15 +773,14 @@ void serve_batch(const Options& o, const SampleInfo& info, Context& ctx, Instanc
             request = parse(int(argv.size()), argv.data(), instance.params, o.size);
             const Options plain;
             if (!request.output || request.help || request.headless || request.validation ||
-                request.stats || request.benchmark || request.batch || request.frames ||
-                request.screenshot_at || !request.script.empty() ||
-                !request.sample_options.empty() || request.no_ui ||
+                request.stats || request.benchmark || request.batch || request.screenshot_at ||
+                !request.script.empty() || !request.sample_options.empty() || request.no_ui ||
                 request.present_mode != plain.present_mode)
-                throw UsageError("a request takes --output PATH, and --size, --time or --set");
+                throw UsageError(
+                    "a request takes --output PATH, and --size, --time, --set or --frames");
             check_writable(*request.output);
         } catch (const std::exception& e) {
-            std::printf("error: %s\n", e.what());
-            std::fflush(stdout);
+            reply_error(e.what());
             continue;
         }
 
@@ -777,13 +791,24 @@ void serve_batch(const Options& o, const SampleInfo& info, Context& ctx, Instanc
             offscreen.emplace(ctx, request.size);
         }
         loop.set_time(request.time ? request.time : o.time.value_or(0.0f));
-        FrameSlot& slot = loop.begin_slot();
-        loop.record(slot, offscreen->target(), &offscreen->readback, false);
-        loop.submit(slot, VK_NULL_HANDLE, VK_NULL_HANDLE);
-        loop.wait(slot);
+        // As a headless run renders them: back to back, frames in flight, the last read back.
+        const uint64_t frames = request.frames.value_or(1);
+        for (uint64_t i = 1; i <= frames; ++i) {
+            FrameSlot& slot = loop.begin_slot();
+            loop.record(slot, offscreen->target(), i == frames ? &offscreen->readback : nullptr,
+                        false);
+            loop.submit(slot, VK_NULL_HANDLE, VK_NULL_HANDLE);
+            if (i == frames)
+                loop.wait(slot);
+        }
         rendered = true;
-        write_image(*request.output, request.size.width, request.size.height,
-                    read_pixels(offscreen->readback, request.size, Offscreen::kColorFormat));
+        try {
+            write_image(*request.output, request.size.width, request.size.height,
+                        read_pixels(offscreen->readback, request.size, Offscreen::kColorFormat));
+        } catch (const Error& e) {
+            reply_error(e.what());
+            continue;
+        }
         std::printf("done %s validation_messages=%d\n", request.output->c_str(),
                     Context::validation_messages());
         std::fflush(stdout);

@@ -73,7 +73,7 @@ VKAPI_ATTR VkBool32 VKAPI_CALL Context::on_message(VkDebugUtilsMessageSeverityFl
     ++messages_;
     const char* level =
         severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT ? "error" : "warning";
-    // The message ID leads the line, so a test can tell which check spoke (best_practices_test
+    // The message ID leads the line, so a test can tell which check spoke (the test harness
     // compares it with tests/best_practices_allowed.txt).
     std::fprintf(stderr, "validation %s [%s]: %s\n", level,
                  data->pMessageIdName ? data->pMessageIdName : "no id", data->pMessage);

@@ -24,7 +24,8 @@ target_include_directories(lit_harness PUBLIC harness)
 target_link_libraries(lit_harness PUBLIC lit_imagecheck lit_framework GTest::gtest)
 target_compile_definitions(lit_harness PRIVATE
     LIT_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
-    LIT_ARTIFACT_DIR="${CMAKE_BINARY_DIR}/test-output"
+    LIT_ARTIFACT_DIR="${CMAKE_BINARY_DIR}/test-output")
+target_compile_definitions(lit_harness PUBLIC
     LIT_BEST_PRACTICES_ALLOWED="${CMAKE_CURRENT_SOURCE_DIR}/best_practices_allowed.txt")
 
 # The CPU reference of the lighting samples (04 onwards), linked into every sample test.
@@ -149,8 +150,7 @@ set_tests_properties(docs_images_listed PROPERTIES LABELS "docs")
 add_library(lit_sample_checks OBJECT samples/every_sample_test.cpp)
 target_include_directories(lit_sample_checks PRIVATE docs)
 target_link_libraries(lit_sample_checks PRIVATE lit_harness)
-target_compile_definitions(lit_sample_checks PRIVATE LIT_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs"
-    LIT_BEST_PRACTICES_ALLOWED="${CMAKE_CURRENT_SOURCE_DIR}/best_practices_allowed.txt")
+target_compile_definitions(lit_sample_checks PRIVATE LIT_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 
 # (Not the tests that link only the framework: the header includes the harness and the oracle.)
 foreach(test harness_test cli_test window_test soak_test docs_images_test lit_sample_checks)

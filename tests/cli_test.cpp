@@ -218,17 +218,6 @@ TEST(Determinism, IdenticalAcrossRenderingThreadCounts) {
             << img::diff(frames[i], frames[0], 0).describe();
 }
 
-// A frame rendered by a process of its own, without --batch.
-img::Image render_alone(const std::string& id, const std::string& tag,
-                        const std::vector<std::string>& args, const std::string& size) {
-    const fs::path out = artifact_dir("cli") / (tag + ".ppm");
-    std::vector<std::string> full{"--headless", "--validation", "--size", size, "--output", out};
-    full.insert(full.end(), args.begin(), args.end());
-    const RunResult r = run(id, full);
-    EXPECT_EQ(r.exit_code, 0) << r.command << "\n" << r.err;
-    return r.exit_code == 0 ? img::load(out) : img::Image{};
-}
-
 TEST(Determinism, TwoRunsAreBitIdentical) {
     const img::Image a = render_alone("03_smooth_shading", "run-a", {"--time", "0.8"}, "240x80");
     const img::Image b = render_alone("03_smooth_shading", "run-b", {"--time", "0.8"}, "240x80");
@@ -257,7 +246,9 @@ RunResult run_batch(const fs::path& dir, const std::vector<std::vector<std::stri
 TEST(Batch, EachRequestIsTheFrameOfItsOwnCommandLine) {
     const fs::path dir = fresh_dir("batch");
     const std::vector<std::string> red{"--set", "color=1,0,0", "--time", "0.5"};
-    std::vector<std::string> first{"--output", (dir / "red.ppm").string(), "--size", "64x48"};
+    // Three frames, two in flight, as a headless run renders them; the last one is written.
+    std::vector<std::string> first{
+        "--output", (dir / "red.ppm").string(), "--size", "64x48", "--frames", "3"};
     first.insert(first.end(), red.begin(), red.end());
     const RunResult r = run_batch(dir, {first, {"--output", (dir / "default.ppm").string()}});
     ASSERT_EQ(r.exit_code, 0) << r.command << "\n" << r.err;
@@ -284,7 +275,7 @@ TEST(Batch, BadRequestIsAnsweredAndTheNextOneRenders) {
     const std::string good = (dir / "good.ppm").string();
     const RunResult r = run_batch(dir, {{"--output", (dir / "a.ppm").string(), "--set", "bogus=1"},
                                         {"--size", "64x48"},
-                                        {"--output", (dir / "b.ppm").string(), "--frames", "2"},
+                                        {"--output", (dir / "b.ppm").string(), "--stats"},
                                         {"--output", "/nonexistent-dir/c.ppm"},
                                         {"--output", good, "--size", "64x48"}});
     EXPECT_EQ(r.exit_code, 0) << r.command << "\n" << r.err;

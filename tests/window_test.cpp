@@ -10,9 +10,13 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <fcntl.h>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <sstream>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 using namespace lit;
 using namespace lit::test;
@@ -41,27 +45,51 @@ const bool kSamplesRunWithoutThePreload = [] {
 class XServer : public ::testing::Environment {
 public:
     void SetUp() override {
-        if (std::system("command -v Xvfb >/dev/null 2>&1") != 0)
+        int fds[2];
+        if (pipe(fds) != 0)
             return;
-        // -displayfd: the server picks a free display and writes its number once it accepts
-        // clients, so nothing has to wait and guess.
-        FILE* out = popen("Xvfb -displayfd 3 -screen 0 1024x768x24 -nolisten tcp 3>&1 "
-                          ">/dev/null 2>&1 </dev/null & echo $!",
-                          "r");
-        if (!out)
+        const pid_t pid = fork();
+        if (pid == 0) {
+            // The server ends with the test program, however that ends.
+            prctl(PR_SET_PDEATHSIG, SIGTERM);
+            // -displayfd 3: the server picks a free display and writes its number there once it
+            // accepts clients, so nothing has to wait and guess.
+            if (fds[0] != 3)
+                close(fds[0]);
+            if (fds[1] != 3) {
+                dup2(fds[1], 3);
+                close(fds[1]);
+            }
+            const int null = open("/dev/null", O_RDWR);
+            for (int fd = 0; fd < 3; ++fd)
+                dup2(null, fd);
+            execlp("Xvfb", "Xvfb", "-displayfd", "3", "-screen", "0", "1024x768x24", "-nolisten",
+                   "tcp", static_cast<char*>(nullptr));
+            _exit(127);
+        }
+        close(fds[1]);
+        if (pid < 0) {
+            close(fds[0]);
             return;
+        }
+        pid_ = pid;
+        FILE* from = fdopen(fds[0], "r");
         char line[64];
-        if (std::fgets(line, sizeof line, out))
-            pid_ = std::atoi(line);
-        if (pid_ > 0 && std::fgets(line, sizeof line, out)) {
+        if (from && std::fgets(line, sizeof line, from)) {
             display_ = ":" + std::to_string(std::atoi(line));
             setenv("DISPLAY", display_.c_str(), 1);
         }
-        pclose(out);
+        if (from)
+            std::fclose(from);
+        if (display_.empty()) // not installed (exec failed), or it did not start
+            TearDown();
     }
     void TearDown() override {
-        if (pid_ > 0)
+        if (pid_ > 0) {
             kill(pid_, SIGTERM);
+            waitpid(pid_, nullptr, 0);
+            pid_ = -1;
+        }
     }
     static bool running() { return !display_.empty(); }
 

@@ -173,8 +173,17 @@ public:
         for (const std::string& a : args)
             request += a + "\n";
         request += "\n";
-        std::fputs(request.c_str(), to_);
-        std::fflush(to_);
+        {
+            // A sample that has died must fail the test, not end the test program with SIGPIPE.
+            // Ignored only here: the processes the tests start inherit what is ignored.
+            struct sigaction ignore {
+            }, before{};
+            ignore.sa_handler = SIG_IGN;
+            sigaction(SIGPIPE, &ignore, &before);
+            std::fputs(request.c_str(), to_);
+            std::fflush(to_);
+            sigaction(SIGPIPE, &before, nullptr);
+        }
         std::string reply;
         while (reply.rfind("done ", 0) != 0 && reply.rfind("error: ", 0) != 0) {
             reply.clear();
@@ -192,10 +201,12 @@ public:
         }
         EXPECT_EQ(not_allowed(err), "") << command;
         // The sample's own count: no message went unseen in a form the harness does not read.
-        EXPECT_NE(reply.find(" validation_messages=" + std::to_string(messages_)),
-                  std::string::npos)
+        const std::string count = " validation_messages=";
+        const size_t at = reply.rfind(count);
+        EXPECT_TRUE(at != std::string::npos &&
+                    reply.substr(at + count.size()) == std::to_string(messages_))
             << command << "\n"
-            << reply << "\n"
+            << reply << " (the harness read " << messages_ << ")\n"
             << err;
         return true;
     }
@@ -207,6 +218,8 @@ public:
             return "";
         std::fclose(to_);
         to_ = nullptr;
+        std::fclose(from_); // nothing more is read: a sample writing at exit must not block
+        from_ = nullptr;
         int status = 0;
         waitpid(pid_, &status, 0);
         pid_ = -1;
@@ -293,9 +306,6 @@ BatchSample& batch_sample(const std::string& id) {
 // At the end of the test program every batch sample ends, and one that exits with an error (a
 // validation message its replies missed, a failure in finish) fails the program.
 struct EndBatches : ::testing::Environment {
-    // A batch sample that dies while a request is written to it must fail the test, not end
-    // the test program with SIGPIPE.
-    void SetUp() override { std::signal(SIGPIPE, SIG_IGN); }
     void TearDown() override {
         while (!g_batch.empty())
             end_batch(g_batch.begin());
@@ -316,37 +326,61 @@ namespace {
 // Options a batch request takes; any other (a sample's own, read at start-up) needs a process.
 bool per_request(const std::vector<std::string>& args) {
     for (size_t i = 0; i < args.size(); i += 2)
-        if (args[i] != "--set" && args[i] != "--time")
+        if (args[i] != "--set" && args[i] != "--time" && args[i] != "--frames")
+            return false;
+    // A request is a line per argument and ends at an empty line.
+    for (const std::string& a : args)
+        if (a.empty() || a.find('\n') != std::string::npos)
             return false;
     return args.size() % 2 == 0;
 }
 
 } // namespace
 
-img::Image render(const std::string& id, const std::string& tag,
-                  const std::vector<std::string>& args, const std::string& size) {
-    // PPM: the sample writes it without loading OpenImageIO, which keeps each frame fast.
-    const fs::path output = artifact_dir(id) / (tag + ".ppm");
-    fs::remove(output);
+namespace {
+
+// --headless --validation --size SIZE --output OUTPUT ARGS...
+std::vector<std::string> headless_args(const std::string& size, const fs::path& output,
+                                       const std::vector<std::string>& args) {
     std::vector<std::string> full{"--headless", "--validation", "--size",
                                   size,         "--output",     output.string()};
     full.insert(full.end(), args.begin(), args.end());
-    if (per_request(args)) {
-        std::string command = "the same frame alone: " + quote(sample_path(id).string());
-        for (const auto& a : full)
-            command += " " + quote(a == "--validation" ? "--validation=best-practices" : a);
-        if (!batch_sample(id).render(output, size, args, command)) {
-            g_batch.pop_front(); // reported; the next render starts it again
-            return {};
-        }
-        return fs::exists(output) ? img::load(output) : img::Image{};
-    }
-    RunResult r = run(id, full);
+    return full;
+}
+
+// PPM: the sample writes it without loading OpenImageIO, which keeps each frame fast.
+fs::path fresh_output(const std::string& id, const std::string& tag) {
+    const fs::path output = artifact_dir(id) / (tag + ".ppm");
+    fs::remove(output);
+    return output;
+}
+
+} // namespace
+
+img::Image render_alone(const std::string& id, const std::string& tag,
+                        const std::vector<std::string>& args, const std::string& size) {
+    const fs::path output = fresh_output(id, tag);
+    const RunResult r = run(id, headless_args(size, output, args));
     EXPECT_EQ(r.exit_code, 0) << r.command << "\n" << r.err;
     EXPECT_EQ(r.err.find("validation"), std::string::npos) << r.command << "\n" << r.err;
     if (r.exit_code != 0 || !fs::exists(output))
         return {};
     return img::load(output);
+}
+
+img::Image render(const std::string& id, const std::string& tag,
+                  const std::vector<std::string>& args, const std::string& size) {
+    if (!per_request(args))
+        return render_alone(id, tag, args, size);
+    const fs::path output = fresh_output(id, tag);
+    std::string command = "the same frame alone: " + quote(sample_path(id).string());
+    for (const auto& a : headless_args(size, output, args))
+        command += " " + quote(a == "--validation" ? "--validation=best-practices" : a);
+    if (!batch_sample(id).render(output, size, args, command)) {
+        g_batch.pop_front(); // reported; the next render starts it again
+        return {};
+    }
+    return fs::exists(output) ? img::load(output) : img::Image{};
 }
 
 } // namespace lit::test

@@ -38,13 +38,20 @@ RunResult run(const std::string& id, const std::vector<std::string>& args, const
 // <build dir>/test-output/<id>/<tag>.ppm (kept for inspection), and loads it. A non-zero exit
 // or any validation message fails the calling test with the sample's stderr.
 //
-// When `args` are only --set and --time, the frame is a request to the sample running with
+// When `args` are only --set, --time and --frames, the frame is a request to the sample running
+// with
 // --batch, started by the first such render of `id` in this test program and kept for the next
-// ones; other options (a sample's own, read at start-up) get a process of their own. The batch
-// sample runs with --validation=best-practices: a best-practices message the allow-list
+// ones (the two samples rendered last stay running); other options (a sample's own, read at
+// start-up) get a process of their own, as render_alone. The batch sample runs with
+// --validation=best-practices: a best-practices message the allow-list
 // (tests/best_practices_allowed.txt) allows for `id` is no failure.
 img::Image render(const std::string& id, const std::string& tag,
                   const std::vector<std::string>& args = {}, const std::string& size = "160x120");
+
+// The same frame rendered by a process of its own, without --batch.
+img::Image render_alone(const std::string& id, const std::string& tag,
+                        const std::vector<std::string>& args = {},
+                        const std::string& size = "160x120");
 
 // The best-practices message IDs tests/best_practices_allowed.txt allows sample `id`, each with
 // the number of the line that allows it.

@@ -7,7 +7,8 @@
 // - best practices: the batch sample runs with the layer's best-practices checks, and every
 //   render fails on a message tests/best_practices_allowed.txt does not allow for the sample;
 //   here, an entry for the sample that no message needed fails too, so the list cannot hide
-//   more than it says.
+//   more than it says. (Seen are the messages up to the last frame: one given only when the
+//   sample ends would fail the render process's end, and could not be allowed.)
 #include "docs_pictures.hpp"
 #include "harness.hpp"
 
@@ -50,9 +51,8 @@ TEST(DocsPictures, AreCurrent) {
 
 TEST(BestPractices, EveryAllowanceIsNeeded) {
     const std::string id = kSampleUnderTest;
-    // A few frames, so the frame loop's reuse of its frame slots is checked too.
-    for (int i = 0; i < 3; ++i)
-        ASSERT_FALSE(render(id, "best-practices", {}, "160x120").empty());
+    // Three frames, two in flight, so the frame loop's reuse of its frame slots is checked too.
+    ASSERT_FALSE(render(id, "best-practices", {"--frames", "3"}, "160x120").empty());
     const std::set<std::string> seen = batch_messages(id);
     for (const auto& [message, line] : allowed_messages(id))
         EXPECT_TRUE(seen.count(message))
