@@ -531,16 +531,18 @@ def main():
                f"Clean build {build[0]:.0f} s; rebuild after touching one shader {build[1]:.1f} s.",
                "",
                "Most of a clean build is the test files: GoogleTest's macros, the harness and the "
-               "oracle in each of some thirty executables. Two levers are kept: the test files "
-               "compile with line tables only (`-g1`; full `-g` cost each about as much again), "
-               "and they share one precompiled header (GoogleTest, the harness, the oracle) built "
-               "once with `oracle_test`; the samples share another, of the framework's headers "
-               "(the generated files with each sample's registry line include neither: loading "
-               "a precompiled header costs about a second). The tests read their few structured "
-               "lines without `<regex>`, whose templates cost seconds per file. "
-               "Not kept: `-O0` for the test files, which compiled "
-               "faster but made the optimised harness link to the test files' unoptimised glm "
-               "template instances (one shadow test went from 3 s to 24 s).",
+               "oracle in each of some thirty executables. Kept: RelWithDebInfo compiles with "
+               "line tables only (`-g1`; the debug preset keeps full `-g`), the test files at "
+               "`-O1` (their libraries at `-O2`), and they share one precompiled header "
+               "(GoogleTest, the harness, the oracle) built once with `oracle_test`; the samples "
+               "share another, of the framework's headers (the generated files with each "
+               "sample's registry line include neither: loading a precompiled header costs "
+               "about a second). The tests read their few structured lines without `<regex>`, "
+               "whose templates cost seconds per file. Compile and link jobs are capped at the "
+               "core count (a Ninja job pool): Ninja's default, two more jobs than cores, made "
+               "the same build about a fifth slower here. Not kept: `-O0` for the test files, "
+               "which compiled faster but made the optimised harness link to the test files' "
+               "unoptimised glm template instances (one shadow test went from 3 s to 24 s).",
                ""]
     (DOCS / "performance.md").write_text("\n".join(md))
     progress(f"wrote {DOCS / 'performance.md'} in {total:.0f} s")
