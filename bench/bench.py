@@ -282,12 +282,19 @@ def main():
     def median_of(n, sample, args=(), env=None, key="startup_ms"):
         return statistics.median(
             benchmark(bin_dir, sample, args, 0.1, env=env)[key] for _ in range(n))
-    levers = {}
-    levers["direct"] = median_of(5, "01_unlit")
-    levers["scan"] = median_of(5, "01_unlit", env=lavapipe_env(VK_DRIVER_FILES=None))
-    levers["device_select"] = median_of(5, "01_unlit", env=lavapipe_env(NODEVICE_SELECT=None))
-    levers["small_pages"] = median_of(5, "01_unlit", env=lavapipe_env(GLIBC_TUNABLES=None))
-    levers["validation"] = median_of(3, "01_unlit", ["--validation"])
+    # 01_unlit with each lever left out, in turns, so the machine's drift over the minute falls
+    # on all of them alike.
+    variants = {"direct": ((), None),
+                "scan": ((), lavapipe_env(VK_DRIVER_FILES=None)),
+                "device_select": ((), lavapipe_env(NODEVICE_SELECT=None)),
+                "small_pages": ((), lavapipe_env(GLIBC_TUNABLES=None)),
+                "validation": (("--validation",), None)}
+    lever_runs = {name: [] for name in variants}
+    for _ in range(7):
+        for name, (extra, env) in variants.items():
+            lever_runs[name].append(
+                benchmark(bin_dir, "01_unlit", extra, 0.1, env=env)["startup_ms"])
+    levers = {name: statistics.median(values) for name, values in lever_runs.items()}
     cache_off = lavapipe_env(MESA_SHADER_CACHE_DISABLE="true")
     levers["cold_first"] = median_of(3, "10_full_lighting", env=cache_off, key="first_frame_ms")
     levers["cold_start"] = median_of(3, "10_full_lighting", env=cache_off)
@@ -477,8 +484,8 @@ def main():
         "",
         "## What start-up is made of",
         "",
-        f"Medians of `01_unlit` and `10_full_lighting` runs with `--benchmark --duration 0.1` at "
-        f"{SIZE}:",
+        f"Medians of `01_unlit` (seven runs of each row, in turns) and `10_full_lighting` (three) "
+        f"runs with `--benchmark --duration 0.1` at {SIZE}:",
         "",
         "| lever | with | without |",
         "|---|---|---|",
