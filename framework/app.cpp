@@ -710,6 +710,25 @@ struct Offscreen {
     Target target() const { return {color, color.view, depth, depth.view, extent}; }
 };
 
+// Renders `frames` frames back to back, frames in flight, and copies the `kept`-th of them
+// (counted from 1) into the readback buffer; `each(i)` runs before the i-th frame (from 0).
+// Returns with the device idle: true once the kept frame is there, false when a signal ended
+// the run first.
+bool render_frames(const Context& ctx, Loop& loop, const Offscreen& offscreen, uint64_t frames,
+                   uint64_t kept, const std::function<void(uint64_t)>& each = {}) {
+    const Target target = offscreen.target();
+    uint64_t i = 0;
+    for (; i < frames && !g_stop; ++i) {
+        if (each)
+            each(i);
+        FrameSlot& slot = loop.begin_slot();
+        loop.record(slot, target, i + 1 == kept ? &offscreen.readback : nullptr, false);
+        loop.submit(slot, VK_NULL_HANDLE, VK_NULL_HANDLE);
+    }
+    check(vkDeviceWaitIdle(ctx.device()), "vkDeviceWaitIdle");
+    return i >= kept;
+}
+
 // One line of standard input, or nothing at its end or once a signal has asked the sample to
 // stop (serve_batch lets the signal interrupt the read).
 std::optional<std::string> read_line() {
@@ -771,11 +790,10 @@ void serve_batch(const Options& o, const SampleInfo& info, Context& ctx, Instanc
             for (std::string& a : args)
                 argv.push_back(a.data());
             request = parse(int(argv.size()), argv.data(), instance.params, o.size);
-            const Options plain;
             if (!request.output || request.help || request.headless || request.validation ||
                 request.stats || request.benchmark || request.batch || request.screenshot_at ||
                 !request.script.empty() || !request.sample_options.empty() || request.no_ui ||
-                request.present_mode != plain.present_mode)
+                request.present_mode != VK_PRESENT_MODE_FIFO_KHR)
                 throw UsageError(
                     "a request takes --output PATH, and --size, --time, --set or --frames");
             check_writable(*request.output);
@@ -791,16 +809,10 @@ void serve_batch(const Options& o, const SampleInfo& info, Context& ctx, Instanc
             offscreen.emplace(ctx, request.size);
         }
         loop.set_time(request.time ? request.time : o.time.value_or(0.0f));
-        // As a headless run renders them: back to back, frames in flight, the last read back.
+        // As a headless run renders them; the last one is written.
         const uint64_t frames = request.frames.value_or(1);
-        for (uint64_t i = 1; i <= frames; ++i) {
-            FrameSlot& slot = loop.begin_slot();
-            loop.record(slot, offscreen->target(), i == frames ? &offscreen->readback : nullptr,
-                        false);
-            loop.submit(slot, VK_NULL_HANDLE, VK_NULL_HANDLE);
-            if (i == frames)
-                loop.wait(slot);
-        }
+        if (!render_frames(ctx, loop, *offscreen, frames, frames))
+            break;
         rendered = true;
         try {
             write_image(*request.output, request.size.width, request.size.height,
@@ -859,16 +871,10 @@ void run_headless(const Options& o, const SampleInfo& info, SampleFactory make) 
     const uint64_t frames = o.frames.value_or(o.screenshot_at.value_or(1));
     const uint64_t kept = o.screenshot_at.value_or(frames); // the frame written
     Usage warm = Usage::now();
-    while (loop.frames() < frames && !g_stop) {
-        if (loop.frames() == frames / 10)
-            warm = Usage::now();
-        FrameSlot& slot = loop.begin_slot();
-        const bool keep = loop.frames() + 1 == kept;
-        loop.record(slot, target, keep ? &offscreen.readback : nullptr, false);
-        loop.submit(slot, VK_NULL_HANDLE, VK_NULL_HANDLE);
-    }
-    check(vkDeviceWaitIdle(ctx.device()), "vkDeviceWaitIdle");
-    if (loop.frames() >= kept) {
+    if (render_frames(ctx, loop, offscreen, frames, kept, [&](uint64_t i) {
+            if (i == frames / 10)
+                warm = Usage::now();
+        })) {
         save(output, offscreen.readback, o.size, Offscreen::kColorFormat);
         sample->finish(ctx);
     }

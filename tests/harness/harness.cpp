@@ -30,8 +30,10 @@ std::string quote(const std::string& s) {
     return q + "'";
 }
 
-std::string slurp(const fs::path& path) {
+// The file's text from byte `from` on.
+std::string slurp(const fs::path& path, size_t from = 0) {
     std::ifstream in(path);
+    in.seekg(std::streamoff(from));
     std::stringstream s;
     s << in.rdbuf();
     return s.str();
@@ -262,12 +264,9 @@ private:
     }
 
     std::string new_stderr() {
-        std::ifstream in(err_file_);
-        in.seekg(std::streamoff(err_read_));
-        std::stringstream s;
-        s << in.rdbuf();
-        err_read_ += s.str().size();
-        return s.str();
+        std::string text = slurp(err_file_, err_read_);
+        err_read_ += text.size();
+        return text;
     }
 
     std::string id_;
@@ -291,9 +290,13 @@ void end_batch(std::list<BatchSample>::iterator it) {
     g_batch.erase(it);
 }
 
+std::list<BatchSample>::iterator find_batch(const std::string& id) {
+    return std::find_if(g_batch.begin(), g_batch.end(),
+                        [&](const BatchSample& b) { return b.id() == id; });
+}
+
 BatchSample& batch_sample(const std::string& id) {
-    auto it = std::find_if(g_batch.begin(), g_batch.end(),
-                           [&](const BatchSample& b) { return b.id() == id; });
+    auto it = find_batch(id);
     if (it != g_batch.end())
         g_batch.splice(g_batch.begin(), g_batch, it);
     else
@@ -316,8 +319,7 @@ const auto* const g_end_batches = ::testing::AddGlobalTestEnvironment(new EndBat
 } // namespace
 
 std::set<std::string> batch_messages(const std::string& id) {
-    auto it = std::find_if(g_batch.begin(), g_batch.end(),
-                           [&](const BatchSample& b) { return b.id() == id; });
+    auto it = find_batch(id);
     return it == g_batch.end() ? std::set<std::string>{} : it->seen();
 }
 
@@ -334,10 +336,6 @@ bool per_request(const std::vector<std::string>& args) {
             return false;
     return args.size() % 2 == 0;
 }
-
-} // namespace
-
-namespace {
 
 // --headless --validation --size SIZE --output OUTPUT ARGS...
 std::vector<std::string> headless_args(const std::string& size, const fs::path& output,
