@@ -8,8 +8,7 @@ target_link_libraries(lit_imagecheck PUBLIC lit_framework)
 target_compile_features(lit_imagecheck PUBLIC cxx_std_20)
 
 add_executable(imagecheck_test imagecheck_test.cpp)
-# OIIO is linked directly only to write 1- and 3-channel fixtures for load.
-target_link_libraries(imagecheck_test PRIVATE lit_imagecheck OpenImageIO::OpenImageIO GTest::gtest_main)
+target_link_libraries(imagecheck_test PRIVATE lit_imagecheck GTest::gtest_main)
 
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     target_compile_options(lit_imagecheck PRIVATE -Wall -Wextra)

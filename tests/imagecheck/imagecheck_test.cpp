@@ -1,8 +1,9 @@
 #include "imagecheck.hpp"
 
-#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <fstream>
 #include <random>
 #include <stdexcept>
@@ -69,18 +70,65 @@ protected:
     }
     void TearDown() override { fs::remove_all(dir); }
 
-    // Writes raw pixels with OIIO directly, to feed load layouts save never makes.
-    template <class T>
-    void write_raw(const fs::path& file, int w, int h, int nch, OIIO::TypeDesc type,
-                   const std::vector<T>& data) {
-        auto out = OIIO::ImageOutput::create(file.string());
-        ASSERT_TRUE(out) << OIIO::geterror();
-        OIIO::ImageSpec spec(w, h, nch, type);
-        if (nch == 2 || nch == 4)
-            spec.attribute("oiio:UnassociatedAlpha", 1);
-        ASSERT_TRUE(out->open(file.string(), spec)) << out->geterror();
-        ASSERT_TRUE(out->write_image(type, data.data())) << out->geterror();
-        ASSERT_TRUE(out->close()) << out->geterror();
+    // Writes a PNG of 8- or 16-bit samples (`bits`), `channels` of them per pixel (grey, grey and
+    // alpha, RGB), in layouts save never makes. Its own writer, so the fixtures do not come from
+    // the library that reads them: unfiltered rows in stored (uncompressed) deflate blocks.
+    void write_png(const fs::path& file, uint32_t w, uint32_t h, int channels, int bits,
+                   const std::vector<uint16_t>& samples) {
+        const uint8_t color_type[] = {0, 0, 4, 2, 6};
+        std::vector<uint8_t> raw; // each row: filter type 0, then the samples, big-endian
+        const size_t row = size_t(w) * channels;
+        for (size_t y = 0; y < h; ++y) {
+            raw.push_back(0);
+            for (size_t i = 0; i < row; ++i) {
+                const uint16_t v = samples.at(y * row + i);
+                if (bits == 16)
+                    raw.push_back(uint8_t(v >> 8));
+                raw.push_back(uint8_t(v));
+            }
+        }
+        std::vector<uint8_t> zlib{0x78, 0x01};
+        for (size_t at = 0; at == 0 || at < raw.size(); at += 65535) {
+            const size_t n = std::min<size_t>(65535, raw.size() - at);
+            const bool last = at + n == raw.size();
+            zlib.insert(zlib.end(), {uint8_t(last), uint8_t(n), uint8_t(n >> 8), uint8_t(~n),
+                                     uint8_t(~n >> 8)});
+            zlib.insert(zlib.end(), raw.begin() + at, raw.begin() + at + n);
+        }
+        uint32_t a = 1, b = 0; // Adler-32
+        for (uint8_t c : raw)
+            a = (a + c) % 65521, b = (b + a) % 65521;
+        append_be(zlib, (b << 16) | a);
+
+        std::vector<uint8_t> png{0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+        std::vector<uint8_t> ihdr;
+        append_be(ihdr, w);
+        append_be(ihdr, h);
+        ihdr.insert(ihdr.end(), {uint8_t(bits), color_type[channels], 0, 0, 0});
+        append_chunk(png, "IHDR", ihdr);
+        append_chunk(png, "IDAT", zlib);
+        append_chunk(png, "IEND", {});
+        std::ofstream(file, std::ios::binary)
+            .write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size()));
+    }
+
+    static void append_be(std::vector<uint8_t>& out, uint32_t v) {
+        out.insert(out.end(), {uint8_t(v >> 24), uint8_t(v >> 16), uint8_t(v >> 8), uint8_t(v)});
+    }
+
+    static void append_chunk(std::vector<uint8_t>& png, const char (&type)[5],
+                             const std::vector<uint8_t>& data) {
+        append_be(png, uint32_t(data.size()));
+        const size_t start = png.size();
+        png.insert(png.end(), type, type + 4);
+        png.insert(png.end(), data.begin(), data.end());
+        uint32_t crc = 0xffffffffu; // CRC-32 of type and data, bit by bit
+        for (size_t i = start; i < png.size(); ++i) {
+            crc ^= png[i];
+            for (int k = 0; k < 8; ++k)
+                crc = (crc >> 1) ^ (0xedb88320u & (0u - (crc & 1u)));
+        }
+        append_be(png, ~crc);
     }
 };
 
@@ -361,23 +409,21 @@ TEST_F(TempDir, PngRoundTripIsBitExact) {
 }
 
 TEST_F(TempDir, LoadExpandsGreyGreyAlphaRgbAnd16Bit) {
-    write_raw(dir / "grey.png", 2, 1, 1, OIIO::TypeDesc::UINT8, std::vector<uint8_t>{0, 200});
+    write_png(dir / "grey.png", 2, 1, 1, 8, {0, 200});
     EXPECT_EQ(load(dir / "grey.png").pixels,
               (std::vector<Rgba>{{0, 0, 0, 255}, {200, 200, 200, 255}}));
 
-    write_raw(dir / "ga.png", 1, 1, 2, OIIO::TypeDesc::UINT8, std::vector<uint8_t>{50, 128});
+    write_png(dir / "ga.png", 1, 1, 2, 8, {50, 128});
     EXPECT_EQ(load(dir / "ga.png").pixels, (std::vector<Rgba>{{50, 50, 50, 128}}));
 
-    write_raw(dir / "rgb.png", 1, 2, 3, OIIO::TypeDesc::UINT8,
-              std::vector<uint8_t>{1, 2, 3, 4, 5, 6});
+    write_png(dir / "rgb.png", 1, 2, 3, 8, {1, 2, 3, 4, 5, 6});
     const Image rgb = load(dir / "rgb.png");
     EXPECT_EQ(rgb.width, 1);
     EXPECT_EQ(rgb.height, 2);
     EXPECT_EQ(rgb.at(0, 0), (Rgba{1, 2, 3, 255}));
     EXPECT_EQ(rgb.at(0, 1), (Rgba{4, 5, 6, 255}));
 
-    write_raw(dir / "deep.png", 1, 1, 3, OIIO::TypeDesc::UINT16,
-              std::vector<uint16_t>{65535, 0, 257 * 128});
+    write_png(dir / "deep.png", 1, 1, 3, 16, {65535, 0, 257 * 128});
     EXPECT_EQ(load(dir / "deep.png").at(0, 0), (Rgba{255, 0, 128, 255}));
 }
 
