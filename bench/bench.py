@@ -69,10 +69,13 @@ def children_cpu():
 
 def benchmark(bin_dir, sample, args=(), duration=2.0, size=SIZE, env=None):
     """Runs one sample's --benchmark and returns its summary as a dict of numbers, with the
-    process's CPU time as cpu_s."""
+    process's CPU time as cpu_s and, as start_ms, the start-up on this process's clock: from just
+    before the spawn to the first frame finished (the sample's own startup_ms counts from its
+    start as the kernel records it, rounded down to 10 ms)."""
     command = [str(bin_dir / sample), "--headless", "--benchmark", "--duration", str(duration),
                "--size", size, *args]
     cpu = children_cpu()
+    spawned = time.clock_gettime(time.CLOCK_BOOTTIME)
     result = subprocess.run(command, capture_output=True, text=True,
                             env=env or lavapipe_env(), timeout=duration + 120)
     cpu = children_cpu() - cpu
@@ -88,6 +91,7 @@ def benchmark(bin_dir, sample, args=(), duration=2.0, size=SIZE, env=None):
         except ValueError:
             out[key] = value
     out["cpu_s"] = cpu
+    out["start_ms"] = (out["first_frame_at"] - spawned) * 1000
     return out
 
 
@@ -192,10 +196,14 @@ def main():
     rows = []
     for i, sample in enumerate(samples, 1):
         progress(f"[{i}/{len(samples)}] {sample}")
-        # The first run fills Mesa's shader disk cache, so the measured one starts warm.
+        # The first run fills Mesa's shader disk cache, so the measured ones start warm; start-up
+        # is the median of three runs.
         benchmark(bin_dir, sample, duration=0.1)
-        rows.append((sample, benchmark(bin_dir, sample, duration=d)))
-    startups = [r["startup_ms"] for _, r in rows]
+        r = benchmark(bin_dir, sample, duration=d)
+        more = [benchmark(bin_dir, sample, duration=0.1)["start_ms"] for _ in range(2)]
+        r["start_ms"] = statistics.median([r["start_ms"], *more])
+        rows.append((sample, r))
+    startups = [r["start_ms"] for _, r in rows]
 
     # --- frame time against triangle count ----------------------------------------------------
     triangles = []
@@ -279,7 +287,7 @@ def main():
 
     # --- start-up levers ----------------------------------------------------------------------
     progress("start-up levers")
-    def median_of(n, sample, args=(), env=None, key="startup_ms"):
+    def median_of(n, sample, args=(), env=None, key="start_ms"):
         return statistics.median(
             benchmark(bin_dir, sample, args, 0.1, env=env)[key] for _ in range(n))
     # 01_unlit with each lever left out, in turns, so the machine's drift over the minute falls
@@ -293,7 +301,7 @@ def main():
     for _ in range(7):
         for name, (extra, env) in variants.items():
             lever_runs[name].append(
-                benchmark(bin_dir, "01_unlit", extra, 0.1, env=env)["startup_ms"])
+                benchmark(bin_dir, "01_unlit", extra, 0.1, env=env)["start_ms"])
     levers = {name: statistics.median(values) for name, values in lever_runs.items()}
     cache_off = lavapipe_env(MESA_SHADER_CACHE_DISABLE="true")
     levers["cold_first"] = median_of(3, "10_full_lighting", env=cache_off, key="first_frame_ms")
@@ -403,16 +411,17 @@ def main():
         "",
         "after one short run that fills Mesa's shader disk cache. Frames are rendered back to "
         "back, two in flight, nothing read back; the frame time is the interval between "
-        "consecutive frames after half a second of warm-up. Start-up is from process start to "
-        "the first frame finished; the first frame alone is where lavapipe compiles the "
-        "pipelines' shaders (less with the cache warm).",
+        "consecutive frames after half a second of warm-up. Start-up is from the bench's clock "
+        "just before it spawns the sample to the first frame finished (the line's "
+        "`first_frame_at`), the median of three runs; the first frame alone is where lavapipe "
+        "compiles the pipelines' shaders (less with the cache warm).",
         "",
         "| sample | fps | median frame ms | p95 frame ms | start-up ms | first frame ms |",
         "|---|---|---|---|---|---|",
     ]
     for sample, r in rows:
         md.append(f"| `{sample}` | {r['fps']:.0f} | {r['median_ms']:.2f} | {r['p95_ms']:.2f} | "
-                  f"{r['startup_ms']:.0f} | {r['first_frame_ms']:.0f} |")
+                  f"{r['start_ms']:.0f} | {r['first_frame_ms']:.0f} |")
     md += [
         "",
         "## Frame time against triangles and resolution",

@@ -141,9 +141,11 @@ const char* kUsage = R"(Options:
                       written) for --duration seconds after the first frame and half a second
                       of warm-up, headless or in a window, then print one line:
                       benchmark: sample=ID size=WxH frames=N fps=F median_ms=M p95_ms=P
-                      startup_ms=S first_frame_ms=J; startup_ms is from process start (as
-                      the kernel records it, to 1/100 s) to the first frame finished,
-                      first_frame_ms is that frame alone (where lavapipe compiles shaders)
+                      startup_ms=S first_frame_ms=J first_frame_at=T; startup_ms is from
+                      process start (as the kernel records it, to 1/100 s) to the first
+                      frame finished, first_frame_ms is that frame alone (where lavapipe
+                      compiles shaders), first_frame_at when it finished (CLOCK_BOOTTIME,
+                      seconds: a launcher's own clock measures start-up to the microsecond)
   --duration SECONDS  how long --benchmark measures (default 5; 0.1..3600)
   --batch             render headless frames on request, for tests and tools that render many
                       variants with one device: requests come on standard input, one option
@@ -600,6 +602,9 @@ public:
         const auto now = Clock::now();
         first_ms_ = ms(now - began);
         startup_ms_ = since_process_start_ms();
+        timespec at{};
+        clock_gettime(CLOCK_BOOTTIME, &at);
+        first_frame_at_ = double(at.tv_sec) + double(at.tv_nsec) * 1e-9;
         warm_until_ = now + std::chrono::milliseconds(500);
     }
 
@@ -630,10 +635,10 @@ public:
                        : sorted[std::min(sorted.size() - 1, size_t(q * double(sorted.size())))];
         };
         std::printf("benchmark: sample=%s size=%ux%u frames=%zu fps=%.1f median_ms=%.3f "
-                    "p95_ms=%.3f startup_ms=%.1f first_frame_ms=%.1f\n",
+                    "p95_ms=%.3f startup_ms=%.1f first_frame_ms=%.1f first_frame_at=%.6f\n",
                     info.id, size.width, size.height, sorted.size(),
                     total > 0 ? 1000.0 * double(sorted.size()) / total : 0.0, at(0.5), at(0.95),
-                    startup_ms_, first_ms_);
+                    startup_ms_, first_ms_, first_frame_at_);
         std::fflush(stdout);
     }
 
@@ -669,7 +674,7 @@ private:
     }
 
     double duration_;
-    double first_ms_ = 0, startup_ms_ = 0;
+    double first_ms_ = 0, startup_ms_ = 0, first_frame_at_ = 0;
     Clock::time_point warm_until_, since_, last_;
     bool measuring_ = false;
     std::vector<double> intervals_;

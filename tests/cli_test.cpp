@@ -3,6 +3,7 @@
 #include "harness.hpp"
 
 #include <chrono>
+#include <ctime>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <map>
@@ -26,6 +27,13 @@ void expect_usage_error(const std::vector<std::string>& args, const std::string&
     EXPECT_NE(first_line(r.err).find(named), std::string::npos)
         << "first line should name '" << named << "': " << first_line(r.err);
     EXPECT_NE(r.err.find("Usage:"), std::string::npos) << "usage should follow: " << r.err;
+}
+
+// CLOCK_BOOTTIME, the clock of --benchmark's first_frame_at, in seconds.
+double boottime_s() {
+    timespec now{};
+    clock_gettime(CLOCK_BOOTTIME, &now);
+    return double(now.tv_sec) + double(now.tv_nsec) * 1e-9;
 }
 
 fs::path fresh_dir(const std::string& name) {
@@ -111,12 +119,14 @@ TEST(CommandLine, HeadlessBenchmarkPrintsOneConsistentSummary) {
     const fs::path dir = fresh_dir("benchmark");
     const double duration = 0.3;
     const auto began = std::chrono::steady_clock::now();
+    const double spawned = boottime_s();
     const RunResult r =
         run(kSample,
             {"--headless", "--validation", "--benchmark", "--duration", "0.3", "--size", "64x48"},
             {.cwd = dir});
     const double wall_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - began).count();
+    const double exited = boottime_s();
     ASSERT_EQ(r.exit_code, 0) << r.command << "\n" << r.err;
     EXPECT_TRUE(fs::is_empty(dir)) << "a benchmark writes no frame";
     const size_t at = r.out.find("benchmark: ");
@@ -139,6 +149,13 @@ TEST(CommandLine, HeadlessBenchmarkPrintsOneConsistentSummary) {
     EXPECT_LT(first, startup);
     // Process start comes before `began` only by the fork; the kernel's clock counts in 10 ms.
     EXPECT_LT(startup + 500 + duration * 1000, wall_ms + 20) << r.out;
+    // The first frame's moment, on the clock read here: after the spawn by the start-up the
+    // kernel's clock gives (its start is rounded down to 10 ms; the spawn is a little before the
+    // start), and before the exit by at least the warm-up and the measured time.
+    const double since_spawn_ms = (std::stod(f["first_frame_at"]) - spawned) * 1000;
+    EXPECT_GE(since_spawn_ms, startup - 10.5) << r.out;
+    EXPECT_LE(since_spawn_ms, startup + 50) << r.out;
+    EXPECT_GT((exited - spawned) * 1000 - since_spawn_ms, 500 + duration * 1000) << r.out;
 }
 
 TEST(CommandLine, HeadlessScreenshotAtWritesThatFrame) {
