@@ -554,11 +554,17 @@ def main():
                "share another, of the framework's headers (the generated files with each "
                "sample's registry line include neither: loading a precompiled header costs "
                "about a second). The tests read their few structured lines without `<regex>`, "
-               "whose templates cost seconds per file. Compile and link jobs are capped at the "
+               "whose templates cost seconds per file, and `imagecheck_test` writes its PNG "
+               "fixtures (grey, grey and alpha, 16-bit) itself rather than through OpenImageIO, "
+               "whose headers took that file from 5 s to 11 s. Compile and link jobs are capped "
+               "at the "
                "core count (a Ninja job pool): Ninja's default, two more jobs than cores, made "
                "the same build about a fifth slower here. Not kept: `-O0` for the test files, "
                "which compiled faster but made the optimised harness link to the test files' "
-               "unoptimised glm template instances (one shadow test went from 3 s to 24 s).",
+               "unoptimised glm template instances (one shadow test went from 3 s to 24 s); the "
+               "framework's files compiled with the samples' precompiled header, which took a "
+               "clean build from 236 to 254 s of CPU time (loading the 100 MB header costs more "
+               "than the small files parse).",
                ""]
     (DOCS / "performance.md").write_text("\n".join(md))
     progress(f"wrote {DOCS / 'performance.md'} in {total:.0f} s")
