@@ -196,13 +196,18 @@ def main():
     rows = []
     for i, sample in enumerate(samples, 1):
         progress(f"[{i}/{len(samples)}] {sample}")
-        # The first run fills Mesa's shader disk cache, so the measured ones start warm; start-up
-        # is the median of three runs.
+        # The first run fills Mesa's shader disk cache, so the measured ones start warm.
         benchmark(bin_dir, sample, duration=0.1)
-        r = benchmark(bin_dir, sample, duration=d)
-        more = [benchmark(bin_dir, sample, duration=0.1)["start_ms"] for _ in range(2)]
-        r["start_ms"] = statistics.median([r["start_ms"], *more])
-        rows.append((sample, r))
+        rows.append((sample, benchmark(bin_dir, sample, duration=d)))
+    # Start-up is the median of three runs: that one and two short ones, in turns over the
+    # samples, so the machine's drift over the minutes falls on all of them alike.
+    progress("start-up of every sample, twice more")
+    starts = {sample: [r["start_ms"]] for sample, r in rows}
+    for _ in range(2):
+        for sample in samples:
+            starts[sample].append(benchmark(bin_dir, sample, duration=0.1)["start_ms"])
+    for sample, r in rows:
+        r["start_ms"] = statistics.median(starts[sample])
     startups = [r["start_ms"] for _, r in rows]
 
     # --- frame time against triangle count ----------------------------------------------------
@@ -413,8 +418,9 @@ def main():
         "back, two in flight, nothing read back; the frame time is the interval between "
         "consecutive frames after half a second of warm-up. Start-up is from the bench's clock "
         "just before it spawns the sample to the first frame finished (the line's "
-        "`first_frame_at`), the median of three runs; the first frame alone is where lavapipe "
-        "compiles the pipelines' shaders (less with the cache warm).",
+        "`first_frame_at`), the median of three runs taken in turns over the samples; the first "
+        "frame alone is where lavapipe compiles the pipelines' shaders (less with the cache "
+        "warm).",
         "",
         "| sample | fps | median frame ms | p95 frame ms | start-up ms | first frame ms |",
         "|---|---|---|---|---|---|",
