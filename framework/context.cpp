@@ -215,10 +215,17 @@ Context::~Context() {
         vkDestroyInstance(std::exchange(instance_, VK_NULL_HANDLE), nullptr);
 }
 
-uint32_t Context::memory_type(uint32_t type_bits, VkMemoryPropertyFlags wanted) const {
+std::optional<uint32_t> Context::find_memory_type(uint32_t type_bits,
+                                                  VkMemoryPropertyFlags wanted) const {
     for (uint32_t i = 0; i < memory_.memoryTypeCount; ++i)
         if ((type_bits & (1u << i)) && (memory_.memoryTypes[i].propertyFlags & wanted) == wanted)
             return i;
+    return std::nullopt;
+}
+
+uint32_t Context::memory_type(uint32_t type_bits, VkMemoryPropertyFlags wanted) const {
+    if (std::optional<uint32_t> type = find_memory_type(type_bits, wanted))
+        return *type;
     throw Error("no Vulkan memory type with the required properties");
 }
 

@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,10 @@ public:
     // Validation messages (warnings and errors) seen so far; any makes the sample fail.
     static int validation_messages() { return messages_.load(); }
 
+    // The first memory type among `type_bits` with all of `wanted`: find_memory_type says
+    // whether there is one, memory_type throws when there is none.
+    std::optional<uint32_t> find_memory_type(uint32_t type_bits,
+                                             VkMemoryPropertyFlags wanted) const;
     uint32_t memory_type(uint32_t type_bits, VkMemoryPropertyFlags wanted) const;
 
     // Records with `record`, submits, and waits: for uploads and one-off work, not per frame.

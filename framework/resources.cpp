@@ -1,23 +1,28 @@
 #include "resources.hpp"
 
 #include <cstring>
+#include <optional>
 
 namespace lit {
 
 namespace {
 
-UniqueMemory allocate(const Context& ctx, const VkMemoryRequirements& req,
-                      VkMemoryPropertyFlags props) {
+UniqueMemory allocate(const Context& ctx, const VkMemoryRequirements& req, uint32_t type) {
     VkMemoryAllocateInfo info{.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO,
                               .allocationSize = req.size,
-                              .memoryTypeIndex = ctx.memory_type(req.memoryTypeBits, props)};
+                              .memoryTypeIndex = type};
     VkDeviceMemory memory;
     check(vkAllocateMemory(ctx.device(), &info, nullptr, &memory), "vkAllocateMemory");
     return {ctx.device(), memory};
 }
 
+constexpr VkMemoryPropertyFlags kHostVisible =
+    VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+
+// With `mappable`, memory with `props` that is also host-visible and coherent is taken when
+// there is such a type, and the buffer comes back mapped.
 Buffer make_buffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage,
-                   VkMemoryPropertyFlags props) {
+                   VkMemoryPropertyFlags props, bool mappable = false) {
     Buffer out;
     out.size = size;
     VkBufferCreateInfo info{.sType = VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO,
@@ -29,9 +34,12 @@ Buffer make_buffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usa
     out.buffer = {ctx.device(), buffer};
     VkMemoryRequirements req;
     vkGetBufferMemoryRequirements(ctx.device(), buffer, &req);
-    out.memory = allocate(ctx, req, props);
+    std::optional<uint32_t> type;
+    if (mappable)
+        type = ctx.find_memory_type(req.memoryTypeBits, props | kHostVisible);
+    out.memory = allocate(ctx, req, type ? *type : ctx.memory_type(req.memoryTypeBits, props));
     check(vkBindBufferMemory(ctx.device(), buffer, out.memory, 0), "vkBindBufferMemory");
-    if (props & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT)
+    if (type || (props & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT))
         check(vkMapMemory(ctx.device(), out.memory, 0, VK_WHOLE_SIZE, 0, &out.mapped),
               "vkMapMemory");
     return out;
@@ -40,16 +48,22 @@ Buffer make_buffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usa
 } // namespace
 
 Buffer make_host_buffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage) {
-    return make_buffer(ctx, size, usage,
-                       VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+    return make_buffer(ctx, size, usage, kHostVisible);
 }
 
 Buffer make_device_buffer(const Context& ctx, std::span<const std::byte> data,
                           VkBufferUsageFlags usage) {
+    // Where device-local memory is also host-visible (lavapipe's memory is the CPU's, as an
+    // integrated GPU's is), the data is written into the buffer itself: no staging buffer, no
+    // copy and no wait. Host writes before a vkQueueSubmit are visible to what it submits.
+    Buffer out = make_buffer(ctx, data.size(), usage | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                             VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, true);
+    if (out.mapped) {
+        std::memcpy(out.mapped, data.data(), data.size());
+        return out;
+    }
     Buffer staging = make_host_buffer(ctx, data.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
     std::memcpy(staging.mapped, data.data(), data.size());
-    Buffer out = make_buffer(ctx, data.size(), usage | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                             VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
     ctx.submit_now([&](VkCommandBuffer cmd) {
         VkBufferCopy region{.size = data.size()};
         vkCmdCopyBuffer(cmd, staging, out, 1, &region);
@@ -77,7 +91,8 @@ Image make_image(const Context& ctx, const ImageDesc& desc) {
     out.image = {ctx.device(), image};
     VkMemoryRequirements req;
     vkGetImageMemoryRequirements(ctx.device(), image, &req);
-    out.memory = allocate(ctx, req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    out.memory = allocate(ctx, req,
+                          ctx.memory_type(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT));
     check(vkBindImageMemory(ctx.device(), image, out.memory, 0), "vkBindImageMemory");
     VkImageViewCreateInfo view{.sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO,
                                .image = image,

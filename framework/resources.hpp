@@ -27,7 +27,8 @@ struct Buffer {
 // A host-visible, coherent buffer: uniforms, staging and readback.
 Buffer make_host_buffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage);
 
-// A device-local buffer filled once through a staging copy: vertices, indices.
+// A device-local buffer filled once, directly where that memory is host-visible, else through a
+// staging copy: vertices, indices.
 Buffer make_device_buffer(const Context& ctx, std::span<const std::byte> data,
                           VkBufferUsageFlags usage);
 
