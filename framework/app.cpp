@@ -19,6 +19,7 @@
 #include <ctime>
 #include <functional>
 #include <glm/gtc/matrix_transform.hpp>
+#include <malloc.h>
 #include <optional>
 #include <unistd.h>
 
@@ -1274,6 +1275,13 @@ void run_windowed(const Options& o, const SampleInfo& info, SampleFactory make) 
 } // namespace
 
 int run(int argc, char** argv, const SampleInfo& info, SampleFactory make) {
+    // lavapipe allocates and frees its vertex and binning buffers every frame, on several
+    // threads. glibc would give that memory back to the kernel (trimming a heap, unmapping a
+    // block over the dynamic threshold) and fault it in again the next frame: up to tens of
+    // thousands of page faults a second, each costly in a virtual machine. Kept for reuse, it
+    // costs at most what one frame needs.
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);
     Params params;
     std::unique_ptr<Sample> probe = make();
     try {
