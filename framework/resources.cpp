@@ -1,16 +1,16 @@
 #include "resources.hpp"
 
 #include <cstring>
-#include <optional>
 
 namespace lit {
 
 namespace {
 
-UniqueMemory allocate(const Context& ctx, const VkMemoryRequirements& req, uint32_t type) {
+UniqueMemory allocate(const Context& ctx, const VkMemoryRequirements& req,
+                      VkMemoryPropertyFlags props) {
     VkMemoryAllocateInfo info{.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO,
                               .allocationSize = req.size,
-                              .memoryTypeIndex = type};
+                              .memoryTypeIndex = ctx.memory_type(req.memoryTypeBits, props)};
     VkDeviceMemory memory;
     check(vkAllocateMemory(ctx.device(), &info, nullptr, &memory), "vkAllocateMemory");
     return {ctx.device(), memory};
@@ -34,12 +34,11 @@ Buffer make_buffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usa
     out.buffer = {ctx.device(), buffer};
     VkMemoryRequirements req;
     vkGetBufferMemoryRequirements(ctx.device(), buffer, &req);
-    std::optional<uint32_t> type;
-    if (mappable)
-        type = ctx.find_memory_type(req.memoryTypeBits, props | kHostVisible);
-    out.memory = allocate(ctx, req, type ? *type : ctx.memory_type(req.memoryTypeBits, props));
+    if (mappable && ctx.find_memory_type(req.memoryTypeBits, props | kHostVisible))
+        props |= kHostVisible;
+    out.memory = allocate(ctx, req, props);
     check(vkBindBufferMemory(ctx.device(), buffer, out.memory, 0), "vkBindBufferMemory");
-    if (type || (props & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT))
+    if (props & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT)
         check(vkMapMemory(ctx.device(), out.memory, 0, VK_WHOLE_SIZE, 0, &out.mapped),
               "vkMapMemory");
     return out;
@@ -91,8 +90,7 @@ Image make_image(const Context& ctx, const ImageDesc& desc) {
     out.image = {ctx.device(), image};
     VkMemoryRequirements req;
     vkGetImageMemoryRequirements(ctx.device(), image, &req);
-    out.memory = allocate(ctx, req,
-                          ctx.memory_type(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT));
+    out.memory = allocate(ctx, req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
     check(vkBindImageMemory(ctx.device(), image, out.memory, 0), "vkBindImageMemory");
     VkImageViewCreateInfo view{.sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO,
                                .image = image,
