@@ -602,10 +602,10 @@ public:
     void first_frame(Clock::time_point began) {
         const auto now = Clock::now();
         first_ms_ = ms(now - began);
-        startup_ms_ = since_process_start_ms();
         timespec at{};
-        clock_gettime(CLOCK_BOOTTIME, &at);
+        const bool clock = clock_gettime(CLOCK_BOOTTIME, &at) == 0;
         first_frame_at_ = double(at.tv_sec) + double(at.tv_nsec) * 1e-9;
+        startup_ms_ = clock ? ms_since_process_start(first_frame_at_) : -1;
         warm_until_ = now + std::chrono::milliseconds(500);
     }
 
@@ -649,9 +649,9 @@ private:
     }
 
     // From the process's start as the kernel records it (field 22 of /proc/self/stat, in clock
-    // ticks since boot), so the dynamic loader and static initialisers count too; -1 when
-    // /proc cannot say.
-    static double since_process_start_ms() {
+    // ticks since boot), so the dynamic loader and static initialisers count too, to `now`
+    // (CLOCK_BOOTTIME seconds); -1 when /proc cannot say.
+    static double ms_since_process_start(double now) {
         std::FILE* f = std::fopen("/proc/self/stat", "r");
         if (!f)
             return -1;
@@ -667,11 +667,9 @@ private:
         for (const char* c = p + 1; *c && field < 22; ++c)
             if (*c == ' ' && ++field == 22)
                 start = std::strtoull(c + 1, nullptr, 10);
-        timespec now{};
-        if (field != 22 || clock_gettime(CLOCK_BOOTTIME, &now) != 0)
+        if (field != 22)
             return -1;
-        const double ticks = double(sysconf(_SC_CLK_TCK));
-        return (double(now.tv_sec) + double(now.tv_nsec) * 1e-9 - double(start) / ticks) * 1000.0;
+        return (now - double(start) / double(sysconf(_SC_CLK_TCK))) * 1000.0;
     }
 
     double duration_;
