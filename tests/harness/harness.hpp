@@ -39,9 +39,8 @@ RunResult run(const std::string& id, const std::vector<std::string>& args, const
 // or any validation message fails the calling test with the sample's stderr.
 //
 // When `args` are only --set, --time and --frames, the frame is a request to the sample running
-// with
-// --batch, started by the first such render of `id` in this test program and kept for the next
-// ones (the two samples rendered last stay running); other options (a sample's own, read at
+// with --batch, started by the first such render of `id` in this test program and kept for the
+// next ones (the two samples rendered last stay running); other options (a sample's own, read at
 // start-up) get a process of their own, as render_alone. The batch sample runs with
 // --validation=best-practices: a best-practices message the allow-list
 // (tests/best_practices_allowed.txt) allows for `id` is no failure.
