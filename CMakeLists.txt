@@ -35,6 +35,7 @@ find_package(glfw3 3.3 REQUIRED)
 find_package(glm REQUIRED)
 find_package(OpenImageIO 2.4 MODULE REQUIRED)
 find_package(TinyGLTF REQUIRED)
+find_package(ZLIB REQUIRED)
 
 option(LIT_BUILD_TESTS "Build the test suite" ON)
 if(LIT_BUILD_TESTS)

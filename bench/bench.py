@@ -519,7 +519,8 @@ def main():
         f"{levers['cold_start']:.0f} ms |",
         f"| `--validation` (the core layer with synchronization validation, as every test runs): "
         f"`01_unlit` start-up | {levers['validation']:.0f} ms | {levers['direct']:.0f} ms |",
-        f"| one frame read back and written as PNG (stb_image_write) or PPM, against TIFF "
+        f"| one frame read back and written as PNG (the suite's own encoder, zlib at level 3) or "
+        f"PPM, against TIFF "
         f"(OpenImageIO, loaded on first use), whole process | {levers['png']:.0f} ms (PNG), "
         f"{levers['ppm']:.0f} ms (PPM) | {levers['tif']:.0f} ms (TIFF) |",
         "",

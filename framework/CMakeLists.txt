@@ -52,13 +52,15 @@ add_library(lit_framework STATIC
 target_include_directories(lit_framework PUBLIC
     ${CMAKE_CURRENT_SOURCE_DIR}
     ${PROJECT_SOURCE_DIR}/shaders/common)
-# stb_image (Debian's libstb) decodes PNG textures without loading OpenImageIO: image_io.cpp.
+# stb_image (Debian's libstb) decodes PNG textures, and zlib deflates the PNGs the samples write,
+# without loading OpenImageIO: image_io.cpp.
 find_library(LIT_STB_LIBRARY stb REQUIRED)
 find_path(LIT_STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)
 target_include_directories(lit_framework PRIVATE ${LIT_STB_INCLUDE_DIR})
 target_link_libraries(lit_framework
     PUBLIC Vulkan::Vulkan glm::glm
-    PRIVATE glfw TinyGLTF::TinyGLTF lit_imgui_backends ${LIT_STB_LIBRARY} ${CMAKE_DL_LIBS})
+    PRIVATE glfw TinyGLTF::TinyGLTF lit_imgui_backends ${LIT_STB_LIBRARY} ZLIB::ZLIB
+            ${CMAKE_DL_LIBS})
 add_dependencies(lit_framework lit_oiio)
 
 # OpenImageIO lives in a module loaded on first use: see oiio_module.cpp.

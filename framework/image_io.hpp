@@ -1,5 +1,5 @@
-// Image files: binary PPM and PNG read and written directly (8-bit PNG with stb_image and
-// stb_image_write), every other format through OpenImageIO, loaded as a module on first use.
+// Image files: binary PPM and 8-bit PNG read and written directly (PNG decoded by stb_image,
+// encoded with zlib), every other format through OpenImageIO, loaded as a module on first use.
 #pragma once
 
 #include <cstdint>

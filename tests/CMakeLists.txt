@@ -110,7 +110,7 @@ foreach(shard RANGE ${last_shard})
 endforeach()
 
 add_executable(loaders_test loaders_test.cpp)
-target_link_libraries(loaders_test PRIVATE lit_framework GTest::gtest_main)
+target_link_libraries(loaders_test PRIVATE lit_framework ZLIB::ZLIB GTest::gtest_main)
 target_compile_definitions(loaders_test PRIVATE
     LIT_SOURCE_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets"
     LIT_ARTIFACT_DIR="${CMAKE_BINARY_DIR}/test-output")

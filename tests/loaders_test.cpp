@@ -7,6 +7,7 @@
 
 #include <fstream>
 #include <gtest/gtest.h>
+#include <zlib.h>
 
 using namespace lit;
 namespace fs = std::filesystem;
@@ -116,6 +117,55 @@ TEST(ImageLoader, OtherFormatsRoundTrip) {
     const fs::path jpg = scratch("roundtrip.jpg");
     write_image(jpg, image.width, image.height, image.rgba);
     EXPECT_EQ(read_image(jpg).width, 4u);
+}
+
+TEST(ImageWriter, PngIsLosslessAndWellFormed) {
+    // Gradients, noise and varying alpha, at a width that is no multiple of anything: every
+    // byte must come back, through stb_image, exactly as written.
+    ImageData image{67, 45, {}};
+    uint32_t noise = 12345;
+    for (uint32_t y = 0; y < image.height; ++y)
+        for (uint32_t x = 0; x < image.width; ++x) {
+            noise = noise * 1103515245u + 12345u;
+            image.rgba.insert(image.rgba.end(), {uint8_t(x * 3), uint8_t(y * 5 + x),
+                                                 uint8_t(noise >> 16), uint8_t(255 - y)});
+        }
+    const fs::path path = scratch("lossless.png");
+    write_image(path, image.width, image.height, image.rgba);
+    const ImageData back = read_image(path);
+    ASSERT_EQ(back.width, image.width);
+    ASSERT_EQ(back.height, image.height);
+    EXPECT_TRUE(back.rgba == image.rgba) << "the PNG does not hold the pixels written";
+
+    // The chunks a strict reader (libpng, a browser) checks: IHDR first with the size, 8-bit
+    // RGBA; IEND last; and each chunk's CRC-32 over its type and data, as the PNG standard has
+    // it (stb_image, above, does not check CRCs).
+    const std::string png = read_file(path);
+    ASSERT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+    auto be32 = [&](size_t at) {
+        uint32_t v = 0;
+        for (size_t i = 0; i < 4; ++i)
+            v = v << 8 | uint8_t(png[at + i]);
+        return v;
+    };
+    std::vector<std::string> types;
+    for (size_t at = 8; at + 12 <= png.size();) {
+        const uint32_t length = be32(at);
+        ASSERT_LE(at + 12 + length, png.size()) << "chunk " << types.size() << " overruns";
+        types.push_back(png.substr(at + 4, 4));
+        const auto* covered = reinterpret_cast<const Bytef*>(png.data() + at + 4);
+        EXPECT_EQ(be32(at + 8 + length), uint32_t(crc32(0, covered, length + 4)))
+            << types.back() << " chunk's CRC";
+        if (types.back() == "IHDR") {
+            EXPECT_EQ(be32(at + 8), image.width);
+            EXPECT_EQ(be32(at + 12), image.height);
+            EXPECT_EQ(png.substr(at + 16, 2), std::string("\x08\x06", 2)) << "8-bit RGBA";
+        }
+        at += 12 + length;
+    }
+    ASSERT_FALSE(types.empty());
+    EXPECT_EQ(types.front(), "IHDR");
+    EXPECT_EQ(types.back(), "IEND");
 }
 
 TEST(ImageLoader, BadFilesAreNamed) {
