@@ -684,6 +684,18 @@ struct Instance {
     Params params; // points into *sample
 };
 
+// The sample's setup, and then its uploads: they run while setup goes on (Context::submit), so
+// what setup made must outlive them, also when it throws and the sample is destroyed.
+void set_up(Sample& sample, Renderer& renderer) {
+    try {
+        sample.setup(renderer);
+    } catch (...) {
+        vkDeviceWaitIdle(renderer.context().device());
+        throw;
+    }
+    renderer.context().wait_submitted();
+}
+
 Instance instantiate(SampleFactory make, const Options& o) {
     Instance out{make(), {}};
     out.sample->declare(out.params);
@@ -843,7 +855,7 @@ void run_headless(const Options& o, const SampleInfo& info, SampleFactory make) 
     Renderer renderer(ctx, {Offscreen::kColorFormat, kDepthFormat});
     Instance instance = instantiate(make, o);
     Sample* sample = instance.sample.get();
-    sample->setup(renderer);
+    set_up(*sample, renderer);
 
     Loop loop(ctx, renderer, *sample, o.time.value_or(0.0f));
     if (o.batch)
@@ -1103,7 +1115,7 @@ void run_windowed(const Options& o, const SampleInfo& info, SampleFactory make) 
     Renderer renderer(ctx, {swapchain.format(), kDepthFormat});
     Instance instance = instantiate(make, o);
     Sample& sample = *instance.sample;
-    sample.setup(renderer);
+    set_up(sample, renderer);
 
     Overlay overlay(ctx, window.handle(), swapchain.format(), instance.params,
                     std::string(info.id).substr(0, 2) + " " + info.title, !o.no_ui);

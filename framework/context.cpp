@@ -203,6 +203,7 @@ Context::Context(const ContextOptions& options) {
 Context::~Context() {
     if (device_) {
         vkDeviceWaitIdle(device_);
+        submitted_.clear(); // the command buffers go with their pool
         upload_pool_.reset();
         vkDestroyDevice(std::exchange(device_, VK_NULL_HANDLE), nullptr);
     }
@@ -229,7 +230,8 @@ uint32_t Context::memory_type(uint32_t type_bits, VkMemoryPropertyFlags wanted) 
     throw Error("no Vulkan memory type with the required properties");
 }
 
-void Context::submit_now(const std::function<void(VkCommandBuffer)>& record) const {
+void Context::submit(const std::function<void(VkCommandBuffer)>& record,
+                     std::shared_ptr<const void> keep) const {
     VkCommandBufferAllocateInfo alloc{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO,
                                       .commandPool = upload_pool_,
                                       .level = VK_COMMAND_BUFFER_LEVEL_PRIMARY,
@@ -244,13 +246,29 @@ void Context::submit_now(const std::function<void(VkCommandBuffer)>& record) con
     UniqueFence fence = make_fence(false);
     VkSubmitInfo submit{
         .sType = VK_STRUCTURE_TYPE_SUBMIT_INFO, .commandBufferCount = 1, .pCommandBuffers = &cmd};
-    VkResult result = vkQueueSubmit(queue_, 1, &submit, fence);
-    if (result == VK_SUCCESS) {
-        VkFence handle = fence;
-        result = vkWaitForFences(device_, 1, &handle, VK_TRUE, UINT64_MAX);
-    }
-    vkFreeCommandBuffers(device_, upload_pool_, 1, &cmd);
+    const VkResult result = vkQueueSubmit(queue_, 1, &submit, fence);
+    if (result != VK_SUCCESS)
+        vkFreeCommandBuffers(device_, upload_pool_, 1, &cmd);
     check(result, "one-off submit");
+    submitted_.push_back({cmd, std::move(fence), std::move(keep)});
+}
+
+void Context::wait_submitted() const {
+    std::vector<VkFence> fences;
+    for (const Submitted& s : submitted_)
+        fences.push_back(s.done);
+    const VkResult result = fences.empty() ? VK_SUCCESS
+                                           : vkWaitForFences(device_, uint32_t(fences.size()),
+                                                             fences.data(), VK_TRUE, UINT64_MAX);
+    check(result, "waiting for one-off submits");
+    for (const Submitted& s : submitted_)
+        vkFreeCommandBuffers(device_, upload_pool_, 1, &s.cmd);
+    submitted_.clear();
+}
+
+void Context::submit_now(const std::function<void(VkCommandBuffer)>& record) const {
+    submit(record);
+    wait_submitted();
 }
 
 bool Context::can_present(VkSurfaceKHR surface) const {

@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -42,7 +43,16 @@ public:
                                              VkMemoryPropertyFlags wanted) const;
     uint32_t memory_type(uint32_t type_bits, VkMemoryPropertyFlags wanted) const;
 
-    // Records with `record`, submits, and waits: for uploads and one-off work, not per frame.
+    // Records with `record` and submits, without waiting: for uploads and one-off work, not per
+    // frame. The commands run after every earlier submission and before every later one (their
+    // barriers order them against what reads their results), and `keep`, what they read (a
+    // staging buffer, a pipeline), lives until they have finished. A sample's setup thus goes
+    // on while lavapipe runs its uploads and compiles its compute shaders.
+    void submit(const std::function<void(VkCommandBuffer)>& record,
+                std::shared_ptr<const void> keep = nullptr) const;
+    // Waits for everything submit() submitted, and releases what it kept.
+    void wait_submitted() const;
+    // submit() and wait_submitted(): for work whose results the host reads next.
     void submit_now(const std::function<void(VkCommandBuffer)>& record) const;
 
     // True when the queue family can present to `surface` (window mode).
@@ -69,6 +79,12 @@ private:
     VkPhysicalDeviceMemoryProperties memory_{};
     std::string device_name_;
     UniqueCommandPool upload_pool_;
+    struct Submitted {
+        VkCommandBuffer cmd;
+        UniqueFence done;
+        std::shared_ptr<const void> keep;
+    };
+    mutable std::vector<Submitted> submitted_;
 };
 
 } // namespace lit

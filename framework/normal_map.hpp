@@ -16,10 +16,10 @@ namespace lit {
 // 0.3 degrees that a sharp highlight makes visible.
 inline constexpr VkFormat kNormalMapFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
 
-// Uploads `heights` (red channel), runs shaders/15_bump_to_normal.comp over it with `strength`,
-// and waits for the result: a kNormalMapFormat image of the same size holding n / 2 + 0.5, in
-// SHADER_READ_ONLY_OPTIMAL layout, with one mip level. One-off work, for setup(). lit::download
-// reads it back as 8-bit RGBA.
+// Uploads `heights` (red channel) and runs shaders/15_bump_to_normal.comp over it with
+// `strength`: a kNormalMapFormat image of the same size holding n / 2 + 0.5, in
+// SHADER_READ_ONLY_OPTIMAL layout, with one mip level. One-off work, for setup(), submitted and
+// not waited for, as make_texture. lit::download reads it back as 8-bit RGBA.
 Image make_normal_map(const Context& ctx, const ImageData& heights, float strength);
 
 // The options of a sample that lights with a computed normal map: --height-map, the height map

@@ -73,23 +73,27 @@ Image make_texture(const Context& ctx, const ImageData& pixels, const TextureDes
                            .imageExtent = {levels[i].width, levels[i].height, 1}});
         offset += levels[i].rgba.size();
     }
-    ctx.submit_now([&](VkCommandBuffer cmd) {
-        barrier(cmd, {.image = image,
-                      .dst_stage = VK_PIPELINE_STAGE_2_COPY_BIT,
-                      .dst_access = VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                      .new_layout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL});
-        vkCmdCopyBufferToImage(cmd, staging, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                               uint32_t(regions.size()), regions.data());
-        // Every later reader (fragment or compute shader) sees the copied texels.
-        barrier(cmd, {.image = image,
-                      .src_stage = VK_PIPELINE_STAGE_2_COPY_BIT,
-                      .src_access = VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                      .dst_stage = VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT |
-                                   VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                      .dst_access = VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
-                      .old_layout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                      .new_layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
-    });
+    // Kept until the copy has run (submit does not wait for it).
+    const auto source = std::make_shared<const Buffer>(std::move(staging));
+    ctx.submit(
+        [&](VkCommandBuffer cmd) {
+            barrier(cmd, {.image = image,
+                          .dst_stage = VK_PIPELINE_STAGE_2_COPY_BIT,
+                          .dst_access = VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                          .new_layout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL});
+            vkCmdCopyBufferToImage(cmd, *source, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                                   uint32_t(regions.size()), regions.data());
+            // Every later reader (fragment or compute shader) sees the copied texels.
+            barrier(cmd, {.image = image,
+                          .src_stage = VK_PIPELINE_STAGE_2_COPY_BIT,
+                          .src_access = VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                          .dst_stage = VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT |
+                                       VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                          .dst_access = VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
+                          .old_layout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                          .new_layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
+        },
+        source);
     return image;
 }
 

@@ -24,7 +24,9 @@ struct TextureDesc {
     bool srgb = false; // colour maps authored in sRGB; data maps (normal, height, masks) are not
 };
 
-// A shader-readable image in SHADER_READ_ONLY_OPTIMAL layout.
+// A shader-readable image in SHADER_READ_ONLY_OPTIMAL layout. The upload is submitted, not
+// waited for (Context::submit): the framework waits after the sample's setup; anything else
+// calls ctx.wait_submitted() before it destroys the image.
 Image make_texture(const Context& ctx, const ImageData& pixels, const TextureDesc& desc = {});
 
 // Copies mip level 0 of an RGBA8 or RGBA16F image back to the CPU as 8-bit RGBA (16-bit floats

@@ -38,9 +38,12 @@ TEST(Validation, BestPracticesAreCountedWhenAsked) {
 TEST(Validation, TextureUploadWithMipsIsSilent) {
     lit::Context ctx({.validation = true});
     const int before = lit::Context::validation_messages();
-    lit::ImageData pixels{37, 20, std::vector<uint8_t>(37 * 20 * 4, 200)}; // odd sizes
-    lit::Image texture = lit::make_texture(ctx, pixels);
-    lit::UniqueSampler sampler = lit::make_sampler(ctx);
-    EXPECT_EQ(texture.desc.mip_levels, 6u); // 37x20, 18x10, 9x5, 4x2, 2x1, 1x1
+    {
+        lit::ImageData pixels{37, 20, std::vector<uint8_t>(37 * 20 * 4, 200)}; // odd sizes
+        lit::Image texture = lit::make_texture(ctx, pixels);
+        lit::UniqueSampler sampler = lit::make_sampler(ctx);
+        EXPECT_EQ(texture.desc.mip_levels, 6u); // 37x20, 18x10, 9x5, 4x2, 2x1, 1x1
+        ctx.wait_submitted();                   // the upload has run: the texture may go
+    }
     EXPECT_EQ(lit::Context::validation_messages(), before);
 }

@@ -174,6 +174,27 @@ TEST(NormalMapping, BadHeightMapIsNamed) {
     EXPECT_NE(r.err.find("no-such-height.png: no such file"), std::string::npos) << r.err;
 }
 
+TEST(NormalMapping, AColourMapMissingAfterTheUploadsEndsCleanly) {
+    // A copy of the sample whose assets lack the colour map, read after setup has submitted the
+    // normal map's upload and dispatch: the images they use are destroyed while the sample
+    // unwinds, which must wait for them (no validation message) and report one line.
+    const fs::path build = sample_path(LIT_SAMPLE_ID).parent_path().parent_path();
+    const fs::path root = artifact_dir(LIT_SAMPLE_ID) / "no-colour-map";
+    fs::remove_all(root);
+    fs::create_directories(root / "bin");
+    fs::copy_file(sample_path(LIT_SAMPLE_ID), root / "bin" / LIT_SAMPLE_ID);
+    fs::create_directory_symlink(build / "shaders", root / "shaders");
+    fs::create_directory_symlink(build / "lib", root / "lib");
+    fs::copy(build / "assets", root / "assets", fs::copy_options::recursive);
+    ASSERT_TRUE(fs::remove(root / "assets" / maps::kColorMap));
+    const RunResult r =
+        run_command((root / "bin" / LIT_SAMPLE_ID).string(),
+                    {"--headless", "--validation", "--output", "x.png"}, {.cwd = root});
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_NE(r.err.find(maps::kColorMap + ": no such file"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
+}
+
 TEST(NormalMapping, Help) {
     expect_parameters(LIT_SAMPLE_ID,
                       {"light_position", "shininess", "normal_map", "flip_green", "ambient_term",
