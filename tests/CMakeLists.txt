@@ -62,7 +62,7 @@ gtest_discover_tests(cli_test DISCOVERY_MODE PRE_TEST
     PROPERTIES ENVIRONMENT "${LIT_TEST_ENVIRONMENT}")
 
 add_executable(params_test params_test.cpp)
-target_link_libraries(params_test PRIVATE lit_framework GTest::gtest_main)
+target_link_libraries(params_test PRIVATE lit_harness GTest::gtest_main)
 gtest_discover_tests(params_test DISCOVERY_MODE PRE_TEST)
 
 # Formatting is part of the suite: an unformatted file fails `ctest` (and so CI).
@@ -82,7 +82,7 @@ else()
 endif()
 
 add_executable(validation_test validation_test.cpp)
-target_link_libraries(validation_test PRIVATE lit_framework GTest::gtest_main)
+target_link_libraries(validation_test PRIVATE lit_harness GTest::gtest_main)
 gtest_discover_tests(validation_test DISCOVERY_MODE PRE_TEST
     PROPERTIES ENVIRONMENT "${LIT_TEST_ENVIRONMENT}")
 
@@ -110,7 +110,7 @@ foreach(shard RANGE ${last_shard})
 endforeach()
 
 add_executable(loaders_test loaders_test.cpp)
-target_link_libraries(loaders_test PRIVATE lit_framework ZLIB::ZLIB GTest::gtest_main)
+target_link_libraries(loaders_test PRIVATE lit_harness ZLIB::ZLIB GTest::gtest_main)
 target_compile_definitions(loaders_test PRIVATE
     LIT_SOURCE_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets"
     LIT_ARTIFACT_DIR="${CMAKE_BINARY_DIR}/test-output")
@@ -152,7 +152,10 @@ target_include_directories(lit_sample_checks PRIVATE docs)
 target_link_libraries(lit_sample_checks PRIVATE lit_harness)
 target_compile_definitions(lit_sample_checks PRIVATE LIT_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 
-# (Not the tests that link only the framework: the header includes the harness and the oracle.)
-foreach(test harness_test cli_test window_test soak_test docs_images_test lit_sample_checks)
+# Every test program reuses the header, so those that only test the framework link the harness
+# too, for the include paths it needs: parsing GoogleTest alone cost each of them 1-2 s.
+target_link_libraries(imagecheck_test PRIVATE lit_harness)
+foreach(test harness_test cli_test window_test soak_test docs_images_test lit_sample_checks
+        params_test validation_test loaders_test imagecheck_test)
     lit_reuse_test_pch(${test})
 endforeach()
