@@ -199,11 +199,12 @@ def main():
         # The first run fills Mesa's shader disk cache, so the measured ones start warm.
         benchmark(bin_dir, sample, duration=0.1)
         rows.append((sample, benchmark(bin_dir, sample, duration=d)))
-    # Start-up is the median of three runs: that one and two short ones, in turns over the
-    # samples, so the machine's drift over the minutes falls on all of them alike.
-    progress("start-up of every sample, twice more")
+    # Start-up is the median of five runs: that one and four short ones, in turns over the
+    # samples, so the machine's drift over the minutes falls on all of them alike. Five, as the
+    # target holds for the worst sample, which single slow runs would otherwise decide.
+    progress("start-up of every sample, four times more")
     starts = {sample: [r["start_ms"]] for sample, r in rows}
-    for _ in range(2):
+    for _ in range(4):
         for sample in samples:
             starts[sample].append(benchmark(bin_dir, sample, duration=0.1)["start_ms"])
     for sample, r in rows:
@@ -418,7 +419,7 @@ def main():
         "back, two in flight, nothing read back; the frame time is the interval between "
         "consecutive frames after half a second of warm-up. Start-up is from the bench's clock "
         "just before it spawns the sample to the first frame finished (the line's "
-        "`first_frame_at`), the median of three runs taken in turns over the samples; the first "
+        "`first_frame_at`), the median of five runs taken in turns over the samples; the first "
         "frame alone is where lavapipe compiles the pipelines' shaders (less with the cache "
         "warm).",
         "",
