@@ -15,6 +15,13 @@ endif()
 # functions and lines, and a clean build takes a fifth less than with full -g. The debug preset
 # has full debug information, for stepping through a sample with its variables.
 add_compile_options($<$<CONFIG:RelWithDebInfo>:-g1>)
+# gold, which binutils ships beside the default linker, links the suite's fifty executables in
+# half the time (a sample test 0.27 -> 0.14 s).
+include(CheckLinkerFlag)
+check_linker_flag(CXX -fuse-ld=gold LIT_HAVE_GOLD)
+if(LIT_HAVE_GOLD)
+    add_link_options(-fuse-ld=gold)
+endif()
 # Ninja runs the core count + 2 jobs unless told otherwise. These compiles are heavy (each test
 # file loads a precompiled header of over 100 MB), and jobs beyond the cores only compete for
 # them: on 2 cores a clean build took 158 s with 4 jobs and 134 s with 2.
