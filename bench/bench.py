@@ -8,7 +8,7 @@ Every sample runs headless with `--benchmark` at 800x600 on Mesa lavapipe, witho
 Then: frame time against triangle count (13_more_polygons' tessellations) and against
 resolution (10_full_lighting, 256x256 to 2048x2048); glmark2 on llvmpipe (OpenGL) beside the
 suite on the same horse model, and the suite's frame with an unlit fragment shader (the floor
-under the per-pixel comparison); the start-up levers (ICD selection, Mesa's device-selection
+under the per-pixel comparison) and with glmark2's shader ported; the start-up levers (ICD selection, Mesa's device-selection
 layer, huge pages for malloc, Mesa's shader cache, readback and image encoding); the whole ctest
 suite; a clean build and a one-shader rebuild.
 Progress goes to stderr; the report replaces docs/performance.md and docs/images/performance/.
@@ -268,28 +268,53 @@ def main():
               f"ratio {s['fps'] / g['fps']:.2f}x (CPU ms per frame {g['cpu_ms']:.2f} against "
               f"{s['cpu_ms']:.2f})", flush=True)
 
-    # The floor under the per-pixel comparison: 10_full_lighting on the horse with its fragment
-    # shader replaced by one constant colour, from a copy of the build tree (the samples find
-    # their shaders beside their executable), so only lighting is taken out of the frame.
-    progress("10_full_lighting on the horse, unlit (a constant-colour fragment shader)")
-    floor_tree = work / "floor"
-    (floor_tree / "bin").mkdir(parents=True)
-    shutil.copy2(bin_dir / "10_full_lighting", floor_tree / "bin")
-    shutil.copytree(bin_dir.parent / "shaders", floor_tree / "shaders")
-    for linked in ["assets", "lib"]:
-        (floor_tree / linked).symlink_to(bin_dir.parent / linked)
-    unlit = work / "unlit.frag"
-    unlit.write_text("#version 460\nlayout(location = 0) out vec4 out_color;\n"
-                     "void main() { out_color = vec4(0.8, 0.3, 0.1, 1.0); }\n")
-    subprocess.run(["glslangValidator", "--quiet", "--target-env", "vulkan1.3", "-o",
-                    str(floor_tree / "shaders" / "10_full_lighting.frag.spv"), str(unlit)],
-                   check=True)
-    benchmark(floor_tree / "bin", "10_full_lighting", horse_args, 0.1)
-    floor_fps = statistics.median(
-        benchmark(floor_tree / "bin", "10_full_lighting", horse_args, long_s)["fps"]
-        for _ in range(3))
-    print(f"per-pixel floor (unlit): {floor_fps:.0f} fps, "
-          f"{floor_fps / peers[0][2]['fps']:.2f}x glmark2's lit frame", flush=True)
+    # Where the per-pixel gap is: 10_full_lighting on the horse with its fragment shader
+    # replaced, from a copy of the build tree (the samples find their shaders beside their
+    # executable), so only the lighting changes. Unlit (one constant colour) is the floor of the
+    # suite's frame; glmark2's own shader, ported, is the same frame doing glmark2's work.
+    def variant_fps(name, source):
+        progress(f"10_full_lighting on the horse, {name} fragment shader")
+        tree = work / name
+        (tree / "bin").mkdir(parents=True)
+        shutil.copy2(bin_dir / "10_full_lighting", tree / "bin")
+        shutil.copytree(bin_dir.parent / "shaders", tree / "shaders")
+        for linked in ["assets", "lib"]:
+            (tree / linked).symlink_to(bin_dir.parent / linked)
+        frag = work / f"{name}.frag"
+        frag.write_text(source)
+        subprocess.run(["glslangValidator", "--quiet", "--target-env", "vulkan1.3",
+                        f"-I{ROOT / 'shaders' / 'common'}", "-o",
+                        str(tree / "shaders" / "10_full_lighting.frag.spv"), str(frag)],
+                       check=True)
+        benchmark(tree / "bin", "10_full_lighting", horse_args, 0.1)
+        fps = statistics.median(
+            benchmark(tree / "bin", "10_full_lighting", horse_args, long_s)["fps"]
+            for _ in range(3))
+        print(f"{name}: {fps:.0f} fps, {fps / peers[0][2]['fps']:.2f}x glmark2's lit frame",
+              flush=True)
+        return fps
+    floor_fps = variant_fps("unlit", "#version 460\nlayout(location = 0) out vec4 out_color;\n"
+                            "void main() { out_color = vec4(0.8, 0.3, 0.1, 1.0); }\n")
+    # glmark2's light-advanced.frag: light and material compiled in as constants, the viewer at
+    # infinity. Only the light's direction comes from the frame (the Scene block), and the half
+    # vector is normalised here rather than on glmark2's CPU.
+    glmark2_fps = variant_fps("glmark2", """#version 460
+#extension GL_GOOGLE_include_directive : require
+#include "shared.h"
+layout(set = LIT_SET_SCENE, binding = LIT_BINDING_SCENE) uniform SceneBlock { Scene scene; };
+layout(location = 1) in vec3 v_normal;
+layout(location = 0) out vec4 out_color;
+void main() {
+    const vec3 light_ambient = vec3(0.1), light_diffuse = vec3(0.8), light_specular = vec3(0.8);
+    const vec3 material_diffuse = vec3(0.0, 0.0, 1.0), material_specular = vec3(1.0);
+    vec3 N = normalize(v_normal);
+    vec3 L = normalize(scene.light_position.xyz);
+    vec3 H = normalize(L + vec3(0.0, 0.0, 1.0));
+    vec3 diffuse = material_diffuse * light_diffuse * max(dot(N, L), 0.0);
+    vec3 specular = material_specular * light_specular * pow(max(dot(N, H), 0.0), 100.0);
+    out_color = vec4(light_ambient + specular + diffuse, 1.0);
+}
+""")
 
     # --- start-up levers ----------------------------------------------------------------------
     progress("start-up levers")
@@ -497,6 +522,14 @@ def main():
                       f"{TARGET_RATIO}x glmark2 leaves the lighting "
                       f"{1000 / (TARGET_RATIO * peers[0][2]['fps']) - 1000 / floor_fps:.2f} ms "
                       f"of the frame."),
+        "",
+        f"The same frame with glmark2's shader ported in its place (its constants, the viewer at "
+        f"infinity; the light's direction from the Scene block) renders {glmark2_fps:.0f} fps, "
+        f"{glmark2_fps / peers[0][2]['fps']:.2f}x glmark2: " + (
+            "with the same work per pixel the suite's frame is as fast as glmark2's or faster, "
+            "so what the per-pixel ratio measures is the lecture's equation, evaluated from the "
+            "Scene block at every pixel." if glmark2_fps >= peers[0][2]["fps"] else
+            "even with the same work per pixel the suite's frame is slower than glmark2's."),
         "",
         "## What start-up is made of",
         "",
