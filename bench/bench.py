@@ -95,12 +95,13 @@ def benchmark(bin_dir, sample, args=(), duration=2.0, size=SIZE, env=None):
     return out
 
 
-def glmark2(benchmark_text, duration):
+def glmark2(benchmark_text, duration, env=None):
     """glmark2's frame rate for one benchmark, off-screen at 800x600 under Xvfb."""
     command = ["xvfb-run", "-a", "-s", "-screen 0 1024x768x24", "glmark2", "--off-screen",
                "-s", SIZE, "-b", f"{benchmark_text}:duration={duration}"]
     cpu = children_cpu()
-    result = subprocess.run(command, capture_output=True, text=True, timeout=duration + 120)
+    result = subprocess.run(command, capture_output=True, text=True, timeout=duration + 120,
+                            env=env)
     cpu = children_cpu() - cpu
     match = re.search(r"FPS: (\d+) FrameTime: ([\d.]+) ms", result.stdout)
     if not match:
@@ -292,13 +293,13 @@ def main():
             for _ in range(3))
         print(f"{name}: {fps:.0f} fps, {fps / peers[0][2]['fps']:.2f}x glmark2's lit frame",
               flush=True)
-        return fps
-    floor_fps = variant_fps("unlit", "#version 460\nlayout(location = 0) out vec4 out_color;\n"
+        return fps, tree
+    floor_fps, _ = variant_fps("unlit", "#version 460\nlayout(location = 0) out vec4 out_color;\n"
                             "void main() { out_color = vec4(0.8, 0.3, 0.1, 1.0); }\n")
     # glmark2's light-advanced.frag: light and material compiled in as constants, the viewer at
     # infinity. Only the light's direction comes from the frame (the Scene block), and the half
     # vector is normalised here rather than on glmark2's CPU.
-    glmark2_fps = variant_fps("glmark2", """#version 460
+    glmark2_fps, glmark2_tree = variant_fps("glmark2", """#version 460
 #extension GL_GOOGLE_include_directive : require
 #include "shared.h"
 layout(set = LIT_SET_SCENE, binding = LIT_BINDING_SCENE) uniform SceneBlock { Scene scene; };
@@ -315,6 +316,17 @@ void main() {
     out_color = vec4(light_ambient + specular + diffuse, 1.0);
 }
 """)
+    # The same two with one rasterizer thread each (llvmpipe and lavapipe both read
+    # LP_NUM_THREADS), three runs each in turns: how each frame scales to the second thread.
+    progress("glmark2 and its shader in the suite's frame, one rasterizer thread")
+    one_thread = {"glmark2": [], "suite": []}
+    for _ in range(3):
+        one_thread["glmark2"].append(glmark2(peers[0][1], long_s,
+                                             env=dict(os.environ, LP_NUM_THREADS="1"))["fps"])
+        one_thread["suite"].append(benchmark(glmark2_tree / "bin", "10_full_lighting",
+                                             horse_args, long_s,
+                                             env=lavapipe_env(LP_NUM_THREADS="1"))["fps"])
+    one_thread = {k: statistics.median(v) for k, v in one_thread.items()}
 
     # --- start-up levers ----------------------------------------------------------------------
     progress("start-up levers")
@@ -529,7 +541,12 @@ void main() {
             "with the same work per pixel the suite's frame is as fast as glmark2's or faster, "
             "so what the per-pixel ratio measures is the lecture's equation, evaluated from the "
             "Scene block at every pixel." if glmark2_fps >= peers[0][2]["fps"] else
-            "even with the same work per pixel the suite's frame is slower than glmark2's."),
+            "even with the same work per pixel the suite's frame is slower than glmark2's.") +
+        f" With one rasterizer thread each (`LP_NUM_THREADS=1`, three runs in turns) glmark2 "
+        f"renders {one_thread['glmark2']:.0f} fps and the suite with glmark2's shader "
+        f"{one_thread['suite']:.0f} fps ({one_thread['suite'] / one_thread['glmark2']:.2f}x): "
+        f"on two, glmark2 gains {peers[0][2]['fps'] / one_thread['glmark2']:.2f}x and the suite "
+        f"{glmark2_fps / one_thread['suite']:.2f}x.",
         "",
         "## What start-up is made of",
         "",
