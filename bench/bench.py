@@ -316,17 +316,19 @@ void main() {
     out_color = vec4(light_ambient + specular + diffuse, 1.0);
 }
 """)
-    # The same two with one rasterizer thread each (llvmpipe and lavapipe both read
-    # LP_NUM_THREADS), three runs each in turns: how each frame scales to the second thread.
-    progress("glmark2 and its shader in the suite's frame, one rasterizer thread")
-    one_thread = {"glmark2": [], "suite": []}
+    # The same two with one rasterizer thread and with two (llvmpipe and lavapipe both read
+    # LP_NUM_THREADS; two is their default here), three runs of each in turns: how each frame
+    # scales to the second thread, with the machine's drift falling on all four alike.
+    progress("glmark2 and its shader in the suite's frame, one and two rasterizer threads")
+    threads = {(who, n): [] for who in ("glmark2", "suite") for n in (1, 2)}
     for _ in range(3):
-        one_thread["glmark2"].append(glmark2(peers[0][1], long_s,
-                                             env=dict(os.environ, LP_NUM_THREADS="1"))["fps"])
-        one_thread["suite"].append(benchmark(glmark2_tree / "bin", "10_full_lighting",
-                                             horse_args, long_s,
-                                             env=lavapipe_env(LP_NUM_THREADS="1"))["fps"])
-    one_thread = {k: statistics.median(v) for k, v in one_thread.items()}
+        for n in (1, 2):
+            threads[("glmark2", n)].append(glmark2(
+                peers[0][1], long_s, env=dict(os.environ, LP_NUM_THREADS=str(n)))["fps"])
+            threads[("suite", n)].append(benchmark(
+                glmark2_tree / "bin", "10_full_lighting", horse_args, long_s,
+                env=lavapipe_env(LP_NUM_THREADS=str(n)))["fps"])
+    threads = {k: statistics.median(v) for k, v in threads.items()}
 
     # --- start-up levers ----------------------------------------------------------------------
     progress("start-up levers")
@@ -542,11 +544,12 @@ void main() {
             "so what the per-pixel ratio measures is the lecture's equation, evaluated from the "
             "Scene block at every pixel." if glmark2_fps >= peers[0][2]["fps"] else
             "even with the same work per pixel the suite's frame is slower than glmark2's.") +
-        f" With one rasterizer thread each (`LP_NUM_THREADS=1`, three runs in turns) glmark2 "
-        f"renders {one_thread['glmark2']:.0f} fps and the suite with glmark2's shader "
-        f"{one_thread['suite']:.0f} fps ({one_thread['suite'] / one_thread['glmark2']:.2f}x): "
-        f"on two, glmark2 gains {peers[0][2]['fps'] / one_thread['glmark2']:.2f}x and the suite "
-        f"{glmark2_fps / one_thread['suite']:.2f}x.",
+        f" By rasterizer threads (`LP_NUM_THREADS`, three runs of each in turns): glmark2 "
+        f"{threads[('glmark2', 1)]:.0f} fps with one and {threads[('glmark2', 2)]:.0f} with two "
+        f"({threads[('glmark2', 2)] / threads[('glmark2', 1)]:.2f}x), the suite with glmark2's "
+        f"shader {threads[('suite', 1)]:.0f} and {threads[('suite', 2)]:.0f} "
+        f"({threads[('suite', 2)] / threads[('suite', 1)]:.2f}x); with one thread each the "
+        f"suite renders {threads[('suite', 1)] / threads[('glmark2', 1)]:.2f}x glmark2's fps.",
         "",
         "## What start-up is made of",
         "",
