@@ -8,9 +8,10 @@ Every sample runs headless with `--benchmark` at 800x600 on Mesa lavapipe, witho
 Then: frame time against triangle count (13_more_polygons' tessellations) and against
 resolution (10_full_lighting, 256x256 to 2048x2048); glmark2 on llvmpipe (OpenGL) beside the
 suite on the same horse model, and the suite's frame with an unlit fragment shader (the floor
-under the per-pixel comparison) and with glmark2's shader ported; the start-up levers (ICD selection, Mesa's device-selection
-layer, huge pages for malloc, Mesa's shader cache, readback and image encoding); the whole ctest
-suite; a clean build and a one-shader rebuild.
+under the per-pixel comparison) and with glmark2's shader ported, at one and two rasterizer
+threads; the start-up levers (ICD selection, Mesa's device-selection layer, huge pages for
+malloc, Mesa's shader cache, readback and image encoding); the whole ctest suite; a clean build
+and a one-shader rebuild.
 Progress goes to stderr; the report replaces docs/performance.md and docs/images/performance/.
 """
 
@@ -574,8 +575,8 @@ void main() {
         f"| `--validation` (the core layer with synchronization validation, as every test runs): "
         f"`01_unlit` start-up | {levers['validation']:.0f} ms | {levers['direct']:.0f} ms |",
         f"| one frame read back and written as PNG (the suite's own encoder, zlib at level 3) or "
-        f"PPM, against TIFF "
-        f"(OpenImageIO, loaded on first use), whole process | {levers['png']:.0f} ms (PNG), "
+        f"PPM, against TIFF (OpenImageIO, loaded on first use), whole process | "
+        f"{levers['png']:.0f} ms (PNG), "
         f"{levers['ppm']:.0f} ms (PPM) | {levers['tif']:.0f} ms (TIFF) |",
         "",
         f"`01_unlit --help`, which creates no Vulkan instance, takes {help_time:.0f} ms: "
@@ -618,11 +619,11 @@ void main() {
                "whose templates cost seconds per file, and `imagecheck_test` writes its PNG "
                "fixtures (grey, grey and alpha, 16-bit) itself rather than through OpenImageIO, "
                "whose headers took that file from 5 s to 11 s. Compile and link jobs are capped "
-               "at the "
-               "core count (a Ninja job pool): Ninja's default, two more jobs than cores, made "
-               "the same build about a fifth slower here. Not kept: `-O0` for the test files, "
-               "which compiled faster but made the optimised harness link to the test files' "
-               "unoptimised glm template instances (one shadow test went from 3 s to 24 s); the "
+               "at the core count (a Ninja job pool): Ninja's default, two more jobs than "
+               "cores, made the same build about a fifth slower here. Not kept: `-O0` for the "
+               "test files, which compiled faster but made the optimised harness link to the "
+               "test files' unoptimised glm template instances (one shadow test went from 3 s "
+               "to 24 s); the "
                "framework's files compiled with the samples' precompiled header, which took a "
                "clean build from 236 to 254 s of CPU time (loading the 100 MB header costs more "
                "than the small files parse).",
