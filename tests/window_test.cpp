@@ -53,7 +53,9 @@ public:
             // The server ends with the test program, however that ends.
             prctl(PR_SET_PDEATHSIG, SIGTERM);
             // -displayfd 3: the server picks a free display and writes its number there once it
-            // accepts clients, so nothing has to wait and guess.
+            // accepts clients, so nothing has to wait and guess. -noreset: by default the server
+            // resets, compiling its keymap again, each time its last client leaves, which here is
+            // after every run.
             if (fds[0] != 3)
                 close(fds[0]);
             if (fds[1] != 3) {
@@ -63,8 +65,8 @@ public:
             const int null = open("/dev/null", O_RDWR);
             for (int fd = 0; fd < 3; ++fd)
                 dup2(null, fd);
-            execlp("Xvfb", "Xvfb", "-displayfd", "3", "-screen", "0", "1024x768x24", "-nolisten",
-                   "tcp", static_cast<char*>(nullptr));
+            execlp("Xvfb", "Xvfb", "-displayfd", "3", "-screen", "0", "1024x768x24", "-noreset",
+                   "-nolisten", "tcp", static_cast<char*>(nullptr));
             _exit(127);
         }
         close(fds[1]);
@@ -123,9 +125,9 @@ std::vector<std::string> registry_samples() {
 RunResult run_window(const std::string& id, std::vector<std::string> args, const fs::path& cwd = {},
                      const std::string& driver = {}) {
     args.insert(args.begin(), "--validation");
-    std::string wrapper;
+    std::vector<std::string> wrapper;
     if (!driver.empty())
-        wrapper = "sh " LIT_TESTS_DIR "/x_driver.sh '" + driver + "'";
+        wrapper = {"sh", LIT_TESTS_DIR "/x_driver.sh", driver};
     return run(id, args, {.unset = {"WAYLAND_DISPLAY"}, .cwd = cwd, .wrapper = wrapper});
 }
 

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <array>
+#include <cerrno>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <fcntl.h>
 #include <fstream>
 #include <gtest/gtest.h>
@@ -58,30 +60,69 @@ fs::path sample_path(const std::string& id) {
 RunResult run_command(const std::string& executable, const std::vector<std::string>& args,
                       const RunEnv& env) {
     RunResult r;
-    const fs::path err_file =
-        fs::temp_directory_path() / ("lit-stderr." + std::to_string(getpid()));
+    // The command as a shell would run it, for failure messages to show.
     r.command = "env";
     for (const auto& name : env.unset)
         r.command += " -u " + quote(name);
     for (const auto& assignment : env.set)
         r.command += " " + quote(assignment);
-    if (!env.wrapper.empty())
-        r.command += " " + env.wrapper;
-    r.command += " " + quote(executable);
-    for (const auto& a : args)
+    std::vector<std::string> argv_text = env.wrapper;
+    argv_text.push_back(executable);
+    argv_text.insert(argv_text.end(), args.begin(), args.end());
+    for (const auto& a : argv_text)
         r.command += " " + quote(a);
-    std::string shell = r.command + " 2>" + quote(err_file.string()) + " <" +
-                        quote(env.input.empty() ? "/dev/null" : env.input.string());
+
+    // Spawned directly, without a shell and env(1) in between: two processes fewer per run.
+    std::vector<std::string> env_text;
+    for (char** e = environ; *e; ++e) {
+        const std::string entry = *e, name = entry.substr(0, entry.find('='));
+        auto named = [&](const std::string& s) { return s.substr(0, s.find('=')) == name; };
+        if (std::ranges::find(env.unset, name) == env.unset.end() &&
+            std::ranges::none_of(env.set, named))
+            env_text.push_back(entry);
+    }
+    env_text.insert(env_text.end(), env.set.begin(), env.set.end());
+    auto pointers = [](std::vector<std::string>& strings) {
+        std::vector<char*> p;
+        for (std::string& s : strings)
+            p.push_back(s.data());
+        p.push_back(nullptr);
+        return p;
+    };
+    const std::vector<char*> argv = pointers(argv_text), envp = pointers(env_text);
+
+    const fs::path err_file =
+        fs::temp_directory_path() / ("lit-stderr." + std::to_string(getpid()));
+    const std::string input = env.input.empty() ? "/dev/null" : env.input.string();
+    int out[2];
+    if (pipe2(out, O_CLOEXEC) != 0)
+        throw std::runtime_error("cannot make a pipe for " + r.command);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 0, input.c_str(), O_RDONLY, 0);
+    posix_spawn_file_actions_adddup2(&actions, out[1], 1);
+    posix_spawn_file_actions_addopen(&actions, 2, err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                     0644);
     if (!env.cwd.empty())
-        shell = "cd " + quote(env.cwd.string()) + " && " + shell;
-    FILE* pipe = popen(shell.c_str(), "r");
-    if (!pipe)
-        throw std::runtime_error("cannot run " + r.command);
+        posix_spawn_file_actions_addchdir_np(&actions, env.cwd.c_str());
+    pid_t pid = -1;
+    const int failed = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), envp.data());
+    posix_spawn_file_actions_destroy(&actions);
+    close(out[1]);
+    if (failed) {
+        close(out[0]);
+        throw std::runtime_error("cannot run " + r.command + ": " + std::strerror(failed));
+    }
     std::array<char, 4096> buf;
-    size_t n;
-    while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0)
-        r.out.append(buf.data(), n);
-    const int status = pclose(pipe);
+    for (ssize_t n; (n = read(out[0], buf.data(), buf.size())) != 0;)
+        if (n > 0)
+            r.out.append(buf.data(), size_t(n));
+        else if (errno != EINTR)
+            break;
+    close(out[0]);
+    int status = 0;
+    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
     r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
     r.err = slurp(err_file);
     fs::remove(err_file);

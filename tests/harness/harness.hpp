@@ -20,11 +20,11 @@ struct RunResult {
 };
 
 struct RunEnv {
-    std::vector<std::string> set;   // "NAME=value" added to the environment
-    std::vector<std::string> unset; // names removed from it
-    std::filesystem::path cwd;      // working directory (default: the test's)
-    std::string wrapper; // a command the sample runs under, e.g. "sh x_driver.sh key:Escape"
-    std::filesystem::path input; // its standard input (default: /dev/null)
+    std::vector<std::string> set;     // "NAME=value" added to the environment
+    std::vector<std::string> unset;   // names removed from it
+    std::filesystem::path cwd;        // working directory (default: the test's)
+    std::vector<std::string> wrapper; // a command the sample runs under: {"sh", "x_driver.sh", ...}
+    std::filesystem::path input;      // its standard input (default: /dev/null)
 };
 
 // Runs `executable` with `args` and captures its exit code and output.
