@@ -140,7 +140,8 @@ const char* kUsage = R"(Options:
                       frame) and at the end
   --benchmark         render frames back to back (frames in flight, nothing read back or
                       written) for --duration seconds after the first frame and half a second
-                      of warm-up, headless or in a window, then print one line:
+                      of warm-up (at most the duration), headless or in a window, then print
+                      one line:
                       benchmark: sample=ID size=WxH frames=N fps=F median_ms=M p95_ms=P
                       startup_ms=S first_frame_ms=J first_frame_at=T; startup_ms is from
                       process start (as the kernel records it, to 1/100 s) to the first
@@ -592,7 +593,8 @@ void print_stats(uint64_t frames, const Usage& warm, const Usage& end) {
 // --benchmark: the first frame timed alone, half a second of warm-up, then the interval between
 // consecutive frames for the duration. Each interval is measured after waiting for the frame
 // that last used the slot, so with frames in flight it is the time the device takes per frame,
-// not the (shorter) time to record one.
+// not the (shorter) time to record one. The warm-up is no longer than the duration: a shorter
+// run is one for its first frame or its summary line (start-up, tests), not its frame times.
 class Benchmark {
 public:
     using Clock = std::chrono::steady_clock;
@@ -606,7 +608,8 @@ public:
         const bool clock = clock_gettime(CLOCK_BOOTTIME, &at) == 0;
         first_frame_at_ = double(at.tv_sec) + double(at.tv_nsec) * 1e-9;
         startup_ms_ = clock ? ms_since_process_start(first_frame_at_) : -1;
-        warm_until_ = now + std::chrono::milliseconds(500);
+        warm_until_ = now + std::chrono::duration_cast<Clock::duration>(
+                                std::chrono::duration<double>(std::min(0.5, duration_)));
     }
 
     // A later frame may begin: false once the measured time is over.

@@ -118,6 +118,7 @@ TEST(CommandLine, BadBenchmarkOptionsAreUsageErrors) {
 TEST(CommandLine, HeadlessBenchmarkPrintsOneConsistentSummary) {
     const fs::path dir = fresh_dir("benchmark");
     const double duration = 0.3;
+    const double warm_up_ms = std::min(500.0, duration * 1000); // half a second, at most the run
     const auto began = std::chrono::steady_clock::now();
     const double spawned = boottime_s();
     const RunResult r =
@@ -148,15 +149,14 @@ TEST(CommandLine, HeadlessBenchmarkPrintsOneConsistentSummary) {
     EXPECT_GT(first, 0);
     EXPECT_LT(first, startup);
     // Process start comes before `began` only by the fork; the kernel's clock counts in 10 ms.
-    EXPECT_LT(startup + 500 + duration * 1000, wall_ms + 20) << r.out;
+    EXPECT_LT(startup + warm_up_ms + duration * 1000, wall_ms + 20) << r.out;
     // The first frame's moment, on the clock read here: after the spawn by the start-up the
-    // kernel's clock gives (its start is rounded down to 10 ms; the spawn, through popen and a
-    // shell, comes a little before the start), and before the exit by at least the warm-up and
-    // the measured time.
+    // kernel's clock gives (its start is rounded down to 10 ms; the spawn comes a little before
+    // the start), and before the exit by at least the warm-up and the measured time.
     const double since_spawn_ms = (std::stod(f["first_frame_at"]) - spawned) * 1000;
     EXPECT_GE(since_spawn_ms, startup - 10.5) << r.out;
     EXPECT_LE(since_spawn_ms, startup + 100) << r.out;
-    EXPECT_GT((exited - spawned) * 1000 - since_spawn_ms, 500 + duration * 1000) << r.out;
+    EXPECT_GT((exited - spawned) * 1000 - since_spawn_ms, warm_up_ms + duration * 1000) << r.out;
 }
 
 TEST(CommandLine, HeadlessScreenshotAtWritesThatFrame) {
