@@ -1309,7 +1309,7 @@ int run(int argc, char** argv, const SampleInfo& info, SampleFactory make) {
         if (!options.help && !options.script.empty() && (options.headless || !has_display()))
             throw UsageError("--script drives a window: it needs a display, and no --headless");
     } catch (const UsageError& e) {
-        std::fprintf(stderr, "%s: %s\nUsage: %s [options]\n%s", info.id, e.what(), info.id, kUsage);
+        std::fprintf(stderr, "%s: %s (%s --help lists the options)\n", info.id, e.what(), info.id);
         return 2;
     }
     if (options.help) {

@@ -99,7 +99,7 @@ void Params::set(const std::string& assignment) {
         if (p.name == name)
             param = &p;
     if (!param)
-        throw UsageError("--set: unknown parameter '" + name + "' (see --help)");
+        throw UsageError("--set: unknown parameter '" + name + "'");
     auto bad = [&](const std::string& why) {
         return UsageError("--set " + name + "=" + text + ": " + why);
     };

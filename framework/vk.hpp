@@ -20,7 +20,7 @@ struct Error : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-// A bad command line: printed as one line plus the usage, exit code 2.
+// A bad command line: printed as one line that points to --help, exit code 2.
 struct UsageError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };

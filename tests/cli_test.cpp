@@ -26,7 +26,10 @@ void expect_usage_error(const std::vector<std::string>& args, const std::string&
     EXPECT_EQ(r.exit_code, 2) << r.command << "\n" << r.err;
     EXPECT_NE(first_line(r.err).find(named), std::string::npos)
         << "first line should name '" << named << "': " << first_line(r.err);
-    EXPECT_NE(r.err.find("Usage:"), std::string::npos) << "usage should follow: " << r.err;
+    // One line: the problem, and where the options are listed (not the whole usage, which
+    // would scroll the problem out of sight).
+    EXPECT_EQ(r.err, first_line(r.err) + "\n") << "one line: " << r.err;
+    EXPECT_NE(r.err.find(kSample + " --help"), std::string::npos) << r.err;
 }
 
 // CLOCK_BOOTTIME, the clock of --benchmark's first_frame_at, in seconds.
