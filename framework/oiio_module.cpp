@@ -6,15 +6,54 @@
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fcntl.h>
+#include <sstream>
+#include <unistd.h>
 
 namespace {
 
+// OpenImageIO's errors come as lines, one per layer (OpenImageIO, the codec, libpng); the caller
+// prints one line, so they are joined, each said once.
 int fail(char* err, size_t size, const std::string& why) {
-    std::snprintf(err, size, "%s", why.empty() ? "unknown OpenImageIO error" : why.c_str());
+    std::string joined;
+    std::istringstream lines(why);
+    for (std::string line; std::getline(lines, line);)
+        if (!line.empty() && joined.find(line) == std::string::npos)
+            joined += (joined.empty() ? "" : "; ") + line;
+    std::snprintf(err, size, "%s", joined.empty() ? "unknown OpenImageIO error" : joined.c_str());
     return 1;
 }
+
+// libpng, under OpenImageIO, prints a bad file's error to stderr itself ("libpng error: ..."),
+// as well as through OpenImageIO, whose message the caller reports. So stderr goes to /dev/null
+// while an image is read (at setup, where nothing else prints), and a bad file stays one line.
+class QuietStderr {
+public:
+    QuietStderr() {
+        std::fflush(stderr);
+        saved_ = fcntl(STDERR_FILENO, F_DUPFD_CLOEXEC, 0);
+        const int null = open("/dev/null", O_WRONLY | O_CLOEXEC);
+        if (saved_ >= 0 && null >= 0)
+            dup2(null, STDERR_FILENO);
+        if (null >= 0)
+            close(null);
+    }
+    ~QuietStderr() {
+        std::fflush(stderr);
+        if (saved_ >= 0) {
+            dup2(saved_, STDERR_FILENO);
+            close(saved_);
+        }
+    }
+    QuietStderr(const QuietStderr&) = delete;
+    QuietStderr& operator=(const QuietStderr&) = delete;
+
+private:
+    int saved_ = -1;
+};
 
 // Reads the open image into 8-bit RGBA; grey is replicated into RGB.
 int read_open(OIIO::ImageInput& in, LitPixels* out, char* err, size_t err_size) {
@@ -50,6 +89,7 @@ extern "C" {
 
 int lit_oiio_read(const char* name, const uint8_t* bytes, size_t size, LitPixels* out, char* err,
                   size_t err_size) {
+    const QuietStderr quiet;
     OIIO::Filesystem::IOMemReader memory(bytes, size);
     OIIO::Filesystem::IOProxy* proxy = &memory;
     // Unassociated alpha: a colour map keeps its colour where its alpha is partial.

@@ -401,6 +401,17 @@ TEST(GltfModel, MissingBufferFileIsAnError) {
     expect_error(path, "cannot read model");
 }
 
+// A map that is there but cut short is not a missing map: an error, on one line, although the
+// image libraries below the loader print their own complaints too.
+TEST(GltfModel, TruncatedTextureFileIsAnError) {
+    const fs::path path = write_square("truncated-texture", {.texture = "truncated.png"});
+    std::ifstream in(asset("models/tiled_box_color.png"), std::ios::binary);
+    const std::vector<char> png{std::istreambuf_iterator<char>(in), {}};
+    ASSERT_GT(png.size(), 1000u);
+    std::ofstream(path.parent_path() / "truncated.png", std::ios::binary).write(png.data(), 1000);
+    expect_error(path, "cannot read truncated.png");
+}
+
 TEST(GltfModel, MalformedJsonIsAnError) {
     const fs::path path = artifact_dir(LIT_SAMPLE_ID) / "broken" / "malformed.gltf";
     fs::create_directories(path.parent_path());
