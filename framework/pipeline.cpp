@@ -10,18 +10,38 @@ namespace lit {
 
 namespace {
 
+// A shader file must be a whole SPIR-V module before the driver sees it: a damaged or truncated
+// .spv would make pipeline creation fail without naming the file (and can crash the validation
+// layer's parser). A module's instructions fill it exactly, and its last one ends a function
+// (function bodies come last in a module).
 std::vector<uint32_t> read_spirv(const std::string& name) {
     const auto path = shader_dir() / (name + ".spv");
     std::ifstream file(path, std::ios::binary | std::ios::ate);
     if (!file)
         throw Error("shader " + path.string() + " not found (was the project built?)");
+    auto damaged = [&](const std::string& why) {
+        return Error("shader " + path.string() + " is not a whole SPIR-V module (" + why +
+                     "): build the project again");
+    };
     const auto size = static_cast<size_t>(file.tellg());
-    if (size == 0 || size % 4 != 0)
-        throw Error("shader " + path.string() + " is not SPIR-V (size " + std::to_string(size) +
-                    ")");
+    if (size % 4 != 0)
+        throw damaged("its size, " + std::to_string(size) + " bytes, is not a number of words");
     std::vector<uint32_t> code(size / 4);
     file.seekg(0);
     file.read(reinterpret_cast<char*>(code.data()), static_cast<std::streamsize>(size));
+    constexpr uint32_t kMagic = 0x07230203, kHeaderWords = 5, kOpFunctionEnd = 56;
+    if (code.size() < kHeaderWords || code[0] != kMagic)
+        throw damaged("no SPIR-V header");
+    uint32_t last_op = 0;
+    for (size_t i = kHeaderWords; i < code.size();) {
+        const uint32_t words = code[i] >> 16;
+        if (words == 0 || words > code.size() - i)
+            throw damaged("the instruction at word " + std::to_string(i) + " is cut short");
+        last_op = code[i] & 0xffff;
+        i += words;
+    }
+    if (last_op != kOpFunctionEnd)
+        throw damaged("it ends before its last function does");
     return code;
 }
 
@@ -32,9 +52,7 @@ std::vector<uint32_t> input_locations(const std::vector<uint32_t>& code) {
     std::vector<std::pair<uint32_t, uint32_t>> locations; // (id, location)
     std::vector<uint32_t> inputs;                         // ids of Input variables
     for (size_t i = 5; i < code.size();) {
-        const uint32_t words = code[i] >> 16, op = code[i] & 0xffff;
-        if (words == 0 || i + words > code.size())
-            break;
+        const uint32_t words = code[i] >> 16, op = code[i] & 0xffff; // whole: see read_spirv
         if (op == kOpDecorate && words >= 4 && code[i + 2] == kLocation)
             locations.emplace_back(code[i + 1], code[i + 3]);
         if (op == kOpVariable && words >= 4 && code[i + 3] == kInput)
@@ -188,7 +206,9 @@ Pipeline make_pipeline(const Context& ctx, const TargetFormats& formats,
                                       .layout = layout};
     VkPipeline pipeline;
     check(vkCreateGraphicsPipelines(ctx.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline),
-          "vkCreateGraphicsPipelines");
+          ("vkCreateGraphicsPipelines (" + desc.vertex +
+           (desc.fragment.empty() ? "" : ", " + desc.fragment) + ")")
+              .c_str());
     out.pipeline = {ctx.device(), pipeline};
     return out;
 }
@@ -217,7 +237,7 @@ Pipeline make_compute_pipeline(const Context& ctx, const ComputeDesc& desc) {
         .layout = layout};
     VkPipeline pipeline;
     check(vkCreateComputePipelines(ctx.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline),
-          "vkCreateComputePipelines");
+          ("vkCreateComputePipelines (" + desc.shader + ")").c_str());
     out.pipeline = {ctx.device(), pipeline};
     return out;
 }

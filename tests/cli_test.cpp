@@ -321,15 +321,40 @@ TEST(Batch, TakesNoOptionsOfAWholeRun) {
     expect_usage_error({"--batch", "--benchmark"}, "--batch");
 }
 
-TEST(RuntimeErrors, MissingShaderIsNamed) {
-    // A copy of the executable with no shaders/ beside its bin/ directory.
+TEST(RuntimeErrors, MissingOrDamagedShaderIsNamed) {
+    // A copy of the executable with no shaders/ beside its bin/ directory, then with its vertex
+    // shader damaged: cut short, cut after its first instruction, and not SPIR-V at all.
     const fs::path root = fresh_dir("no-shaders");
     fs::create_directories(root / "bin");
     fs::copy_file(sample_path(kSample), root / "bin" / kSample);
     const std::string exe = (root / "bin" / kSample).string();
-    const RunResult r = run_command(exe, {"--headless", "--output", (root / "x.ppm").string()});
-    EXPECT_EQ(r.exit_code, 1) << r.err;
-    EXPECT_NE(r.err.find("01_unlit.vert.spv not found"), std::string::npos) << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
-    EXPECT_FALSE(fs::exists(root / "x.ppm"));
+    auto expect_named = [&](const std::string& why) {
+        const RunResult r =
+            run_command(exe, {"--headless", "--validation", "--output", (root / "x.ppm").string()});
+        EXPECT_EQ(r.exit_code, 1) << why << "\n" << r.err;
+        EXPECT_NE(r.err.find("01_unlit.vert.spv " + why), std::string::npos) << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
+        EXPECT_FALSE(fs::exists(root / "x.ppm"));
+    };
+    expect_named("not found");
+
+    const fs::path shaders = sample_path(kSample).parent_path().parent_path() / "shaders";
+    fs::copy(shaders, root / "shaders");
+    const fs::path vert = root / "shaders" / "01_unlit.vert.spv";
+    std::string spirv;
+    {
+        std::ifstream in(vert, std::ios::binary);
+        spirv.assign(std::istreambuf_iterator<char>(in), {});
+    }
+    ASSERT_GT(spirv.size(), 200u);
+    auto write_vert = [&](const std::string& bytes) {
+        std::ofstream(vert, std::ios::binary | std::ios::trunc) << bytes;
+    };
+    write_vert(spirv.substr(0, 100)); // the header and part of the first instructions
+    expect_named("is not a whole SPIR-V module");
+    // Five header words and the first instruction, whole: a module with nothing in it.
+    write_vert(spirv.substr(0, 20 + 4 * (uint8_t(spirv[22]) | uint8_t(spirv[23]) << 8)));
+    expect_named("is not a whole SPIR-V module");
+    write_vert(std::string(400, 'x'));
+    expect_named("is not a whole SPIR-V module");
 }
