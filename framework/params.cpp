@@ -211,29 +211,57 @@ const SampleOption* Params::find_option(const std::string& flag) const {
     return nullptr;
 }
 
+namespace {
+
+constexpr size_t kHelpWidth = 98; // the width the framework's own --help text is wrapped to
+
+// `text` from column `indent` (the cursor is there already), wrapped at word breaks to
+// kHelpWidth, each further line indented as far.
+void wrapped(std::ostringstream& s, const std::string& text, size_t indent) {
+    std::istringstream words(text);
+    size_t column = indent;
+    bool first = true;
+    for (std::string word; words >> word; first = false) {
+        if (!first && column + 1 + word.size() > kHelpWidth) {
+            s << '\n' << std::string(indent, ' ');
+            column = indent;
+        } else if (!first) {
+            s << ' ';
+            ++column;
+        }
+        s << word;
+        column += word.size();
+    }
+    s << '\n';
+}
+
+// One entry of --help's two columns, as the framework's own options are laid out: the help at
+// column 22, or on the next line when the label reaches it.
+void help_row(std::ostringstream& s, const std::string& label, const std::string& help) {
+    constexpr size_t kColumn = 22;
+    const std::string row = "  " + label;
+    s << row
+      << (row.size() >= kColumn ? "\n" + std::string(kColumn, ' ')
+                                : std::string(kColumn - row.size(), ' '));
+    wrapped(s, help, kColumn);
+}
+
+} // namespace
+
 std::string Params::describe_options() const {
     if (options_.empty())
         return "";
     std::ostringstream s;
     s << "Options of this sample:\n";
-    for (const SampleOption& o : options_) {
-        const std::string usage = o.flag + " " + o.metavar;
-        s << "  " << usage;
-        for (size_t i = usage.size(); i < 20; ++i)
-            s << ' ';
-        s << o.help << "\n";
-    }
+    for (const SampleOption& o : options_)
+        help_row(s, o.flag + " " + o.metavar, o.help);
     return s.str() + "\n";
 }
 
 std::string Params::describe_keys() const {
     std::ostringstream s;
-    for (const KeyBinding& k : keys_) {
-        s << "  " << k.label;
-        for (size_t i = k.label.size(); i < 20; ++i)
-            s << ' ';
-        s << k.help << "\n";
-    }
+    for (const KeyBinding& k : keys_)
+        help_row(s, k.label, k.help);
     return s.str();
 }
 
@@ -259,8 +287,8 @@ std::string Params::describe() const {
             kind = "r,g,b in 0..1";
             break;
         }
-        s << "  " << p.name << "  (" << kind << ", default " << p.default_text << ")\n      "
-          << p.help << "\n";
+        s << "  " << p.name << "  (" << kind << ", default " << p.default_text << ")\n      ";
+        wrapped(s, p.help, 6);
     }
     return s.str();
 }

@@ -3,6 +3,8 @@
 #include "vk.hpp"
 
 #include <gtest/gtest.h>
+#include <sstream>
+#include <vector>
 
 using namespace lit;
 
@@ -56,4 +58,34 @@ TEST(Params, KeyLabelsReadBack) {
     EXPECT_EQ(keys::from_label("Esc"), keys::Escape);
     EXPECT_EQ(keys::from_label("NoSuchKey"), -1);
     EXPECT_EQ(keys::from_label(""), -1);
+}
+
+// --help's sample sections read as the framework's own options do: the help in a column of its
+// own from column 22 (below a label too long for it), wrapped at word breaks to 98 columns.
+TEST(Params, HelpIsInColumnsAndWrapped) {
+    std::string path;
+    float f = 0;
+    Params params;
+    const std::string words = "a few words of help, repeated to run well past one line of text;";
+    params.option("--m", "PATH", path, words + " " + words);
+    params.option("--a-rather-long-option", "PATH", path, "short help");
+    params.add("f", f, 0, 1, words + " " + words);
+    const std::string text = params.describe_options() + params.describe();
+    std::istringstream in(text);
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(in, line);) {
+        EXPECT_LE(line.size(), 98u) << line;
+        lines.push_back(line);
+    }
+    ASSERT_GE(lines.size(), 8u) << text;
+    EXPECT_EQ(lines[1].substr(0, 22), "  --m PATH            ") << text;
+    EXPECT_EQ(lines[1].substr(22, 5), "a few") << text;
+    EXPECT_EQ(lines[2].find_first_not_of(' '), 22u) << text; // the wrapped rest, in the column
+    EXPECT_EQ(lines[3], "  --a-rather-long-option PATH") << text;
+    EXPECT_EQ(lines[4], std::string(22, ' ') + "short help") << text;
+    // The words are all there, in order, whatever the breaks.
+    std::string rejoined;
+    for (size_t i = 1; i <= 2; ++i)
+        rejoined += (i > 1 ? " " : "") + lines[i].substr(22);
+    EXPECT_EQ(rejoined, words + " " + words);
 }

@@ -15,7 +15,7 @@ public:
     void declare(lit::Params& params) override {
         params.add_color("color", color_, "the one colour every pixel of the object gets");
         params.add_color("background", background, "the colour around it");
-        params.add("spin", spin_, -5.0f, 5.0f, "turns per second about +Y, in radians");
+        params.add("spin", spin_, -5.0f, 5.0f, "radians per second about +Y");
     }
 
     // docs:begin setup

@@ -15,7 +15,7 @@ public:
     FlatShading() { camera = corner_cube::camera(); }
 
     void declare(lit::Params& params) override {
-        params.add("spin", spin_, -5.0f, 5.0f, "turns per second about +Y, in radians");
+        params.add("spin", spin_, -5.0f, 5.0f, "radians per second about +Y");
     }
 
     // docs:begin setup

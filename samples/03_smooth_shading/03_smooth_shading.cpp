@@ -18,7 +18,7 @@ public:
     }
 
     void declare(lit::Params& params) override {
-        params.add("spin", spin_, -5.0f, 5.0f, "turns per second of the cube about +Y, in radians");
+        params.add("spin", spin_, -5.0f, 5.0f, "radians per second of the cube about +Y");
     }
 
     // docs:begin setup
