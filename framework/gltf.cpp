@@ -290,11 +290,23 @@ ModelData load_gltf(const fs::path& path) {
         throw Error("cannot read model " + what + ": no such file");
     if (fs::is_directory(path, ec))
         throw Error("cannot read model " + what + ": it is a directory");
+    if (!fs::is_regular_file(path, ec)) // a FIFO or a device: reading it could block for ever
+        throw Error("cannot read model " + what + ": it is not a regular file");
     if (fs::file_size(path, ec) == 0)
         throw Error("cannot read model " + what + ": the file is empty");
 
     tinygltf::TinyGLTF gltf;
     gltf.SetImageLoader(decode, nullptr);
+    // The same for the files the model's uris name: anything but a regular file is missing.
+    gltf.SetFsCallbacks({.FileExists =
+                             [](const std::string& name, void*) {
+                                 std::error_code error;
+                                 return fs::is_regular_file(name, error);
+                             },
+                         .ExpandFilePath = tinygltf::ExpandFilePath,
+                         .ReadWholeFile = tinygltf::ReadWholeFile,
+                         .WriteWholeFile = tinygltf::WriteWholeFile,
+                         .user_data = nullptr});
     tinygltf::Model model;
     std::string err, warn;
     std::ifstream probe(path, std::ios::binary);

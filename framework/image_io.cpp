@@ -186,6 +186,8 @@ ImageData read_image(const fs::path& path) {
         throw Error("cannot read " + what + ": no such file");
     if (fs::is_directory(path, ec))
         throw Error("cannot read " + what + ": it is a directory");
+    if (!fs::is_regular_file(path, ec)) // a FIFO or a device: reading it could block for ever
+        throw Error("cannot read " + what + ": it is not a regular file");
     if (fs::file_size(path, ec) == 0)
         throw Error("cannot read " + what + ": the file is empty");
     if (is_ppm(path))

@@ -7,6 +7,7 @@
 
 #include <fstream>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <zlib.h>
 
 using namespace lit;
@@ -187,6 +188,12 @@ TEST(ImageLoader, BadFilesAreNamed) {
     const fs::path text = scratch("notes.txt");
     write_file(text, "not an image at all\n");
     EXPECT_NE(error_of([&] { read_image(text); }).find("notes.txt"), std::string::npos);
+
+    const fs::path fifo = scratch("fifo.png"); // reading it would wait for a writer for ever
+    fs::remove(fifo);
+    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+    EXPECT_NE(error_of([&] { read_image(fifo); }).find("fifo.png: it is not a regular file"),
+              std::string::npos);
 }
 
 TEST(ImageLoader, DecodesFromMemory) {

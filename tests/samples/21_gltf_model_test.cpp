@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 #include <optional>
 #include <sstream>
+#include <sys/stat.h>
 
 using namespace lit;
 using namespace lit::test;
@@ -416,6 +417,22 @@ TEST(GltfModel, MalformedJsonIsAnError) {
     const fs::path path = artifact_dir(LIT_SAMPLE_ID) / "broken" / "malformed.gltf";
     fs::create_directories(path.parent_path());
     std::ofstream(path) << R"({"asset": {"version": "2.0"}, "meshes": [{"primitives": )";
+    expect_error(path, "cannot read model");
+}
+
+// A FIFO (or a device) where a file should be would block the read for ever: the model, or the
+// buffer its uri names, is an error instead.
+TEST(GltfModel, NotARegularFileIsAnError) {
+    const fs::path fifo = artifact_dir(LIT_SAMPLE_ID) / "broken" / "fifo.gltf";
+    fs::create_directories(fifo.parent_path());
+    fs::remove(fifo);
+    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+    expect_error(fifo, "it is not a regular file");
+    const fs::path bin = fifo.parent_path() / "fifo-bin.bin";
+    fs::remove(bin); // the last run's FIFO, which write_square would wait to write into
+    const fs::path path = write_square("fifo-bin", {});
+    fs::remove(bin);
+    ASSERT_EQ(mkfifo(bin.c_str(), 0600), 0);
     expect_error(path, "cannot read model");
 }
 
