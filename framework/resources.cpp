@@ -1,6 +1,7 @@
 #include "resources.hpp"
 
 #include <cstring>
+#include <string>
 
 namespace lit {
 
@@ -72,6 +73,12 @@ Buffer make_device_buffer(const Context& ctx, std::span<const std::byte> data,
 }
 
 Image make_image(const Context& ctx, const ImageDesc& desc) {
+    // An image file can be any size; the device's images cannot (lavapipe: 16384).
+    const uint32_t largest = ctx.properties().limits.maxImageDimension2D;
+    if (desc.extent.width > largest || desc.extent.height > largest)
+        throw Error("a " + std::to_string(desc.extent.width) + "x" +
+                    std::to_string(desc.extent.height) + " image is larger than this device's " +
+                    "largest, " + std::to_string(largest) + " pixels a side");
     Image out;
     out.desc = desc;
     VkImageCreateInfo info{.sType = VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO,
