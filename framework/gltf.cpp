@@ -9,6 +9,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <iterator>
+#include <string_view>
 #include <tiny_gltf.h>
 
 namespace lit {
@@ -40,6 +41,39 @@ bool decode(tinygltf::Image* image, const int index, std::string* err, std::stri
     }
 }
 
+// More elements than any model the suite lights has: a file's counts are untrusted, and a
+// sparse-only accessor's zeros are allocated from its count alone.
+constexpr size_t kMaxElements = size_t(1) << 24;
+
+// Where accessor `index`'s elements, `element` bytes each, lie in its buffer. A file's offsets,
+// lengths and counts are untrusted, so they are checked without arithmetic that could wrap.
+struct Elements {
+    const unsigned char* first = nullptr; // null: no buffer view (all zero)
+    size_t stride = 0, count = 0;
+};
+
+Elements locate(const tinygltf::Model& model, int index, size_t element) {
+    const tinygltf::Accessor& a = model.accessors.at(size_t(index));
+    const std::string name = "accessor " + std::to_string(index);
+    if (a.count > kMaxElements)
+        throw Error(name + " has " + std::to_string(a.count) + " elements, more than the " +
+                    std::to_string(kMaxElements) + " the suite reads");
+    if (a.bufferView < 0)
+        return {nullptr, 0, a.count};
+    const tinygltf::BufferView& view = model.bufferViews.at(size_t(a.bufferView));
+    const size_t size = model.buffers.at(size_t(view.buffer)).data.size();
+    if (view.byteOffset > size || view.byteLength > size - view.byteOffset)
+        throw Error("buffer view " + std::to_string(a.bufferView) +
+                    " lies past the end of its buffer");
+    const size_t stride = view.byteStride ? view.byteStride : element;
+    const size_t length = view.byteLength;
+    if (a.count && (a.byteOffset > length || element > length - a.byteOffset ||
+                    a.count - 1 > (length - a.byteOffset - element) / stride))
+        throw Error(name + " reads past the end of its buffer view");
+    return {model.buffers[size_t(view.buffer)].data.data() + view.byteOffset + a.byteOffset, stride,
+            a.count};
+}
+
 // Reads accessor `index` as `n`-component floats (normalised integers become [0, 1]).
 std::vector<float> read_floats(const tinygltf::Model& model, int index, int n) {
     const tinygltf::Accessor& a = model.accessors.at(size_t(index));
@@ -47,19 +81,18 @@ std::vector<float> read_floats(const tinygltf::Model& model, int index, int n) {
     if (components != n)
         throw Error("accessor " + std::to_string(index) + " has " + std::to_string(components) +
                     " components, expected " + std::to_string(n));
-    std::vector<float> out(a.count * size_t(n), 0.0f);
-    if (a.bufferView < 0)
+    if (a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT &&
+        a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+        a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT)
+        throw Error("accessor " + std::to_string(index) + " has an unsupported type");
+    const size_t size = size_t(tinygltf::GetComponentSizeInBytes(uint32_t(a.componentType)));
+    const Elements e = locate(model, index, size * size_t(n));
+    std::vector<float> out(e.count * size_t(n), 0.0f);
+    if (!e.first)
         return out; // all zero, as glTF defines for a sparse-only accessor without a view
-    const tinygltf::BufferView& view = model.bufferViews.at(size_t(a.bufferView));
-    const tinygltf::Buffer& buffer = model.buffers.at(size_t(view.buffer));
-    const int size = tinygltf::GetComponentSizeInBytes(uint32_t(a.componentType));
-    const size_t stride = view.byteStride ? view.byteStride : size_t(size) * n;
-    const size_t start = view.byteOffset + a.byteOffset;
-    if (a.count && start + stride * (a.count - 1) + size_t(size) * n > buffer.data.size())
-        throw Error("accessor " + std::to_string(index) + " reads past the end of its buffer");
-    for (size_t i = 0; i < a.count; ++i)
+    for (size_t i = 0; i < e.count; ++i)
         for (int c = 0; c < n; ++c) {
-            const unsigned char* p = buffer.data.data() + start + i * stride + size_t(c) * size;
+            const unsigned char* p = e.first + i * e.stride + size_t(c) * size;
             float v = 0;
             switch (a.componentType) {
             case TINYGLTF_COMPONENT_TYPE_FLOAT:
@@ -68,35 +101,32 @@ std::vector<float> read_floats(const tinygltf::Model& model, int index, int n) {
             case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
                 v = *p / 255.0f;
                 break;
-            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+            default: { // unsigned short
                 uint16_t u;
                 std::memcpy(&u, p, 2);
                 v = u / 65535.0f;
                 break;
             }
-            default:
-                throw Error("accessor " + std::to_string(index) + " has an unsupported type");
             }
-            out[i * n + c] = v;
+            out[i * size_t(n) + size_t(c)] = v;
         }
     return out;
 }
 
 std::vector<uint32_t> read_indices(const tinygltf::Model& model, int index) {
     const tinygltf::Accessor& a = model.accessors.at(size_t(index));
-    const tinygltf::BufferView& view = model.bufferViews.at(size_t(a.bufferView));
-    const tinygltf::Buffer& buffer = model.buffers.at(size_t(view.buffer));
-    const int size = tinygltf::GetComponentSizeInBytes(uint32_t(a.componentType));
-    const size_t stride = view.byteStride ? view.byteStride : size_t(size);
-    const size_t start = view.byteOffset + a.byteOffset;
-    if (size <= 0 ||
-        (a.count && start + stride * (a.count - 1) + size_t(size) > buffer.data.size()))
-        throw Error("index accessor " + std::to_string(index) + " reads past its buffer");
-    std::vector<uint32_t> out(a.count);
-    for (size_t i = 0; i < a.count; ++i) {
-        const unsigned char* p = buffer.data.data() + start + i * stride;
+    if (a.bufferView < 0)
+        throw Error("index accessor " + std::to_string(index) + " has no buffer view");
+    if (a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+        a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+        a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
+        throw Error("index accessor " + std::to_string(index) + " is not unsigned integers");
+    const size_t size = size_t(tinygltf::GetComponentSizeInBytes(uint32_t(a.componentType)));
+    const Elements e = locate(model, index, size);
+    std::vector<uint32_t> out(e.count);
+    for (size_t i = 0; i < e.count; ++i) {
         uint32_t v = 0;
-        std::memcpy(&v, p, size_t(size)); // little-endian, as glTF is
+        std::memcpy(&v, e.first + i * e.stride, size); // little-endian, as glTF is
         out[i] = v;
     }
     return out;
@@ -142,6 +172,7 @@ struct Loader {
     const tinygltf::Model& model;
     ModelData& out;
     std::vector<bool> warned_material_uvs;
+    std::vector<bool> visited; // nodes, by index
 
     void primitive(const tinygltf::Primitive& p, const glm::mat4& transform) {
         if (p.mode != kTriangles && p.mode != -1) {
@@ -167,16 +198,26 @@ struct Loader {
             part.mesh.vertices[i].position =
                 glm::vec3(transform * glm::vec4(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2], 1));
 
+        // Every attribute has one element per vertex (glTF requires it; a shorter one would be
+        // read past its end).
+        auto read_attribute = [&](const char* name, int accessor, int n) {
+            std::vector<float> values = read_floats(model, accessor, n);
+            if (values.size() != count * size_t(n))
+                throw Error(std::string(name) + " has " +
+                            std::to_string(values.size() / size_t(n)) + " elements for " +
+                            std::to_string(count) + " positions");
+            return values;
+        };
         const int normal = attribute("NORMAL");
         if (normal >= 0) {
-            const std::vector<float> n = read_floats(model, normal, 3);
+            const std::vector<float> n = read_attribute("NORMAL", normal, 3);
             for (size_t i = 0; i < count; ++i)
                 part.mesh.vertices[i].normal =
                     glm::normalize(normal_matrix * glm::vec3(n[3 * i], n[3 * i + 1], n[3 * i + 2]));
         }
         const int uv = attribute("TEXCOORD_0");
         if (uv >= 0) {
-            const std::vector<float> t = read_floats(model, uv, 2);
+            const std::vector<float> t = read_attribute("TEXCOORD_0", uv, 2);
             for (size_t i = 0; i < count; ++i)
                 part.mesh.vertices[i].uv = {t[2 * i], t[2 * i + 1]};
         } else {
@@ -190,7 +231,7 @@ struct Loader {
         }
         const int tangent = normal >= 0 && uv >= 0 ? attribute("TANGENT") : -1;
         if (tangent >= 0) {
-            const std::vector<float> t = read_floats(model, tangent, 4);
+            const std::vector<float> t = read_attribute("TANGENT", tangent, 4);
             for (size_t i = 0; i < count; ++i)
                 part.mesh.vertices[i].tangent =
                     glm::vec4(glm::normalize(glm::mat3(transform) *
@@ -201,7 +242,9 @@ struct Loader {
         if (color >= 0) {
             const int n =
                 tinygltf::GetNumComponentsInType(uint32_t(model.accessors.at(size_t(color)).type));
-            const std::vector<float> c = read_floats(model, color, n);
+            if (n != 3 && n != 4)
+                throw Error("COLOR_0 has " + std::to_string(n) + " components, not 3 or 4");
+            const std::vector<float> c = read_attribute("COLOR_0", color, n);
             for (size_t i = 0; i < count; ++i)
                 part.mesh.vertices[i].color = {c[n * i], c[n * i + 1], c[n * i + 2],
                                                n == 4 ? c[n * i + 3] : 1.0f};
@@ -238,6 +281,12 @@ struct Loader {
         if (depth > 64)
             throw Error("the node hierarchy is cyclic or too deep");
         const tinygltf::Node& n = model.nodes.at(size_t(index));
+        // glTF's nodes form trees: a node met twice (two parents, or twice in a scene) would be
+        // drawn twice, and a few levels of that multiply into more meshes than memory holds.
+        visited.resize(model.nodes.size());
+        if (visited[size_t(index)])
+            throw Error("node " + std::to_string(index) + " is reached twice: nodes form trees");
+        visited[size_t(index)] = true;
         const glm::mat4 transform = parent * node_matrix(n);
         if (n.mesh >= 0)
             for (const tinygltf::Primitive& p : model.meshes.at(size_t(n.mesh)).primitives)
@@ -283,6 +332,46 @@ void generate_tangents(MeshData& mesh) {
     }
 }
 
+namespace {
+
+// tinygltf's JSON parser recurses into each array and object: a file nesting tens of thousands
+// of levels deep would overflow the stack. A glTF nests about ten.
+constexpr size_t kMaxJsonDepth = 1000;
+
+size_t json_depth(std::string_view json) {
+    size_t depth = 0, deepest = 0;
+    bool in_string = false, escaped = false;
+    for (const char c : json) {
+        if (in_string) {
+            if (escaped)
+                escaped = false;
+            else if (c == '\\')
+                escaped = true;
+            else if (c == '"')
+                in_string = false;
+        } else if (c == '"') {
+            in_string = true;
+        } else if (c == '[' || c == '{') {
+            deepest = std::max(deepest, ++depth);
+        } else if ((c == ']' || c == '}') && depth > 0) {
+            --depth;
+        }
+    }
+    return deepest;
+}
+
+// A .glb's JSON: its first chunk, whose length is the little-endian word at byte 12 and whose
+// data starts at byte 20 (a short file gives what there is; tinygltf names the problem).
+std::string_view glb_json(std::string_view glb) {
+    if (glb.size() < 20)
+        return {};
+    uint32_t length = 0;
+    std::memcpy(&length, glb.data() + 12, 4);
+    return glb.substr(20, length);
+}
+
+} // namespace
+
 ModelData load_gltf(const fs::path& path) {
     const std::string what = path.string();
     std::error_code ec;
@@ -309,10 +398,12 @@ ModelData load_gltf(const fs::path& path) {
                          .user_data = nullptr});
     tinygltf::Model model;
     std::string err, warn;
-    std::ifstream probe(path, std::ios::binary);
-    char magic[4] = {};
-    probe.read(magic, 4);
-    const bool binary = std::memcmp(magic, "glTF", 4) == 0;
+    std::ifstream in(path, std::ios::binary);
+    const std::string bytes{std::istreambuf_iterator<char>(in), {}};
+    const bool binary = bytes.starts_with("glTF");
+    if (json_depth(binary ? glb_json(bytes) : bytes) > kMaxJsonDepth)
+        throw Error("cannot read model " + what + ": its JSON nests deeper than " +
+                    std::to_string(kMaxJsonDepth) + " levels");
     const bool ok = binary ? gltf.LoadBinaryFromFile(&model, &err, &warn, what)
                            : gltf.LoadASCIIFromFile(&model, &err, &warn, what);
     if (!ok) {
@@ -362,7 +453,7 @@ ModelData load_gltf(const fs::path& path) {
         out.materials.push_back(mat);
     }
 
-    Loader loader{model, out, {}};
+    Loader loader{model, out, {}, {}};
     try {
         const int scene = model.defaultScene >= 0 ? model.defaultScene : 0;
         if (size_t(scene) < model.scenes.size()) {

@@ -358,6 +358,68 @@ TEST(GltfLoader, EmbeddedAndExternalTexturesLoad) {
     }
 }
 
+// A glTF whose counts, offsets and node graph are made to break a loader that trusts them: each
+// is an error naming the problem, not a read past a buffer, a crash or a load without end.
+TEST(GltfLoader, HostileFilesAreNamed) {
+    const float data[18] = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 1, 0, 0, 1};
+    auto gltf = [&](const std::string& accessors, const std::string& attributes,
+                    const std::string& views = R"({"buffer": 0, "byteLength": 36},
+                                                  {"buffer": 0, "byteOffset": 36, "byteLength": 36})",
+                    const std::string& nodes = R"([{"mesh": 0}])") {
+        const fs::path path = scratch("hostile.gltf");
+        write_file(path,
+                   R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
+            "nodes": )" +
+                       nodes + R"(, "meshes": [{"primitives": [{"attributes": {)" + attributes +
+                       R"(}}]}], "accessors": [)" + accessors + R"(], "bufferViews": [)" + views +
+                       R"(], "buffers": [{"byteLength": 72, "uri":
+            "data:application/octet-stream;base64,)" +
+                       base64({reinterpret_cast<const char*>(data), sizeof data}) + R"("}]})");
+        return error_of([&] { load_gltf(path); });
+    };
+    const std::string positions =
+        R"({"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"})";
+    ASSERT_EQ(gltf(positions, R"("POSITION": 0)"), "") << "the file the others break";
+
+    EXPECT_NE(gltf(positions + R"(, {"bufferView": 1, "componentType": 5126, "count": 1,
+                                     "type": "VEC3"})",
+                   R"("POSITION": 0, "NORMAL": 1)")
+                  .find("NORMAL has 1 elements for 3 positions"),
+              std::string::npos);
+    EXPECT_NE(gltf(positions + R"(, {"bufferView": 1, "componentType": 5126, "count": 3,
+                                     "type": "SCALAR"})",
+                   R"("POSITION": 0, "COLOR_0": 1)")
+                  .find("COLOR_0 has 1 components"),
+              std::string::npos);
+    // Offsets and counts whose products and sums wrap around 2^64.
+    EXPECT_NE(gltf(R"({"bufferView": 0, "byteOffset": 18446744073709551580, "componentType": 5126,
+                       "count": 3, "type": "VEC3"})",
+                   R"("POSITION": 0)")
+                  .find("accessor 0 reads past the end of its buffer view"),
+              std::string::npos);
+    EXPECT_NE(gltf(positions, R"("POSITION": 0)",
+                   R"({"buffer": 0, "byteOffset": 18446744073709551580, "byteLength": 72})")
+                  .find("buffer view 0 lies past the end of its buffer"),
+              std::string::npos);
+    EXPECT_NE(gltf(R"({"bufferView": 0, "componentType": 5126, "count": 6148914691236517206,
+                       "type": "VEC3"})",
+                   R"("POSITION": 0)")
+                  .find("more than the 16777216 the suite reads"),
+              std::string::npos);
+    // Node 0 lists node 1 twice: two copies of the mesh, and a chain of such nodes would double
+    // it at every level.
+    EXPECT_NE(gltf(positions, R"("POSITION": 0)", R"({"buffer": 0, "byteLength": 36})",
+                   R"([{"children": [1, 1]}, {"mesh": 0}])")
+                  .find("node 1 is reached twice"),
+              std::string::npos);
+
+    const fs::path deep = scratch("deep.gltf");
+    write_file(deep, R"({"asset": {"version": "2.0"}, "extras": )" + std::string(50000, '[') +
+                         std::string(50000, ']') + "}");
+    EXPECT_NE(error_of([&] { load_gltf(deep); }).find("its JSON nests deeper than 1000 levels"),
+              std::string::npos);
+}
+
 TEST(GltfLoader, BadFilesAreNamed) {
     const fs::path missing = scratch("missing.glb");
     fs::remove(missing);
