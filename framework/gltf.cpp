@@ -174,9 +174,15 @@ struct Loader {
     std::vector<bool> warned_material_uvs;
     std::vector<bool> visited; // nodes, by index
 
+    // Once each: a model of many primitives lacking normals says so once, not once a primitive.
+    void warn(const std::string& text) {
+        if (std::ranges::find(out.warnings, text) == out.warnings.end())
+            out.warnings.push_back(text);
+    }
+
     void primitive(const tinygltf::Primitive& p, const glm::mat4& transform) {
         if (p.mode != kTriangles && p.mode != -1) {
-            out.warnings.push_back("a primitive that is not triangles was skipped");
+            warn("a primitive that is not triangles was skipped");
             return;
         }
         auto attribute = [&](const char* name) {
@@ -185,7 +191,7 @@ struct Loader {
         };
         const int position = attribute("POSITION");
         if (position < 0) {
-            out.warnings.push_back("a primitive without positions was skipped");
+            warn("a primitive without positions was skipped");
             return;
         }
         const std::vector<float> pos = read_floats(model, position, 3);
@@ -221,8 +227,8 @@ struct Loader {
             for (size_t i = 0; i < count; ++i)
                 part.mesh.vertices[i].uv = {t[2 * i], t[2 * i + 1]};
         } else {
-            out.warnings.push_back("a primitive has no texture coordinates: its textures are "
-                                   "ignored");
+            warn("a primitive has no texture coordinates: its textures are "
+                 "ignored");
             if (p.material >= 0 && size_t(p.material) < out.materials.size()) {
                 MaterialData& m = out.materials[size_t(p.material)];
                 m.base_color_texture = m.metallic_roughness_texture = m.normal_texture =
@@ -267,11 +273,11 @@ struct Loader {
 
         if (normal < 0) {
             make_flat_normals(part.mesh);
-            out.warnings.push_back("a primitive has no normals: flat normals were computed");
+            warn("a primitive has no normals: flat normals were computed");
         }
         if (tangent < 0 && uv >= 0) {
             generate_tangents(part.mesh);
-            out.warnings.push_back("a primitive has no tangents: they were generated");
+            warn("a primitive has no tangents: they were generated");
         }
         if (!part.mesh.indices.empty())
             out.parts.push_back(std::move(part));

@@ -42,7 +42,8 @@ struct ModelData {
     std::vector<std::optional<ImageData>> images;
     glm::vec3 bounds_min{0.0f}, bounds_max{0.0f};
     // What the file lacked and the loader made up: flat normals where normals were missing,
-    // generated tangents, zero texture coordinates; missing textures; skipped primitives.
+    // generated tangents, zero texture coordinates; missing textures; skipped primitives. Each
+    // once, however many primitives it applies to.
     std::vector<std::string> warnings;
 };
 

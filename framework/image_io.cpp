@@ -246,6 +246,10 @@ void write_image(const fs::path& path, uint32_t width, uint32_t height,
         else if (oiio().write(temp.c_str(), path.c_str(), width, height, rgba.data(), err,
                               sizeof err))
             throw Error("cannot write " + path.string() + ": " + err);
+        // Some of OpenImageIO's writers (JPEG 2000 here) report success and write nothing.
+        std::error_code size_error;
+        if (fs::file_size(temp, size_error) == 0)
+            throw Error("cannot write " + path.string() + ": its writer wrote nothing");
         fs::rename(temp, path);
     } catch (const std::exception& e) {
         std::error_code ec;

@@ -118,6 +118,16 @@ TEST(ImageLoader, OtherFormatsRoundTrip) {
     const fs::path jpg = scratch("roundtrip.jpg");
     write_image(jpg, image.width, image.height, image.rgba);
     EXPECT_EQ(read_image(jpg).width, 4u);
+    // JPEG 2000: Debian's OpenImageIO reports success and writes nothing. Whatever a writer
+    // does, a write that returns leaves a file that reads back, and one that fails leaves none.
+    const fs::path j2k = scratch("roundtrip.j2k");
+    fs::remove(j2k);
+    const std::string why =
+        error_of([&] { write_image(j2k, image.width, image.height, image.rgba); });
+    if (why.empty())
+        EXPECT_EQ(read_image(j2k).width, 4u);
+    else
+        EXPECT_FALSE(fs::exists(j2k)) << why;
 }
 
 TEST(ImageWriter, PngIsLosslessAndWellFormed) {
@@ -315,6 +325,12 @@ TEST(GltfLoader, MissingAttributesAreMadeUpAndReported) {
     };
     EXPECT_TRUE(warned("no normals"));
     EXPECT_TRUE(warned("no texture coordinates"));
+
+    // A second primitive lacking the same: the same warnings, each still said once.
+    write_file(path, triangle_gltf(false, R"(}, {"attributes": {"POSITION": 0})"));
+    const ModelData two = load_gltf(path);
+    EXPECT_EQ(two.parts.size(), 2u);
+    EXPECT_EQ(two.warnings, model.warnings);
 }
 
 TEST(GltfLoader, MissingTextureFallsBackToTheFactor) {
