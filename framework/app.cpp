@@ -276,6 +276,8 @@ Options parse(int argc, char** argv, Params& params, VkExtent2D default_size) {
             params.set(o.sets.back());
         } else if (const SampleOption* option = params.find_option(arg)) {
             *option->value = value();
+            if (option->value->empty()) // else the sample's default file, without a word
+                throw UsageError(arg + " needs a " + option->metavar);
             o.sample_options.emplace_back(arg, *option->value);
         } else if (arg == "--present-mode") {
             o.present_mode = parse_present_mode(value());

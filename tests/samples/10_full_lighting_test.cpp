@@ -96,4 +96,8 @@ TEST(FullLighting, MissingModelIsNamed) {
     const RunResult r = run(LIT_SAMPLE_ID, {"--headless", "--model", "no-such-model.glb"});
     EXPECT_EQ(r.exit_code, 1) << r.err;
     EXPECT_NE(r.err.find("no-such-model.glb"), std::string::npos) << r.err;
+    // An empty name is a bad command line, not a quiet run of the sphere and floor.
+    const RunResult empty = run(LIT_SAMPLE_ID, {"--headless", "--model", ""});
+    EXPECT_EQ(empty.exit_code, 2) << empty.err;
+    EXPECT_NE(empty.err.find("--model needs a PATH"), std::string::npos) << empty.err;
 }
