@@ -63,7 +63,9 @@ int read_open(OIIO::ImageInput& in, LitPixels* out, char* err, size_t err_size) 
     const int channels = spec.nchannels;
     const size_t count = size_t(spec.width) * size_t(spec.height);
     std::vector<uint8_t> raw(count * size_t(channels));
-    if (!in.read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, raw.data()))
+    // A reader can return success and leave an error: libjpeg and libtiff go on past the end
+    // of a truncated file and report it only as a warning, with the rest of the image grey.
+    if (!in.read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, raw.data()) || in.has_error())
         return fail(err, err_size, in.geterror());
     auto* rgba = static_cast<uint8_t*>(std::malloc(count * 4));
     if (!rgba)

@@ -195,6 +195,17 @@ TEST(ImageLoader, BadFilesAreNamed) {
     const std::string why = error_of([&] { read_image(truncated); });
     EXPECT_NE(why.find("truncated.png"), std::string::npos) << why;
 
+    // JPEG's decoder goes on past the end of a cut file, greying the rest, and says so only as a
+    // warning: still an error here.
+    ImageData noise{64, 64, {}};
+    for (uint32_t i = 0; i < 64 * 64; ++i)
+        noise.rgba.insert(noise.rgba.end(), {uint8_t(i * 37), uint8_t(i * 11), uint8_t(i), 255});
+    const fs::path whole_jpg = scratch("whole.jpg"), cut_jpg = scratch("cut.jpg");
+    write_image(whole_jpg, noise.width, noise.height, noise.rgba);
+    const std::string jpg = read_file(whole_jpg);
+    write_file(cut_jpg, jpg.substr(0, jpg.size() * 3 / 5));
+    EXPECT_NE(error_of([&] { read_image(cut_jpg); }).find("cut.jpg"), std::string::npos);
+
     const fs::path text = scratch("notes.txt");
     write_file(text, "not an image at all\n");
     EXPECT_NE(error_of([&] { read_image(text); }).find("notes.txt"), std::string::npos);
