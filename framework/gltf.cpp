@@ -171,8 +171,7 @@ void make_flat_normals(MeshData& mesh) {
 struct Loader {
     const tinygltf::Model& model;
     ModelData& out;
-    std::vector<bool> warned_material_uvs;
-    std::vector<bool> visited; // nodes, by index
+    std::vector<bool> visited; // nodes, by index: each is met once (see node)
 
     // Once each: a model of many primitives lacking normals says so once, not once a primitive.
     void warn(const std::string& text) {
@@ -285,11 +284,10 @@ struct Loader {
 
     void node(int index, const glm::mat4& parent, int depth) {
         if (depth > 64)
-            throw Error("the node hierarchy is cyclic or too deep");
+            throw Error("the node hierarchy is more than 64 levels deep");
         const tinygltf::Node& n = model.nodes.at(size_t(index));
         // glTF's nodes form trees: a node met twice (two parents, or twice in a scene) would be
         // drawn twice, and a few levels of that multiply into more meshes than memory holds.
-        visited.resize(model.nodes.size());
         if (visited[size_t(index)])
             throw Error("node " + std::to_string(index) + " is reached twice: nodes form trees");
         visited[size_t(index)] = true;
@@ -410,8 +408,14 @@ ModelData load_gltf(const fs::path& path) {
     if (json_depth(binary ? glb_json(bytes) : bytes) > kMaxJsonDepth)
         throw Error("cannot read model " + what + ": its JSON nests deeper than " +
                     std::to_string(kMaxJsonDepth) + " levels");
-    const bool ok = binary ? gltf.LoadBinaryFromFile(&model, &err, &warn, what)
-                           : gltf.LoadASCIIFromFile(&model, &err, &warn, what);
+    // Parsed from the bytes read above; the uris it names are found beside the file.
+    const std::string base_dir = path.parent_path().string();
+    const auto length = static_cast<unsigned>(bytes.size());
+    const bool ok =
+        binary ? gltf.LoadBinaryFromMemory(&model, &err, &warn,
+                                           reinterpret_cast<const unsigned char*>(bytes.data()),
+                                           length, base_dir)
+               : gltf.LoadASCIIFromString(&model, &err, &warn, bytes.data(), length, base_dir);
     if (!ok) {
         std::string why = err.empty() ? warn : err;
         while (!why.empty() && (why.back() == '\n' || why.back() == ' '))
@@ -459,7 +463,7 @@ ModelData load_gltf(const fs::path& path) {
         out.materials.push_back(mat);
     }
 
-    Loader loader{model, out, {}, {}};
+    Loader loader{model, out, std::vector<bool>(model.nodes.size())};
     try {
         const int scene = model.defaultScene >= 0 ? model.defaultScene : 0;
         if (size_t(scene) < model.scenes.size()) {
