@@ -817,7 +817,7 @@ void serve_batch(const Options& o, const SampleInfo& info, Context& ctx, Instanc
                 request.present_mode != VK_PRESENT_MODE_FIFO_KHR)
                 throw UsageError(
                     "a request takes --output PATH, and --size, --time, --set or --frames");
-            check_writable(*request.output);
+            check_writable(*request.output, request.size.width, request.size.height);
         } catch (const std::exception& e) {
             reply_error(e.what());
             continue;
@@ -854,7 +854,7 @@ void serve_batch(const Options& o, const SampleInfo& info, Context& ctx, Instanc
 void run_headless(const Options& o, const SampleInfo& info, SampleFactory make) {
     const fs::path output = o.output.value_or(fs::path(std::string(info.id) + ".png"));
     if (!o.benchmark && !o.batch)
-        check_writable(output);
+        check_writable(output, o.size.width, o.size.height);
 
     Context ctx({.validation = o.validation, .best_practices = o.best_practices});
     Renderer renderer(ctx, {Offscreen::kColorFormat, kDepthFormat});
@@ -1104,7 +1104,7 @@ struct WindowHost : ScriptHost {
 
 void run_windowed(const Options& o, const SampleInfo& info, SampleFactory make) {
     if (o.output)
-        check_writable(*o.output);
+        check_writable(*o.output, o.size.width, o.size.height);
     const std::string title = std::string(info.id) + " - " + info.title;
     Window window(title, o.size);
     ContextOptions context_options{.validation = o.validation,

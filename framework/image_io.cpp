@@ -217,7 +217,7 @@ ImageData decode_image(std::span<const uint8_t> bytes, const std::string& name) 
     return take(pixels);
 }
 
-void check_writable(const fs::path& path) {
+void check_writable(const fs::path& path, uint32_t width, uint32_t height) {
     const fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
     std::error_code ec;
     if (fs::is_directory(path, ec))
@@ -229,13 +229,14 @@ void check_writable(const fs::path& path) {
         throw Error("cannot write " + path.string() + ": directory " + dir.string() +
                     " is not writable");
     char err[512];
-    if (!is_ppm(path) && !is_png(path) && oiio().can_write(path.c_str(), err, sizeof err))
+    if (!is_ppm(path) && !is_png(path) &&
+        oiio().can_write(path.c_str(), width, height, err, sizeof err))
         throw Error("cannot write " + path.string() + ": " + err);
 }
 
 void write_image(const fs::path& path, uint32_t width, uint32_t height,
                  const std::vector<uint8_t>& rgba) {
-    check_writable(path);
+    check_writable(path, width, height);
     const fs::path temp = path.parent_path() / ("." + path.filename().string() + ".partial");
     try {
         char err[512];
@@ -244,8 +245,13 @@ void write_image(const fs::path& path, uint32_t width, uint32_t height,
         else if (is_png(path))
             write_png(temp, width, height, rgba);
         else if (oiio().write(temp.c_str(), path.c_str(), width, height, rgba.data(), err,
-                              sizeof err))
-            throw Error("cannot write " + path.string() + ": " + err);
+                              sizeof err)) {
+            // The writer names the file it had open, which is the temporary one.
+            std::string why = err;
+            for (size_t at; (at = why.find(temp.string())) != std::string::npos;)
+                why.replace(at, temp.string().size(), path.string());
+            throw Error("cannot write " + path.string() + ": " + why);
+        }
         // Some of OpenImageIO's writers (JPEG 2000 here) report success and write nothing.
         std::error_code size_error;
         if (fs::file_size(temp, size_error) == 0)

@@ -25,9 +25,10 @@ ImageData read_image(const std::filesystem::path& path);
 // messages and, by its extension, which format to expect.
 ImageData decode_image(std::span<const uint8_t> bytes, const std::string& name);
 
-// Checks up front that `path` can be written (its directory exists, it is not a directory),
-// so a bad --output fails before any rendering; throws Error naming the problem.
-void check_writable(const std::filesystem::path& path);
+// Checks up front that `path` can be written (its directory exists, it is not a directory, its
+// format can hold a `width` x `height` image when those are known, not 0), so a bad --output
+// fails before any rendering; throws Error naming the problem.
+void check_writable(const std::filesystem::path& path, uint32_t width = 0, uint32_t height = 0);
 
 // Writes 8-bit RGBA pixels (row 0 at the top) in the format the extension names. The file is
 // written beside its final name and renamed, so a failure never leaves half a file behind.

@@ -85,6 +85,20 @@ int read_open(OIIO::ImageInput& in, LitPixels* out, char* err, size_t err_size) 
     return 0;
 }
 
+// Limits of Debian's OpenImageIO writers that the writers do not check themselves. Its GIF
+// writer crashes (a segmentation fault) on frames of more than about 2^24 pixels.
+constexpr uint64_t kGifMaxPixels = uint64_t(1) << 24;
+
+int check_size(const OIIO::ImageOutput& out, uint32_t width, uint32_t height, char* err,
+               size_t err_size) {
+    if (std::strcmp(out.format_name(), "gif") == 0 && uint64_t(width) * height > kGifMaxPixels)
+        return fail(err, err_size,
+                    "GIF output holds at most " + std::to_string(kGifMaxPixels) +
+                        " pixels (4096x4096), and this image has " +
+                        std::to_string(uint64_t(width) * height));
+    return 0;
+}
+
 } // namespace
 
 extern "C" {
@@ -105,10 +119,11 @@ int lit_oiio_read(const char* name, const uint8_t* bytes, size_t size, LitPixels
     return read_open(*in, out, err, err_size);
 }
 
-int lit_oiio_can_write(const char* format_name, char* err, size_t err_size) {
-    if (!OIIO::ImageOutput::create(format_name))
-        return fail(err, err_size, "no image format for its extension");
-    return 0;
+int lit_oiio_can_write(const char* format_name, uint32_t width, uint32_t height, char* err,
+                       size_t err_size) {
+    const auto out = OIIO::ImageOutput::create(format_name);
+    return out ? check_size(*out, width, height, err, err_size)
+               : fail(err, err_size, "no image format for its extension");
 }
 
 int lit_oiio_write(const char* path, const char* format_name, uint32_t width, uint32_t height,
@@ -116,9 +131,14 @@ int lit_oiio_write(const char* path, const char* format_name, uint32_t width, ui
     auto out = OIIO::ImageOutput::create(format_name);
     if (!out)
         return fail(err, err_size, "no image format for its extension");
-    OIIO::ImageSpec spec(int(width), int(height), 4, OIIO::TypeDesc::UINT8);
+    if (check_size(*out, width, height, err, err_size))
+        return 1;
+    // A format without alpha (Radiance HDR refuses four channels) gets the colour alone.
+    const int channels = out->supports("alpha") ? 4 : 3;
+    OIIO::ImageSpec spec(int(width), int(height), channels, OIIO::TypeDesc::UINT8);
     spec.attribute("oiio:UnassociatedAlpha", 1); // store the pixels as they are
-    if (!out->open(path, spec) || !out->write_image(OIIO::TypeDesc::UINT8, rgba) || !out->close())
+    if (!out->open(path, spec) || !out->write_image(OIIO::TypeDesc::UINT8, rgba, 4) ||
+        !out->close())
         return fail(err, err_size, out->geterror());
     return 0;
 }

@@ -16,7 +16,10 @@ struct LitPixels {
 // names its format by extension).
 int lit_oiio_read(const char* name, const uint8_t* bytes, size_t size, LitPixels* out, char* err,
                   size_t err_size);
-int lit_oiio_can_write(const char* format_name, char* err, size_t err_size);
+// Whether `format_name`'s extension names a format that can be written, at `width` x `height`
+// when those are known (not 0).
+int lit_oiio_can_write(const char* format_name, uint32_t width, uint32_t height, char* err,
+                       size_t err_size);
 // Writes RGBA8 pixels to `path` in the format `format_name`'s extension names.
 int lit_oiio_write(const char* path, const char* format_name, uint32_t width, uint32_t height,
                    const uint8_t* rgba, char* err, size_t err_size);

@@ -105,7 +105,8 @@ TEST(ImageLoader, OtherFormatsRoundTrip) {
     ImageData image{4, 2, {}};
     for (int i = 0; i < 8; ++i)
         image.rgba.insert(image.rgba.end(), {uint8_t(i * 30), uint8_t(255 - i * 30), 128, 255});
-    for (const char* ext : {".tif", ".exr", ".png"}) {
+    // Radiance HDR holds no alpha: the colour alone is written, and reads back opaque.
+    for (const char* ext : {".tif", ".exr", ".png", ".hdr"}) {
         const fs::path path = scratch(std::string("roundtrip") + ext);
         write_image(path, image.width, image.height, image.rgba);
         const ImageData back = read_image(path);
@@ -128,6 +129,35 @@ TEST(ImageLoader, OtherFormatsRoundTrip) {
         EXPECT_EQ(read_image(j2k).width, 4u);
     else
         EXPECT_FALSE(fs::exists(j2k)) << why;
+}
+
+TEST(ImageWriter, WhatAFormatCannotHoldIsNamedAndLeavesNoFile) {
+    struct Case {
+        const char* name;
+        uint32_t width, height;
+        const char* why; // in the message
+    };
+    // WebP's sides end at 16383; OpenImageIO's GIF writer crashes past 2^24 pixels.
+    for (const Case& c : {Case{"wide.webp", 16384, 1, "WebP"},
+                          Case{"large.gif", 4097, 4096, "GIF output holds at most 16777216"}}) {
+        const fs::path path = scratch(c.name);
+        fs::remove(path);
+        const std::string why = error_of([&] {
+            write_image(path, c.width, c.height,
+                        std::vector<uint8_t>(size_t(c.width) * c.height * 4, 200));
+        });
+        EXPECT_NE(why.find("cannot write " + path.string() + ": "), std::string::npos) << why;
+        EXPECT_NE(why.find(c.why), std::string::npos) << why;
+        EXPECT_EQ(why.find(".partial"), std::string::npos) << "names the temporary file: " << why;
+        EXPECT_FALSE(fs::exists(path)) << c.name;
+        EXPECT_FALSE(fs::exists(path.parent_path() / ("." + std::string(c.name) + ".partial")));
+    }
+    // Known before rendering, from the size alone.
+    EXPECT_NE(error_of([] {
+                  check_writable(scratch("early.gif"), 8192, 8192);
+              }).find("GIF output holds at most"),
+              std::string::npos);
+    EXPECT_EQ(error_of([] { check_writable(scratch("early.gif"), 4096, 4096); }), "");
 }
 
 TEST(ImageWriter, PngIsLosslessAndWellFormed) {
