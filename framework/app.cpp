@@ -759,6 +759,8 @@ std::optional<std::string> read_line() {
         line += char(c);
     if (c == EOF && (line.empty() || g_stop))
         return std::nullopt;
+    if (!line.empty() && line.back() == '\r') // a request file with Windows line ends
+        line.pop_back();
     return line;
 }
 
@@ -800,6 +802,10 @@ void serve_batch(const Options& o, const SampleInfo& info, Context& ctx, Instanc
 
         Options request;
         try {
+            // The arguments become C strings, which would end at the NUL.
+            for (const std::string& a : args)
+                if (a.find('\0') != std::string::npos)
+                    throw UsageError("a request line holds a NUL byte");
             for (const std::string& assignment : initial_values)
                 instance.params.set(assignment);
             sample.camera = initial_camera;

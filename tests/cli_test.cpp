@@ -298,22 +298,25 @@ TEST(Batch, BadRequestIsAnsweredAndTheNextOneRenders) {
                                         {"--size", "64x48"},
                                         {"--output", (dir / "b.ppm").string(), "--stats"},
                                         {"--output", "/nonexistent-dir/c.ppm"},
-                                        {"--output", good, "--size", "64x48"}});
+                                        {"--output", (dir / std::string("d\0.ppm", 6)).string()},
+                                        // Windows line ends, the blank line too
+                                        {"--output\r", good + "\r", "--size\r", "64x48\r", "\r"}});
     EXPECT_EQ(r.exit_code, 0) << r.command << "\n" << r.err;
     std::istringstream replies(r.out);
     std::vector<std::string> lines;
     for (std::string line; std::getline(replies, line);)
         lines.push_back(line);
-    ASSERT_EQ(lines.size(), 5u) << r.out;
+    ASSERT_EQ(lines.size(), 6u) << r.out;
     EXPECT_EQ(lines[0].rfind("error: ", 0), 0u) << lines[0];
     EXPECT_NE(lines[0].find("bogus"), std::string::npos) << lines[0];
     for (int i : {1, 2})
         EXPECT_EQ(lines[size_t(i)].rfind("error: a request takes --output PATH", 0), 0u)
             << lines[size_t(i)];
     EXPECT_NE(lines[3].find("/nonexistent-dir"), std::string::npos) << lines[3];
-    EXPECT_EQ(lines[4], "done " + good + " validation_messages=0");
+    EXPECT_EQ(lines[4], "error: a request line holds a NUL byte");
+    EXPECT_EQ(lines[5], "done " + good + " validation_messages=0");
     EXPECT_TRUE(fs::exists(good));
-    EXPECT_FALSE(fs::exists(dir / "a.ppm") || fs::exists(dir / "b.ppm"));
+    EXPECT_FALSE(fs::exists(dir / "a.ppm") || fs::exists(dir / "b.ppm") || fs::exists(dir / "d"));
 }
 
 TEST(Batch, TakesNoOptionsOfAWholeRun) {
