@@ -27,6 +27,7 @@ bool parse_count(std::string_view text, uint64_t& out) {
 
 std::vector<ScriptStep> parse_script(const std::string& text) {
     std::vector<ScriptStep> steps;
+    bool hidden = false; // by a 'hide' step not yet undone by 'show'
     size_t begin = 0;
     while (begin <= text.size()) {
         size_t end = text.find(';', begin);
@@ -104,6 +105,12 @@ std::vector<ScriptStep> parse_script(const std::string& text) {
             throw bad("unknown step (frames, size, hide, show, key, drag, scroll, ui, ui-state, "
                       "close)");
         }
+        // A hidden window presents no frames and gets no new swapchain, so these would wait
+        // until the step's time runs out.
+        if (hidden && (s.kind == ScriptStep::Kind::Frames || s.kind == ScriptStep::Kind::Size))
+            throw bad("the window is hidden by an earlier 'hide'; 'show' it first");
+        if (s.kind == ScriptStep::Kind::Hide || s.kind == ScriptStep::Kind::Show)
+            hidden = s.kind == ScriptStep::Kind::Hide;
         steps.push_back(std::move(s));
     }
     return steps;

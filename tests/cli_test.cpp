@@ -95,6 +95,9 @@ TEST(CommandLine, BadOptionsAreUsageErrors) {
     expect_usage_error({"--script", "key NoSuchKey"}, "NoSuchKey");
     expect_usage_error({"--script", "ui nope=1"}, "nope");
     expect_usage_error({"--script", "ui spin=99"}, "out of range");
+    expect_usage_error({"--script", "hide; key R; frames 2"}, "'frames 2': the window is hidden");
+    expect_usage_error({"--script", "hide; size 64x48; show"},
+                       "'size 64x48': the window is hidden");
     expect_usage_error({"--headless", "--script", "frames 1"}, "--script");
 }
 
