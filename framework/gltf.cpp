@@ -1,5 +1,6 @@
 #include "gltf.hpp"
 
+#include "paths.hpp"
 #include "vk.hpp"
 
 #include <algorithm>
@@ -378,28 +379,18 @@ std::string_view glb_json(std::string_view glb) {
 
 ModelData load_gltf(const fs::path& path) {
     const std::string what = path.string();
-    std::error_code ec;
-    if (!fs::exists(path, ec))
-        throw Error("cannot read model " + what + ": no such file");
-    if (fs::is_directory(path, ec))
-        throw Error("cannot read model " + what + ": it is a directory");
-    if (!fs::is_regular_file(path, ec)) // a FIFO or a device: reading it could block for ever
-        throw Error("cannot read model " + what + ": it is not a regular file");
-    if (fs::file_size(path, ec) == 0)
-        throw Error("cannot read model " + what + ": the file is empty");
+    if (const std::optional<std::string> why = why_unreadable(path))
+        throw Error("cannot read model " + what + ": " + *why);
 
     tinygltf::TinyGLTF gltf;
     gltf.SetImageLoader(decode, nullptr);
-    // The same for the files the model's uris name: anything but a regular file is missing.
-    gltf.SetFsCallbacks({.FileExists =
-                             [](const std::string& name, void*) {
-                                 std::error_code error;
-                                 return fs::is_regular_file(name, error);
-                             },
-                         .ExpandFilePath = tinygltf::ExpandFilePath,
-                         .ReadWholeFile = tinygltf::ReadWholeFile,
-                         .WriteWholeFile = tinygltf::WriteWholeFile,
-                         .user_data = nullptr});
+    // The same for the files the model's uris name: one that cannot be read is missing.
+    gltf.SetFsCallbacks(
+        {.FileExists = [](const std::string& name, void*) { return !why_unreadable(name); },
+         .ExpandFilePath = tinygltf::ExpandFilePath,
+         .ReadWholeFile = tinygltf::ReadWholeFile,
+         .WriteWholeFile = tinygltf::WriteWholeFile,
+         .user_data = nullptr});
     tinygltf::Model model;
     std::string err, warn;
     std::ifstream in(path, std::ios::binary);
@@ -430,9 +421,10 @@ ModelData load_gltf(const fs::path& path) {
     for (const tinygltf::Image& image : model.images) {
         if (image.image.empty()) {
             out.images.emplace_back();
-            out.warnings.push_back("texture " + image.uri +
-                                   " is missing: its map is replaced "
-                                   "by its material factor");
+            const std::optional<std::string> why = why_unreadable(path.parent_path() / image.uri);
+            out.warnings.push_back("texture " + image.uri + " cannot be read (" +
+                                   why.value_or("no such file") +
+                                   "): its map is replaced by its material factor");
         } else {
             out.images.push_back(
                 ImageData{uint32_t(image.width), uint32_t(image.height), image.image});

@@ -181,15 +181,8 @@ ImageData take(const LitPixels& pixels) {
 
 ImageData read_image(const fs::path& path) {
     const std::string what = path.string();
-    std::error_code ec;
-    if (!fs::exists(path, ec))
-        throw Error("cannot read " + what + ": no such file");
-    if (fs::is_directory(path, ec))
-        throw Error("cannot read " + what + ": it is a directory");
-    if (!fs::is_regular_file(path, ec)) // a FIFO or a device: reading it could block for ever
-        throw Error("cannot read " + what + ": it is not a regular file");
-    if (fs::file_size(path, ec) == 0)
-        throw Error("cannot read " + what + ": the file is empty");
+    if (const std::optional<std::string> why = why_unreadable(path))
+        throw Error("cannot read " + what + ": " + *why);
     if (is_ppm(path))
         return read_ppm(path);
     {

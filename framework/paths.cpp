@@ -1,5 +1,7 @@
 #include "paths.hpp"
 
+#include <system_error>
+
 namespace lit {
 
 std::filesystem::path build_dir() {
@@ -17,6 +19,23 @@ std::filesystem::path asset_dir() {
 }
 std::filesystem::path module_dir() {
     return build_dir() / "lib";
+}
+
+std::optional<std::string> why_unreadable(const std::filesystem::path& path) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::file_status status = fs::status(path, ec);
+    if (status.type() == fs::file_type::not_found)
+        return "no such file";
+    if (ec)
+        return ec.message();
+    if (status.type() == fs::file_type::directory)
+        return "it is a directory";
+    if (status.type() != fs::file_type::regular)
+        return "it is not a regular file";
+    if (fs::file_size(path, ec) == 0)
+        return ec ? ec.message() : "the file is empty";
+    return std::nullopt;
 }
 
 } // namespace lit

@@ -505,6 +505,28 @@ TEST(GltfLoader, BadFilesAreNamed) {
     const fs::path empty = scratch("empty.glb");
     write_file(empty, "");
     EXPECT_NE(error_of([&] { load_gltf(empty); }).find("empty"), std::string::npos);
+
+    // A link to itself: what the system says, not "no such file".
+    const fs::path loop = scratch("loop.glb");
+    fs::remove(loop);
+    fs::create_symlink(loop.filename(), loop);
+    why = error_of([&] { load_gltf(loop); });
+    EXPECT_NE(why.find("loop.glb: Too many levels of symbolic links"), std::string::npos) << why;
+    EXPECT_NE(error_of([&] { read_image(loop); }).find("Too many levels"), std::string::npos);
+}
+
+TEST(GltfLoader, UnreadableTextureIsReportedWithWhy) {
+    const fs::path path = scratch("texture_dir.gltf");
+    fs::create_directories(scratch("a_directory.png"));
+    write_file(path, triangle_gltf(true, R"(, "material": 0)",
+                                   R"(, "materials": [{"pbrMetallicRoughness":
+                                          {"baseColorTexture": {"index": 0}}}],
+                                      "textures": [{"source": 0}],
+                                      "images": [{"uri": "a_directory.png"}])"));
+    const ModelData model = load_gltf(path);
+    ASSERT_FALSE(model.warnings.empty());
+    EXPECT_EQ(model.warnings[0], "texture a_directory.png cannot be read (it is a directory): "
+                                 "its map is replaced by its material factor");
 }
 
 TEST(Tangents, GeneratedTangentsMatchTheGeneratorsOwn) {

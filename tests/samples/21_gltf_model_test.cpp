@@ -368,7 +368,7 @@ TEST(GltfModel, NoTextureCoordinatesRendersWithoutMaps) {
 
 TEST(GltfModel, MissingTextureFileFallsBackToItsFactor) {
     expect_fallback("missing-texture", {.texture = "no_such_map.png"},
-                    "texture no_such_map.png is missing", false);
+                    "texture no_such_map.png cannot be read (no such file)", false);
 }
 
 // The file is named on the one line of the error, and the run ends with exit 1.
