@@ -235,6 +235,9 @@ struct Loader {
                     m.occlusion_texture = -1;
             }
         }
+        // A mirroring transform turns the winding around, and the bitangent: cross(N, T) of the
+        // transformed N and T points the other way from the transformed bitangent.
+        const bool mirrored = glm::determinant(glm::mat3(transform)) < 0;
         const int tangent = normal >= 0 && uv >= 0 ? attribute("TANGENT") : -1;
         if (tangent >= 0) {
             const std::vector<float> t = read_attribute("TANGENT", tangent, 4);
@@ -242,7 +245,7 @@ struct Loader {
                 part.mesh.vertices[i].tangent =
                     glm::vec4(glm::normalize(glm::mat3(transform) *
                                              glm::vec3(t[4 * i], t[4 * i + 1], t[4 * i + 2])),
-                              t[4 * i + 3] < 0 ? -1.0f : 1.0f);
+                              (t[4 * i + 3] < 0) != mirrored ? -1.0f : 1.0f);
         }
         const int color = attribute("COLOR_0");
         if (color >= 0) {
@@ -266,8 +269,8 @@ struct Loader {
                 part.mesh.indices.push_back(i);
         }
         part.mesh.indices.resize(part.mesh.indices.size() / 3 * 3);
-        // A mirroring transform turns the winding around; undo it so front faces stay CCW.
-        if (glm::determinant(glm::mat3(transform)) < 0)
+        // Front faces stay counter-clockwise.
+        if (mirrored)
             for (size_t t = 0; t < part.mesh.indices.size(); t += 3)
                 std::swap(part.mesh.indices[t + 1], part.mesh.indices[t + 2]);
 

@@ -307,6 +307,29 @@ TEST(GltfLoader, TextFormatRoundTrips) {
     EXPECT_NEAR(model.bounds_min.y, -0.3f, 1e-5f);
 }
 
+// Under a mirroring node (x scaled by -1) the file's tangents, transformed, must give the frame
+// that tangents made from the mirrored geometry give: the bitangent flips with the mirror.
+TEST(GltfLoader, MirroredNodeKeepsTheTangentFrame) {
+    const fs::path path = scratch("mirrored.gltf");
+    save_gltf(path, make_plane(1.0f, 2), "plane");
+    std::string json = read_file(path);
+    const size_t at = json.find(R"("mesh": 0,)");
+    ASSERT_NE(at, std::string::npos) << json;
+    json.insert(at, R"("scale": [-1, 1, 1], )");
+    write_file(path, json);
+    const ModelData model = load_gltf(path);
+    ASSERT_EQ(model.parts.size(), 1u);
+    const MeshData& loaded = model.parts[0].mesh;
+    MeshData made = loaded;
+    generate_tangents(made);
+    ASSERT_EQ(made.vertices.size(), loaded.vertices.size());
+    for (size_t i = 0; i < loaded.vertices.size(); ++i) {
+        const glm::vec4 t = loaded.vertices[i].tangent, u = made.vertices[i].tangent;
+        EXPECT_NEAR(glm::dot(glm::vec3(t), glm::vec3(u)), 1.0f, 1e-4f) << "vertex " << i;
+        EXPECT_EQ(t.w, u.w) << "vertex " << i << ": the bitangent is flipped";
+    }
+}
+
 // A material saved with its maps comes back with the same factors and pixels: as files beside a
 // .gltf (with its buffer in a .bin), and as bytes inside a .glb.
 TEST(GltfLoader, MaterialsRoundTripInBothForms) {
