@@ -26,6 +26,7 @@ void main() {
     if (kNormals != 0)
         N = mapped_normal(N, v_tangent, texture(normal_map, v_uv).rgb, kNormals == 2);
     // docs:end normal
+    // The colour map is the surface's colour: its ambient and diffuse material per texel.
     vec3 color = texture(color_map, v_uv).rgb;
-    out_color = vec4(lighting_with_maps(scene, v_position, N, vec3(1.0), color, vec3(1.0)), 1.0);
+    out_color = vec4(lighting_with_maps(scene, v_position, N, color, color, vec3(1.0)), 1.0);
 }

@@ -25,6 +25,6 @@ void main() {
     // specular_material per texel: the map says how much of it each texel has (glaze 1, grout
     // 0), so the highlight appears only where the surface is shiny.
     vec3 shine = kSpecularMap != 0 ? texture(specular_map, v_uv).rrr : vec3(1.0);
-    out_color = vec4(lighting_with_maps(scene, v_position, N, vec3(1.0), color, shine), 1.0);
+    out_color = vec4(lighting_with_maps(scene, v_position, N, color, color, shine), 1.0);
     // docs:end specular
 }

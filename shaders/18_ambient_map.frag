@@ -27,6 +27,6 @@ void main() {
     // ambient_material per texel: how much of the light scattered around the scene reaches
     // each texel (less deep in the grout), which no direction-free ambient term can know.
     vec3 exposure = kAmbientMap != 0 ? texture(ambient_map, v_uv).rrr : vec3(1.0);
-    out_color = vec4(lighting_with_maps(scene, v_position, N, exposure, color, shine), 1.0);
+    out_color = vec4(lighting_with_maps(scene, v_position, N, exposure * color, color, shine), 1.0);
     // docs:end ambient
 }

@@ -31,7 +31,7 @@ void main() {
     vec3 N = mapped_normal(normalize(v_normal), v_tangent, n * 0.5 + 0.5, false);
     // docs:end normal
     // docs:begin materials
-    // Base colour: the diffuse material per texel (the texture is sRGB, so this is linear).
+    // Base colour: the surface's colour, its ambient and diffuse material per texel.
     vec3 base = texture(base_color_map, v_uv).rgb * material.base_color.rgb;
     // Roughness (green) as the specular map: a smooth texel has all of specular_material, a
     // fully rough one none. Blinn-Phong has no metals, so metalness (blue) is not used.
@@ -41,6 +41,6 @@ void main() {
     // Occlusion (red) as the ambient map, weakened by glTF's strength: 1 + s (texel - 1).
     float occlusion = 1.0 + material.factors.w * material.use_maps.z *
                                 (texture(occlusion_map, v_uv).r - 1.0);
-    out_color = vec4(lighting_with_maps(scene, v_position, N, vec3(occlusion), base, shine), 1.0);
+    out_color = vec4(lighting_with_maps(scene, v_position, N, occlusion * base, base, shine), 1.0);
     // docs:end materials
 }

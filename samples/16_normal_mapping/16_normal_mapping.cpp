@@ -49,11 +49,9 @@ public:
         const lit::Context& ctx = renderer.context();
         // docs:begin maps
         // The normal map is computed once from the height map (the bundled one, or --height-map)
-        // by 15's compute shader; the colour map is authored in sRGB, so sampling it returns
-        // linear values for the lighting.
+        // by 15's compute shader; the colour map is used as stored, as in 12.
         normal_ = normal_map_options_.make(ctx, maps::kStrength);
-        color_ = lit::make_texture(ctx, lit::read_image(lit::asset_dir() / maps::kColorMap),
-                                   {.srgb = true});
+        color_ = lit::make_texture(ctx, lit::read_image(lit::asset_dir() / maps::kColorMap));
         // docs:end maps
         sampler_ = lit::make_sampler(ctx);
         normal_sampler_ = lit::make_sampler(ctx, maps::kNormalSampler);

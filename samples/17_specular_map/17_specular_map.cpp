@@ -35,10 +35,8 @@ public:
     void setup(lit::Renderer& renderer) override {
         const lit::Context& ctx = renderer.context();
         normal_ = normal_map_options_.make(ctx, maps::kStrength);
-        color_ = lit::make_texture(ctx, lit::read_image(lit::asset_dir() / maps::kColorMap),
-                                   {.srgb = true});
+        color_ = lit::make_texture(ctx, lit::read_image(lit::asset_dir() / maps::kColorMap));
         // docs:begin maps
-        // A data map, not a colour: its values are used as they are stored (no sRGB).
         specular_ = lit::make_texture(ctx, lit::read_image(lit::asset_dir() / maps::kSpecularMap));
         sampler_ = lit::make_sampler(ctx);
         normal_sampler_ = lit::make_sampler(ctx, maps::kNormalSampler);

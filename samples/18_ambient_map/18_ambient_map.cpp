@@ -5,7 +5,8 @@
 //   The ambient term has no direction, so on its own it lights every point alike; the map
 //   darkens the grout, which the tiles around it shade from light arriving from most
 //   directions. Switch the diffuse and specular terms off (2, 3) to see the ambient term alone:
-//   the map times ambient_light times ambient_material. M switches the map off to compare.
+//   the map times ambient_light times the colour map times ambient_material. M switches the
+//   map off to compare.
 // See also: shaders/18_ambient_map.frag, 17_specular_map, 21 (all maps on a model),
 //   docs/18_ambient_map.md.
 #include "app.hpp"
@@ -37,9 +38,7 @@ public:
     void setup(lit::Renderer& renderer) override {
         const lit::Context& ctx = renderer.context();
         normal_ = normal_map_options_.make(ctx, maps::kStrength);
-        color_ = lit::make_texture(ctx, lit::read_image(lit::asset_dir() / maps::kColorMap),
-                                   {.srgb = true});
-        // A data map, not a colour: its values are used as they are stored (no sRGB).
+        color_ = lit::make_texture(ctx, lit::read_image(lit::asset_dir() / maps::kColorMap));
         specular_ = lit::make_texture(ctx, lit::read_image(lit::asset_dir() / maps::kSpecularMap));
         // docs:begin maps
         ambient_ = lit::make_texture(ctx, lit::read_image(lit::asset_dir() / maps::kAmbientMap));

@@ -89,18 +89,17 @@ public:
                         {LIT_BINDING_MODEL_MATERIAL, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, fragment,
                          sizeof(lit::gpu::ModelMaterial)}}),
                    {}};
-            // Only the base colour is authored in sRGB; the other maps are data.
+            // Every map is used as stored, the base colour too (see the README).
             p.sets.write_image(LIT_BINDING_COLOR_MAP,
-                               map(ctx, data, material.base_color_texture, true, white_), sampler_,
+                               map(ctx, data, material.base_color_texture, white_), sampler_,
                                layout);
             p.sets.write_image(LIT_BINDING_NORMAL_MAP,
-                               map(ctx, data, material.normal_texture, false, flat_), sampler_,
-                               layout);
+                               map(ctx, data, material.normal_texture, flat_), sampler_, layout);
             p.sets.write_image(LIT_BINDING_SPECULAR_MAP,
-                               map(ctx, data, material.metallic_roughness_texture, false, white_),
+                               map(ctx, data, material.metallic_roughness_texture, white_),
                                sampler_, layout);
             p.sets.write_image(LIT_BINDING_AMBIENT_MAP,
-                               map(ctx, data, material.occlusion_texture, false, white_), sampler_,
+                               map(ctx, data, material.occlusion_texture, white_), sampler_,
                                layout);
             p.factors.base_color = material.base_color;
             p.factors.factors = {material.roughness, material.metallic,
@@ -138,14 +137,14 @@ private:
         lit::gpu::ModelMaterial factors;
     };
 
-    // The texture of image `index` (uploaded once per colour space), or `fallback` for none.
-    VkImageView map(const lit::Context& ctx, const lit::ModelData& data, int index, bool srgb,
+    // The texture of image `index` (uploaded once), or `fallback` for none.
+    VkImageView map(const lit::Context& ctx, const lit::ModelData& data, int index,
                     const lit::Image& fallback) {
         if (index < 0 || !data.images[size_t(index)])
             return fallback.view;
-        auto [it, added] = textures_.try_emplace({index, srgb});
+        auto [it, added] = textures_.try_emplace(index);
         if (added)
-            it->second = lit::make_texture(ctx, *data.images[size_t(index)], {.srgb = srgb});
+            it->second = lit::make_texture(ctx, *data.images[size_t(index)]);
         return it->second.view;
     }
 
@@ -157,7 +156,7 @@ private:
     model::Frame frame_{};
     lit::UniqueSampler sampler_;
     lit::Image white_, flat_;
-    std::map<std::pair<int, bool>, lit::Image> textures_;
+    std::map<int, lit::Image> textures_;
     std::vector<Part> parts_;
     lit::Pipeline pipeline_;
 };

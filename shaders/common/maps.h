@@ -3,7 +3,7 @@
 #ifndef LIT_MAPS_H
 #define LIT_MAPS_H
 
-#define LIT_BINDING_COLOR_MAP 0    // diffuse_material per texel (sRGB)
+#define LIT_BINDING_COLOR_MAP 0    // the surface's colour: ambient and diffuse material per texel
 #define LIT_BINDING_NORMAL_MAP 1   // tangent-space normals, map = n / 2 + 0.5
 #define LIT_BINDING_SPECULAR_MAP 2 // how much of specular_material each texel has
 #define LIT_BINDING_AMBIENT_MAP 3  // how much ambient light reaches each texel

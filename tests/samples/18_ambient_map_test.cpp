@@ -17,6 +17,7 @@ const std::vector<std::string> kAmbientOnly =
 oracle::Expected expect_ambient(const img::Image& frame, const PointLight& light,
                                 const Material& material, bool ambient_map) {
     auto m = std::make_shared<Maps>();
+    m->color = color_map(); // the surface's colour scales the ambient term too
     if (ambient_map)
         m->ambient = data_map(maps::kAmbientMap);
     static const MeshData plane = maps::plane();

@@ -30,7 +30,7 @@ fs::path asset(const std::string& name) {
 }
 
 // What the oracle knows of one material: its factors and its maps, each sampled as the sample
-// uploads it (mip-mapped, linear, repeat; sRGB for the base colour only).
+// uploads it (mip-mapped, linear, repeat, used as stored).
 struct OracleMaterial {
     MaterialData factors;
     std::optional<oracle::CpuTexture> base_color, normal, metallic_roughness, occlusion;
@@ -46,15 +46,15 @@ std::vector<OracleMaterial> materials_of(const ModelData& data) {
         OracleMaterial m;
         if (part.material >= 0)
             m.factors = data.materials[size_t(part.material)];
-        auto texture = [&](int index, bool srgb) -> std::optional<oracle::CpuTexture> {
+        auto texture = [&](int index) -> std::optional<oracle::CpuTexture> {
             if (index < 0 || !data.images[size_t(index)])
                 return std::nullopt;
-            return oracle::CpuTexture(*data.images[size_t(index)], true, srgb);
+            return oracle::CpuTexture(*data.images[size_t(index)], true, false);
         };
-        m.base_color = texture(m.factors.base_color_texture, true);
-        m.normal = texture(m.factors.normal_texture, false);
-        m.metallic_roughness = texture(m.factors.metallic_roughness_texture, false);
-        m.occlusion = texture(m.factors.occlusion_texture, false);
+        m.base_color = texture(m.factors.base_color_texture);
+        m.normal = texture(m.factors.normal_texture);
+        m.metallic_roughness = texture(m.factors.metallic_roughness_texture);
+        m.occlusion = texture(m.factors.occlusion_texture);
         out.push_back(std::move(m));
     }
     return out;
@@ -83,7 +83,10 @@ oracle::Shader gltf_equation(const oracle::Light& light, const oracle::Material&
             lit_surface.normal = glm::normalize(n.x * T + n.y * B + n.z * N);
         }
         oracle::Material texel = material;
-        texel.diffuse *= glm::vec3(sample(m.base_color)) * glm::vec3(m.factors.base_color);
+        // The base colour is the surface's colour: ambient and diffuse.
+        const glm::vec3 base = glm::vec3(sample(m.base_color)) * glm::vec3(m.factors.base_color);
+        texel.ambient *= base;
+        texel.diffuse *= base;
         const float roughness =
             m.factors.roughness * (on.specular ? sample(m.metallic_roughness).g : 1.0f);
         texel.specular *= 1.0f - roughness;
@@ -118,6 +121,12 @@ const ModelData& bundled() {
 // The bundled model's box: the mesh the generator writes is the unit-radius rounded cube.
 const glm::vec3 kLo{-1.0f}, kHi{1.0f};
 
+// The share of the fully lit model's pixels that must agree within 2/255. The base colour scales
+// the ambient and the diffuse term, so along the grout's texel-sharp edges, where lavapipe's
+// filtering and the oracle's differ a little, the two differences add up: about 0.6% of the
+// pixels are 3-8/255 out (0.4% when only the diffuse term had the colour).
+constexpr double kLitFraction = 0.99;
+
 // Interior object pixels where frame and the oracle's other frame differ by more than 4/255:
 // how much a map shows.
 size_t differing(const img::Image& frame, const oracle::Expected& other) {
@@ -135,7 +144,7 @@ TEST(GltfModel, BundledModelAgreesWithTheOracle) {
     const img::Image frame = render(LIT_SAMPLE_ID, "default", {}, kSize);
     ASSERT_FALSE(frame.empty());
     oracle::expect_agreement(frame, expect_model(frame, bundled(), kLo, kHi), "default",
-                             artifact_dir(LIT_SAMPLE_ID));
+                             artifact_dir(LIT_SAMPLE_ID), 2, kLitFraction);
     // The normal map must show: lit with the geometric normal, the oracle differs widely.
     EXPECT_GT(differing(frame, expect_model(frame, bundled(), kLo, kHi, {}, {.normal = false})),
               2000u);
@@ -229,7 +238,7 @@ TEST(GltfModel, MovedAndScaledModelIsFramedTheSame) {
     const ModelData data = load_gltf(path);
     oracle::expect_agreement(frame,
                              expect_model(frame, data, kLo * scale + offset, kHi * scale + offset),
-                             "scaled", artifact_dir(LIT_SAMPLE_ID));
+                             "scaled", artifact_dir(LIT_SAMPLE_ID), 2, kLitFraction);
     const img::Image original = render(LIT_SAMPLE_ID, "default", {}, kSize);
     const img::DiffReport d = img::diff(frame, original, 2);
     EXPECT_LT(d.over_tolerance, size_t(frame.width * frame.height) / 200) << d.describe();

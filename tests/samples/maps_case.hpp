@@ -83,7 +83,7 @@ struct Maps {
 };
 
 inline oracle::CpuTexture color_map() {
-    return {read_asset(maps::kColorMap), true, true};
+    return {read_asset(maps::kColorMap), true, false};
 }
 inline oracle::CpuTexture data_map(const std::string& name) {
     return {read_asset(name), true, false};
@@ -114,7 +114,8 @@ inline oracle::Shader equation_with_maps(const oracle::Light& light, const oracl
         if (maps->normal)
             lit_surface.normal = mapped_normal(s, sample(maps->normal), maps->green_down);
         oracle::Material texel_material = m;
-        texel_material.ambient *= glm::vec3(sample(maps->ambient).r);
+        // The colour map is the surface's colour: ambient and diffuse.
+        texel_material.ambient *= glm::vec3(sample(maps->ambient).r) * sample(maps->color);
         texel_material.diffuse *= sample(maps->color);
         texel_material.specular *= glm::vec3(sample(maps->specular).r);
         return oracle::lighting(light, texel_material, terms, lit_surface, eye);
