@@ -28,7 +28,8 @@ oracle::Expected expect_panel(const img::Image& frame, uint32_t panel, oracle::S
 }
 
 // Cel shading from its definition: the diffuse cosine rounded up to 1/bands steps, and a
-// highlight that is all or nothing (on where Blinn-Phong's factor exceeds one half).
+// highlight that is all or nothing (on where Blinn-Phong's factor exceeds one half); both
+// attenuated as the lecture's diffuse and specular terms are.
 oracle::Shader toon(const oracle::Light& l, const oracle::Material& m, glm::vec3 eye, int bands) {
     return [=](const oracle::Surface& s) {
         const glm::vec3 L = oracle::to_light(l, s), V = glm::normalize(eye - s.position);
@@ -36,17 +37,20 @@ oracle::Shader toon(const oracle::Light& l, const oracle::Material& m, glm::vec3
         const float level = std::ceil(NL * float(bands)) / float(bands);
         const float hn = std::max(glm::dot(glm::normalize(L + V), s.normal), 0.0f);
         const float spec = NL > 0 && std::pow(hn, m.shininess) > 0.5f ? 1.0f : 0.0f;
-        return l.ambient * m.ambient + level * l.diffuse * m.diffuse +
-               spec * l.specular * m.specular;
+        return l.ambient * m.ambient +
+               oracle::attenuation(l, oracle::light_distance(l, s)) *
+                   (level * l.diffuse * m.diffuse + spec * l.specular * m.specular);
     };
 }
 
-// Half-Lambert: (L.N / 2 + 1/2)^2 in place of max(L.N, 0); the specular term unchanged.
+// Half-Lambert: (L.N / 2 + 1/2)^2 in place of max(L.N, 0); the specular term and the
+// attenuation unchanged.
 oracle::Shader half_lambert(const oracle::Light& l, const oracle::Material& m, glm::vec3 eye) {
     return [=](const oracle::Surface& s) {
         const float wrap = glm::dot(s.normal, oracle::to_light(l, s)) * 0.5f + 0.5f;
-        return l.ambient * m.ambient + wrap * wrap * l.diffuse * m.diffuse +
-               oracle::specular_term(l, m, s, eye);
+        return l.ambient * m.ambient +
+               oracle::attenuation(l, oracle::light_distance(l, s)) *
+                   (wrap * wrap * l.diffuse * m.diffuse + oracle::specular_term(l, m, s, eye));
     };
 }
 
@@ -176,4 +180,9 @@ TEST(ProgrammableLighting, SharpHighlightWithAttenuation) {
     oracle::expect_agreement(
         frame, expect_panel(frame, programmable::PerVertex, oracle::Shading::PerVertex, equation),
         "sharp-per-vertex", artifacts);
+    oracle::expect_agreement(
+        frame,
+        expect_panel(frame, programmable::Custom, oracle::Shading::PerPixel,
+                     toon(to_oracle(l), to_oracle(m), camera.eye(), programmable::kBands)),
+        "sharp-toon", artifacts);
 }
