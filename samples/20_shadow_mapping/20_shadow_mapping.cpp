@@ -9,7 +9,8 @@
 //   floor breaks into stripes of false shadow ("acne"), since the map holds one depth per texel
 //   and a sloped surface is deeper than that a little way across each texel. The slope-scaled
 //   bias pushes the stored depth back by as much as the surface slopes; far too much
-//   (depth_bias_slope=150) and the shadow comes loose from the cube's foot ("peter-panning").
+//   (depth_bias_slope=150) and shadows shrink away from where objects meet the floor, the
+//   cube's entirely ("peter-panning").
 //   shadow_map_size=64 shows the map's texels as a staircase; pcf_radius softens it.
 // See also: shaders/20_shadow_depth.vert, shaders/20_shadow_mapping.frag,
 //   10_full_lighting (the same equation, no shadows), docs/20_shadow_mapping.md.
