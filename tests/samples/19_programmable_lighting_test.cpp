@@ -137,7 +137,7 @@ TEST(ProgrammableLighting, PerPixelMatchesWherePerVertexCannot) {
 
 TEST(ProgrammableLighting, HalfLambertWrapsPastTheTerminator) {
     PointLight l = lighting::light();
-    l.position = {3.5f, 0.5f, -2.0f}; // from behind: much of the visible side faces away
+    l.position = {3.5f, 0.5f, -2.0f}; // side on: half the visible side faces away
     const img::Image frame =
         render_case("half-lambert", set("equation", 1.0f) + set("light_position", l.position));
     ASSERT_FALSE(frame.empty());
