@@ -25,7 +25,8 @@ void main() {
     // docs:begin normal
     // glTF scales the decoded normal's x and y by normalTexture.scale; re-encoding the scaled
     // normal lets 16's mapped_normal() apply the tangent frame unchanged. A scale of 0 (no
-    // normal map, or the map switched off) leaves n = (0, 0, 1): the geometric normal.
+    // normal map, or the map switched off) leaves n along +z (a normal map's z is positive),
+    // which mapped_normal() normalises to the geometric normal.
     const float scale = material.factors.z * material.use_maps.x;
     vec3 n = (texture(normal_map, v_uv).rgb * 2.0 - 1.0) * vec3(scale, scale, 1.0);
     vec3 N = mapped_normal(normalize(v_normal), v_tangent, n * 0.5 + 0.5, false);
