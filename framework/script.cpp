@@ -3,6 +3,7 @@
 #include "params.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
@@ -77,7 +78,7 @@ std::vector<ScriptStep> parse_script(const std::string& text) {
             int used = 0;
             if (std::sscanf(arg.c_str(), "%15s %lf,%lf %lf,%lf%n", button, &s.x0, &s.y0, &s.x1,
                             &s.y1, &used) != 5 ||
-                size_t(used) != arg.size())
+                size_t(used) != arg.size() || !std::isfinite(s.x0 + s.y0 + s.x1 + s.y1))
                 throw bad("expected left|right|shift-left X,Y X,Y");
             const std::string b = button;
             if (b != "left" && b != "right" && b != "shift-left")
@@ -88,7 +89,7 @@ std::vector<ScriptStep> parse_script(const std::string& text) {
             s.kind = ScriptStep::Kind::Scroll;
             char* end = nullptr;
             s.amount = std::strtod(arg.c_str(), &end);
-            if (arg.empty() || *end != '\0')
+            if (arg.empty() || *end != '\0' || !std::isfinite(s.amount))
                 throw bad("expected a number of steps");
         } else if (verb == "ui") {
             s.kind = ScriptStep::Kind::Ui;
@@ -105,14 +106,20 @@ std::vector<ScriptStep> parse_script(const std::string& text) {
             throw bad("unknown step (frames, size, hide, show, key, drag, scroll, ui, ui-state, "
                       "close)");
         }
-        // A hidden window presents no frames and gets no new swapchain, so these would wait
-        // until the step's time runs out.
-        if (hidden && (s.kind == ScriptStep::Kind::Frames || s.kind == ScriptStep::Kind::Size))
+        // A hidden window presents no frames, gets no new swapchain and draws no overlay, so
+        // these would wait until the step's time runs out.
+        if (hidden && (s.kind == ScriptStep::Kind::Frames || s.kind == ScriptStep::Kind::Size ||
+                       s.kind == ScriptStep::Kind::Ui))
             throw bad("the window is hidden by an earlier 'hide'; 'show' it first");
         if (s.kind == ScriptStep::Kind::Hide || s.kind == ScriptStep::Kind::Show)
             hidden = s.kind == ScriptStep::Kind::Hide;
+        if (s.kind == ScriptStep::Kind::Close)
+            hidden = false;
         steps.push_back(std::move(s));
     }
+    // Nobody could close a window left hidden, and it would never present another frame.
+    if (hidden)
+        throw UsageError("--script ends with the window hidden: end it with 'show' or 'close'");
     return steps;
 }
 

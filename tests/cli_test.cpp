@@ -98,6 +98,10 @@ TEST(CommandLine, BadOptionsAreUsageErrors) {
     expect_usage_error({"--script", "hide; key R; frames 2"}, "'frames 2': the window is hidden");
     expect_usage_error({"--script", "hide; size 64x48; show"},
                        "'size 64x48': the window is hidden");
+    expect_usage_error({"--script", "hide; ui color=1,0,0; show"}, "the window is hidden");
+    expect_usage_error({"--script", "frames 1; hide"}, "ends with the window hidden");
+    expect_usage_error({"--script", "scroll nan"}, "'scroll nan'");
+    expect_usage_error({"--script", "drag left inf,0 1,1"}, "'drag left inf,0 1,1'");
     expect_usage_error({"--headless", "--script", "frames 1"}, "--script");
 }
 
