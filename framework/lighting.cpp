@@ -3,6 +3,7 @@
 #include "shared.h"
 
 #include <cstdio>
+#include <limits>
 
 namespace lit {
 
@@ -32,9 +33,15 @@ void bind_light_keys(Params& params, glm::vec3& position, float step) {
                           {keys::Down, {0, 0, 1}, "move the light along +z"},
                           {keys::PageUp, {0, 1, 0}, "move the light up (+y)"},
                           {keys::PageDown, {0, -1, 0}, "move the light down (-y)"}};
+    // Within the range of the parameter that holds the position, when there is one, so the
+    // position printed (and the overlay's --set line) can be given back on the command line.
+    float lo = -std::numeric_limits<float>::max(), hi = std::numeric_limits<float>::max();
+    for (const Param& p : params.all())
+        if (const auto* held = std::get_if<glm::vec3*>(&p.value); held && *held == &position)
+            lo = p.min, hi = p.max;
     for (const Move& m : moves)
-        params.key(m.key, m.help, [&position, delta = m.delta * step] {
-            position += delta;
+        params.key(m.key, m.help, [&position, delta = m.delta * step, lo, hi] {
+            position = glm::clamp(position + delta, glm::vec3(lo), glm::vec3(hi));
             std::printf("light_position=%g,%g,%g\n", position.x, position.y, position.z);
             std::fflush(stdout);
         });

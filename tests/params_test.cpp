@@ -1,4 +1,5 @@
 // The parameter registry that --set, --help and the window's overlay share.
+#include "lighting.hpp"
 #include "params.hpp"
 #include "vk.hpp"
 
@@ -88,4 +89,18 @@ TEST(Params, HelpIsInColumnsAndWrapped) {
     for (size_t i = 1; i <= 2; ++i)
         rejoined += (i > 1 ? " " : "") + lines[i].substr(22);
     EXPECT_EQ(rejoined, words + " " + words);
+}
+
+// The light keys stop at the ends of light_position's range, so the position they print can be
+// given back with --set.
+TEST(Params, LightKeysStayInTheParametersRange) {
+    glm::vec3 position{19.9f, -19.9f, 0.0f};
+    Params params;
+    params.add("light_position", position, -20, 20, "");
+    bind_light_keys(params, position);
+    for (const KeyBinding& k : params.key_bindings())
+        if (k.key == keys::Right || k.key == keys::PageDown)
+            k.action();
+    EXPECT_EQ(position, glm::vec3(20.0f, -20.0f, 0.0f));
+    params.set("light_position=" + Params::format(*params.find("light_position")));
 }
