@@ -131,7 +131,7 @@ Context::Context(const ContextOptions& options) {
                                            .ppEnabledExtensionNames = extensions.data()};
         VkResult created = vkCreateInstance(&instance_info, nullptr, &instance_);
         if (created == VK_ERROR_INCOMPATIBLE_DRIVER)
-            throw Error("no Vulkan driver found (Debian: apt-get install mesa-vulkan-drivers)");
+            throw Error(kNoVulkanDriver);
         check(created, "vkCreateInstance");
 
         if (options.validation) {

@@ -12,6 +12,10 @@
 
 namespace lit {
 
+// What a run says when the Vulkan loader finds no driver, headless or in a window.
+inline constexpr const char* kNoVulkanDriver =
+    "no Vulkan driver found (Debian: apt-get install mesa-vulkan-drivers)";
+
 struct ContextOptions {
     bool validation = false;                      // VK_LAYER_KHRONOS_validation + sync validation
     bool best_practices = false;                  // with validation: the layer's best practices too

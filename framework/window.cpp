@@ -4,6 +4,7 @@
 #include <GLFW/glfw3.h>
 
 #include <algorithm>
+#include <string_view>
 
 namespace lit {
 
@@ -77,9 +78,19 @@ void Window::set_title(const std::string& title) {
 std::vector<const char*> Window::instance_extensions() {
     uint32_t count = 0;
     const char** names = glfwGetRequiredInstanceExtensions(&count);
-    if (!names)
-        throw Error("cannot open a window: " + glfw_error());
-    return {names, names + count};
+    if (names)
+        return {names, names + count};
+    // GLFW has no surface extensions to ask for. Without VK_KHR_surface there is no driver at
+    // all (the loader lists only what drivers provide), which headless runs report this way.
+    const std::string why = glfw_error();
+    uint32_t n = 0;
+    vkEnumerateInstanceExtensionProperties(nullptr, &n, nullptr);
+    std::vector<VkExtensionProperties> available(n);
+    vkEnumerateInstanceExtensionProperties(nullptr, &n, available.data());
+    const bool surface = std::any_of(available.begin(), available.end(), [](const auto& e) {
+        return std::string_view(e.extensionName) == VK_KHR_SURFACE_EXTENSION_NAME;
+    });
+    throw Error(surface ? "cannot open a window: " + why : kNoVulkanDriver);
 }
 
 Surface::Surface(const Context& ctx, const Window& window) : instance_(ctx.instance()) {

@@ -447,6 +447,18 @@ TEST(PresentMode, EachModeShowsTheHeadlessFrame) {
 
 // --benchmark in a window: frames back to back for the duration, then the same summary line as
 // headless, with validation clean.
+// As headless runs say it (cli_test), not as GLFW's missing surface extensions.
+TEST(RuntimeErrors, NoVulkanDriverIsNamedInAWindowToo) {
+    REQUIRE_XVFB();
+    const RunResult r = run(
+        kSample, {"--frames", "1"},
+        {.set = {"VK_DRIVER_FILES=/nonexistent/icd.json", "VK_ICD_FILENAMES=/nonexistent/icd.json"},
+         .unset = {"WAYLAND_DISPLAY"}});
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_NE(r.err.find("no Vulkan driver found"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
+}
+
 TEST(Benchmark, InAWindowPrintsTheSummaryAndExits) {
     REQUIRE_XVFB();
     const RunResult r = run_window(kSample, {"--no-ui", "--present-mode", "immediate", "--size",
