@@ -1202,7 +1202,8 @@ void run_windowed(const Options& o, const SampleInfo& info, SampleFactory make) 
         // Which copies this frame makes, and where they go.
         const uint64_t number = loop.frames() + 1;
         const bool to_wanted = number == wanted;
-        const bool to_next = (to_wanted && !o.output) || input.screenshot || requests.screenshot;
+        const bool asked = input.screenshot || requests.screenshot; // F12, or the overlay's button
+        const bool to_next = (to_wanted && !o.output) || asked;
         input.screenshot = false;
         const bool copy = swapchain.can_read_back() && (keep_last || to_wanted || to_next);
         Capture& capture = captures[slot_index];
@@ -1250,8 +1251,15 @@ void run_windowed(const Options& o, const SampleInfo& info, SampleFactory make) 
                 wrote_wanted = true;
             }
             if (to_next) {
-                save(next_screenshot_path(info), capture.buffer, capture.extent,
-                     swapchain.format());
+                try {
+                    save(next_screenshot_path(info), capture.buffer, capture.extent,
+                         swapchain.format());
+                } catch (const Error& e) {
+                    // A screenshot asked for from the window fails alone: the session goes on.
+                    if (to_wanted)
+                        throw;
+                    std::fprintf(stderr, "%s: warning: %s\n", info.id, e.what());
+                }
                 wrote_wanted = wrote_wanted || to_wanted;
             }
             std::fflush(stdout);

@@ -238,13 +238,8 @@ void write_image(const fs::path& path, uint32_t width, uint32_t height,
         else if (is_png(path))
             write_png(temp, width, height, rgba);
         else if (oiio().write(temp.c_str(), path.c_str(), width, height, rgba.data(), err,
-                              sizeof err)) {
-            // The writer names the file it had open, which is the temporary one.
-            std::string why = err;
-            for (size_t at; (at = why.find(temp.string())) != std::string::npos;)
-                why.replace(at, temp.string().size(), path.string());
-            throw Error("cannot write " + path.string() + ": " + why);
-        }
+                              sizeof err))
+            throw Error("cannot write " + temp.string() + ": " + err);
         // Some of OpenImageIO's writers (JPEG 2000 here) report success and write nothing.
         std::error_code size_error;
         if (fs::file_size(temp, size_error) == 0)
@@ -253,9 +248,14 @@ void write_image(const fs::path& path, uint32_t width, uint32_t height,
     } catch (const std::exception& e) {
         std::error_code ec;
         fs::remove(temp, ec);
-        if (dynamic_cast<const Error*>(&e))
-            throw;
-        throw Error("cannot write " + path.string() + ": " + e.what());
+        // The writers name the file they had open, the temporary one: the message names the
+        // file asked for.
+        std::string why = e.what();
+        for (size_t at; (at = why.find(temp.string())) != std::string::npos;)
+            why.replace(at, temp.string().size(), path.string());
+        if (!why.starts_with("cannot write "))
+            why = "cannot write " + path.string() + ": " + why;
+        throw Error(why);
     }
 }
 

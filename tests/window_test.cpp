@@ -337,6 +337,19 @@ TEST(Screenshot, F12SavesThePresentedFrameInTheWorkingDirectory) {
     EXPECT_FALSE(fs::exists(dir / "01_unlit-3.png"));
 }
 
+// A screenshot that cannot be written (here, in /proc) is a warning: the session goes on, and the
+// message names the file asked for, not the temporary one it was written to.
+TEST(Screenshot, F12ThatCannotBeWrittenIsAWarning) {
+    REQUIRE_XVFB();
+    const RunResult r = run_window(
+        kSample, {"--no-ui", "--size", "64x48", "--script", "frames 1; key F12; frames 2; close"},
+        "/proc");
+    expect_clean_exit(r);
+    EXPECT_NE(r.err.find("01_unlit: warning: cannot write 01_unlit-1.png: "), std::string::npos)
+        << r.err;
+    EXPECT_EQ(r.err.find(".partial"), std::string::npos) << r.err;
+}
+
 // --screenshot-at N writes frame N to --output, and with --frames the window closes by itself.
 TEST(Screenshot, AtAFrameToTheOutputPathAndTheWindowClosesAfterFrames) {
     REQUIRE_XVFB();
