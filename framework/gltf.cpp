@@ -420,6 +420,16 @@ ModelData load_gltf(const fs::path& path) {
         throw Error("cannot read model " + what + ": " + (why.empty() ? "not glTF" : why));
     }
 
+    // glTF: a file that requires an extension the loader does not know must not be loaded as if
+    // it were not there (a Draco-compressed mesh would draw nothing).
+    if (!model.extensionsRequired.empty()) {
+        std::string names;
+        for (const std::string& e : model.extensionsRequired)
+            names += (names.empty() ? "" : ", ") + e;
+        throw Error("cannot read model " + what + ": it requires glTF extensions this loader " +
+                    "does not support: " + names);
+    }
+
     ModelData out;
     for (const tinygltf::Image& image : model.images) {
         if (image.image.empty()) {

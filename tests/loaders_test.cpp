@@ -529,6 +529,16 @@ TEST(GltfLoader, BadFilesAreNamed) {
     write_file(empty, "");
     EXPECT_NE(error_of([&] { load_gltf(empty); }).find("empty"), std::string::npos);
 
+    const fs::path draco = scratch("draco.gltf");
+    write_file(draco,
+               triangle_gltf(false, "", R"(, "extensionsUsed": ["KHR_draco_mesh_compression"],
+                                        "extensionsRequired": ["KHR_draco_mesh_compression"])"));
+    why = error_of([&] { load_gltf(draco); });
+    EXPECT_NE(why.find("draco.gltf: it requires glTF extensions this loader does not support: "
+                       "KHR_draco_mesh_compression"),
+              std::string::npos)
+        << why;
+
     // A link to itself: what the system says, not "no such file".
     const fs::path loop = scratch("loop.glb");
     fs::remove(loop);
