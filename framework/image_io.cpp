@@ -131,6 +131,14 @@ void write_png(const fs::path& path, uint32_t width, uint32_t height,
         throw Error("cannot write " + path.string() + ": write failed");
 }
 
+// Before decoding: see LIT_MAX_IMAGE_SIDE.
+void check_side(const std::string& what, uint64_t width, uint64_t height) {
+    if (width > LIT_MAX_IMAGE_SIDE || height > LIT_MAX_IMAGE_SIDE)
+        throw Error("cannot read " + what + ": it is " + std::to_string(width) + "x" +
+                    std::to_string(height) + ", larger than " + std::to_string(LIT_MAX_IMAGE_SIDE) +
+                    " pixels a side");
+}
+
 ImageData read_ppm(const fs::path& path) {
     std::ifstream in(path, std::ios::binary);
     std::string magic;
@@ -140,6 +148,7 @@ ImageData read_ppm(const fs::path& path) {
     if (!in || magic != "P6" || maxval != 255 || width == 0 || height == 0 || width > 65536 ||
         height > 65536)
         throw Error("cannot read " + path.string() + ": not an 8-bit binary PPM");
+    check_side(path.string(), width, height);
     std::vector<char> rgb(size_t(width) * height * 3);
     if (!in.read(rgb.data(), std::streamsize(rgb.size())))
         throw Error("cannot read " + path.string() + ": the file is truncated");
@@ -154,11 +163,17 @@ ImageData read_ppm(const fs::path& path) {
 // stb_image returns 8-bit PNG samples exactly as they are stored, as OpenImageIO does. Other
 // bit depths, and whatever stb_image cannot decode, go to OpenImageIO, whose errors name the
 // problem.
-std::optional<ImageData> decode_png8(std::span<const uint8_t> bytes) {
+std::optional<ImageData> decode_png8(std::span<const uint8_t> bytes, const std::string& what) {
     static constexpr uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
     // The IHDR chunk comes first: its bit depth is byte 24 of the file.
     if (bytes.size() < 33 || std::memcmp(bytes.data(), kSignature, 8) != 0 || bytes[24] != 8)
         return std::nullopt;
+    // IHDR's width and height, big-endian, at bytes 16 and 20.
+    auto be32 = [&](size_t at) {
+        return uint32_t(bytes[at]) << 24 | uint32_t(bytes[at + 1]) << 16 |
+               uint32_t(bytes[at + 2]) << 8 | uint32_t(bytes[at + 3]);
+    };
+    check_side(what, be32(16), be32(20));
     int width = 0, height = 0, channels = 0;
     stbi_uc* pixels =
         stbi_load_from_memory(bytes.data(), int(bytes.size()), &width, &height, &channels, 4);
@@ -188,7 +203,7 @@ ImageData read_image(const fs::path& path) {
     {
         std::ifstream in(path, std::ios::binary);
         const std::vector<uint8_t> bytes{std::istreambuf_iterator<char>(in), {}};
-        if (std::optional<ImageData> png = decode_png8(bytes))
+        if (std::optional<ImageData> png = decode_png8(bytes, what))
             return std::move(*png);
     }
     LitPixels pixels{};
@@ -201,7 +216,7 @@ ImageData read_image(const fs::path& path) {
 ImageData decode_image(std::span<const uint8_t> bytes, const std::string& name) {
     if (bytes.empty())
         throw Error("cannot read " + name + ": no data");
-    if (std::optional<ImageData> png = decode_png8(bytes))
+    if (std::optional<ImageData> png = decode_png8(bytes, name))
         return std::move(*png);
     LitPixels pixels{};
     char err[512];

@@ -5,6 +5,11 @@
 #include <cstddef>
 #include <cstdint>
 
+// The largest side of an image file that is read, checked before its pixels are decoded: a small
+// file can claim a huge image (a PNG of 1.5 MB decodes to 40000x40000, 6 GB). No image of the
+// suite's can be larger on lavapipe (maxImageDimension2D).
+#define LIT_MAX_IMAGE_SIDE 16384u
+
 extern "C" {
 
 struct LitPixels {

@@ -73,7 +73,8 @@ Buffer make_device_buffer(const Context& ctx, std::span<const std::byte> data,
 }
 
 Image make_image(const Context& ctx, const ImageDesc& desc) {
-    // An image file can be any size; the device's images cannot (lavapipe: 16384).
+    // Image files are read up to 16384 pixels a side (LIT_MAX_IMAGE_SIDE); a device may make
+    // smaller images only (lavapipe: 16384).
     const uint32_t largest = ctx.properties().limits.maxImageDimension2D;
     if (desc.extent.width > largest || desc.extent.height > largest)
         throw Error("a " + std::to_string(desc.extent.width) + "x" +

@@ -247,6 +247,35 @@ TEST(ImageLoader, BadFilesAreNamed) {
               std::string::npos);
 }
 
+// A small file can claim a huge image: its size is checked from the header, before the pixels
+// are decoded (a 40000x40000 PNG took 19 GB and two minutes to fail).
+TEST(ImageLoader, HugeImagesAreRefusedFromTheirHeader) {
+    auto be32 = [](uint32_t v) {
+        return std::string{char(v >> 24), char(v >> 16), char(v >> 8), char(v)};
+    };
+    auto le32 = [](uint32_t v) {
+        return std::string{char(v), char(v >> 8), char(v >> 16), char(v >> 24)};
+    };
+    // A PNG signature and IHDR (8-bit RGB) and nothing else; a PPM header; a BMP's two headers
+    // (OpenImageIO reads it).
+    const std::string png = std::string("\x89PNG\r\n\x1a\n", 8) + be32(13) + "IHDR" + be32(40000) +
+                            be32(40000) + std::string("\x08\x02\0\0\0", 5) + be32(0) +
+                            std::string(64, '\0');
+    const std::string ppm = "P6\n40000 40000\n255\n" + std::string(64, '\0');
+    const std::string bmp = "BM" + le32(54 + 64) + le32(0) + le32(54) + le32(40) + le32(40000) +
+                            le32(40000) + std::string("\x01\0\x18\0", 4) + le32(0) + le32(0) +
+                            le32(2835) + le32(2835) + le32(0) + le32(0) + std::string(64, '\0');
+    for (const auto& [name, bytes] :
+         {std::pair{"huge.png", png}, std::pair{"huge.ppm", ppm}, std::pair{"huge.bmp", bmp}}) {
+        const fs::path path = scratch(name);
+        write_file(path, bytes);
+        const std::string why = error_of([&] { read_image(path); });
+        EXPECT_NE(why.find(std::string(name) + ": it is 40000x40000, larger than 16384 pixels"),
+                  std::string::npos)
+            << why;
+    }
+}
+
 TEST(ImageLoader, DecodesFromMemory) {
     const std::string png = read_file(kAssets / "textures" / "uv_checker.png");
     const ImageData a =

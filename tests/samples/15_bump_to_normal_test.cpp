@@ -138,12 +138,14 @@ TEST(BumpToNormal, BadPathsAreNamed) {
     r = run(LIT_SAMPLE_ID, {"--height-map"});
     EXPECT_EQ(r.exit_code, 2) << r.err;
 
-    // A file wider than any image the device makes (lavapipe's limit is 16384).
+    // A file wider than the suite reads (16384, lavapipe's largest image too): refused before its
+    // pixels are decoded.
     const fs::path wide = write_height_map("height-wide.png", 16385, 1, [](int, int) { return 0; });
     r = run(LIT_SAMPLE_ID, {"--headless", "--validation", "--height-map", wide.string(), "--output",
                             (artifact_dir(LIT_SAMPLE_ID) / "x.png").string()});
     EXPECT_EQ(r.exit_code, 1) << r.err;
-    EXPECT_NE(r.err.find("16385x1 image is larger than this device's largest"), std::string::npos)
+    EXPECT_NE(r.err.find("height-wide.png: it is 16385x1, larger than 16384 pixels a side"),
+              std::string::npos)
         << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
 }
