@@ -904,6 +904,10 @@ void run_headless(const Options& o, const SampleInfo& info, SampleFactory make) 
         })) {
         save(output, offscreen.readback, o.size, Offscreen::kColorFormat);
         sample->finish(ctx);
+    } else {
+        // As a window closed early says it: the status stays 0, as for any signal.
+        std::fprintf(stderr, "%s: stopped by a signal before frame %llu; nothing written\n",
+                     info.id, static_cast<unsigned long long>(kept));
     }
     if (o.stats)
         print_stats(loop.frames(), warm, Usage::now());
