@@ -41,8 +41,9 @@ public:
         lit::bind_light_keys(params, light_.position);
         normal_map_options_.declare(params);
         params.option("--model", "PATH", model_path_,
-                      "glTF model to light instead of the square (its first primitive, with its "
-                      "normals, UVs and tangents)");
+                      "glTF model to light instead of the square: its first primitive, with its "
+                      "normals, UVs and tangents, as it is (not fitted to the view: the square "
+                      "spans -1..1 in x and z)");
     }
 
     void setup(lit::Renderer& renderer) override {
@@ -66,8 +67,14 @@ public:
         maps_.write_image(LIT_BINDING_NORMAL_MAP, normal_.view, normal_sampler_,
                           VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
 
-        surface_ = renderer.mesh(
-            model_path_.empty() ? maps::plane() : lit::load_gltf(model_path_).parts.front().mesh);
+        if (model_path_.empty()) {
+            surface_ = renderer.mesh(maps::plane());
+        } else {
+            const lit::ModelData model = lit::load_gltf(model_path_);
+            for (const std::string& warning : model.warnings) // what the loader made up
+                std::fprintf(stderr, "%s: warning: %s\n", lit::kThisSample.id, warning.c_str());
+            surface_ = renderer.mesh(model.parts.front().mesh);
+        }
         // One shader, one pipeline per choice of normal (a specialization constant).
         for (int32_t n : {maps::Geometric, maps::GreenUp, maps::GreenDown})
             pipelines_[n] = renderer.pipeline({.vertex = "16_normal_mapping.vert",
