@@ -25,7 +25,7 @@ void OrbitCamera::orbit(float d_yaw, float d_pitch) {
 }
 
 void OrbitCamera::zoom(float factor) {
-    distance = std::clamp(distance * factor, 0.2f, 50.0f);
+    distance = std::clamp(distance * factor, min_distance, max_distance);
 }
 
 void OrbitCamera::pan(float dx, float dy) {

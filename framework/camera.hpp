@@ -13,6 +13,7 @@ struct OrbitCamera {
     float fov_y = 0.7854f; // 45 degrees
     float near_plane = 0.1f;
     float far_plane = 100.0f;
+    float min_distance = 0.2f, max_distance = 50.0f; // how far zoom() goes
 
     glm::vec3 eye() const;
     glm::mat4 view() const;

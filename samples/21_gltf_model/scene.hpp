@@ -25,12 +25,15 @@ inline Frame frame(glm::vec3 lo, glm::vec3 hi) {
 
 // An orbit around the centre, far enough that the bounding sphere fits the vertical field of
 // view with a margin, from above and to the right so that three sides of a box show. The depth
-// range follows the size, so a model in millimetres or in kilometres is framed alike.
+// range and the zoom's limits follow the size, so a model in millimetres or in kilometres is
+// framed, and zoomed, alike.
 inline lit::OrbitCamera camera(const Frame& f) {
     lit::OrbitCamera c{.target = f.centre, .yaw = 0.6f, .pitch = 0.45f};
     c.distance = f.radius / std::sin(c.fov_y / 2) * 1.1f;
     c.near_plane = c.distance * 0.02f;
     c.far_plane = c.distance * 20.0f;
+    c.min_distance = c.distance * 0.05f;
+    c.max_distance = c.distance * 12.5f;
     return c;
 }
 

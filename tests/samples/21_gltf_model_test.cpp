@@ -380,6 +380,20 @@ TEST(GltfModel, MissingTextureFileFallsBackToItsFactor) {
                     "texture no_such_map.png cannot be read (no such file)", false);
 }
 
+// Zooming a fitted model of any size moves the camera as for a unit-sized one: the zoom's
+// limits scale with it (fixed ones held a model in kilometres at 50 units, inside it).
+TEST(GltfModel, ZoomFollowsTheModelsSize) {
+    for (float radius : {0.001f, 1.0f, 1000.0f}) {
+        OrbitCamera c = model::camera({glm::vec3(0.0f), radius});
+        const float fitted = c.distance;
+        c.zoom(0.8f);
+        EXPECT_FLOAT_EQ(c.distance, fitted * 0.8f) << "radius " << radius;
+        c.zoom(1.0f / 0.8f);
+        c.zoom(1.25f);
+        EXPECT_FLOAT_EQ(c.distance, fitted * 1.25f) << "radius " << radius;
+    }
+}
+
 // The file is named on the one line of the error, and the run ends with exit 1.
 void expect_error(const fs::path& path, const std::string& why) {
     const RunResult r = run(
