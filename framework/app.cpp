@@ -134,10 +134,12 @@ const char* kUsage = R"(Options:
   --validation        enable VK_LAYER_KHRONOS_validation with synchronization validation;
                       any message makes the sample exit with status 3
   --validation=best-practices
-                      the same plus the layer's best-practices checks (not the vendor ones)
-  --stats             after the last frame, print resident memory and live Vulkan objects,
-                      after warm-up (a tenth of the frames; with --benchmark, the first
-                      frame) and at the end
+                      the same plus the layer's best-practices checks (not the vendor ones);
+                      the samples trip some of them by choice (tests/best_practices_allowed.txt
+                      says which and why), so expect status 3
+  --stats             headless: after the last frame, print resident memory and live Vulkan
+                      objects, after warm-up (a tenth of the frames; with --benchmark, the
+                      first frame) and at the end
   --benchmark         render frames back to back (frames in flight, nothing read back or
                       written) for --duration seconds after the first frame and half a second
                       of warm-up (at most the duration), headless or in a window, then print
@@ -1337,6 +1339,11 @@ int run(int argc, char** argv, const SampleInfo& info, SampleFactory make) {
                     info.id, info.title, info.slide, info.id,
                     (kUsage + std::string("\n") + params.describe_options()).c_str(), kWindowKeys,
                     params.describe_keys().c_str(), params.describe().c_str());
+        if (std::fflush(stdout) != 0 || std::ferror(stdout)) { // a full disk, a closed pipe
+            std::fprintf(stderr, "%s: error: cannot write the help: %s\n", info.id,
+                         std::strerror(errno));
+            return 1;
+        }
         return 0;
     }
 

@@ -235,6 +235,14 @@ TEST(RuntimeErrors, SignalBeforeTheFrameIsWrittenIsSaid) {
     EXPECT_FALSE(fs::exists(out));
 }
 
+TEST(RuntimeErrors, HelpThatCannotBeWrittenFails) {
+    const RunResult r =
+        run(kSample, {"--help"}, {.wrapper = {"sh", "-c", "exec \"$@\" >/dev/full", "sh"}});
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_NE(r.err.find("cannot write the help: No space left on device"), std::string::npos)
+        << r.err;
+}
+
 TEST(RuntimeErrors, DisplaySetButNoXServer) {
     const RunResult r =
         run(kSample, {"--frames", "1"}, {.set = {"DISPLAY=:97"}, .unset = {"WAYLAND_DISPLAY"}});

@@ -26,7 +26,7 @@ public:
     void declare(lit::Params& params) override {
         params.add("segments", segments_, 0, 256,
                    "0: the panels side by side; N: one sphere with the largest of 4, 8, 16, 32, "
-                   "64, 128, 256 segments (and half as many rings) not above N");
+                   "64, 128, 256 segments (and half as many rings) not above N (4 below 4)");
         params.add("light_position", light_.position, -20.0f, 20.0f,
                    "where the point light is, in world space");
         params.add("shininess", material_.shininess, 1.0f, 512.0f,
