@@ -558,8 +558,7 @@ std::vector<uint8_t> read_pixels(const Buffer& buffer, VkExtent2D extent, VkForm
 
 void save(const fs::path& path, const Buffer& buffer, VkExtent2D extent, VkFormat format) {
     write_image(path, extent.width, extent.height, read_pixels(buffer, extent, format));
-    std::printf("wrote %s (%ux%u)\n", fs::absolute(path).lexically_normal().c_str(), extent.width,
-                extent.height);
+    say_written(path, extent.width, extent.height);
 }
 
 Image make_depth(const Context& ctx, VkExtent2D extent) {
@@ -770,6 +769,7 @@ std::optional<std::string> read_line() {
 // started with, so a frame does not depend on the requests before it.
 void serve_batch(const Options& o, const SampleInfo& info, Context& ctx, Instance& instance,
                  Loop& loop) {
+    say_written_on_stderr();
     // Without SA_RESTART (which std::signal sets), SIGINT and SIGTERM also end a wait for the
     // next request.
     struct sigaction stop {};

@@ -242,6 +242,20 @@ void check_writable(const fs::path& path, uint32_t width, uint32_t height) {
         throw Error("cannot write " + path.string() + ": " + err);
 }
 
+namespace {
+FILE* g_written_stream = stdout;
+}
+
+void say_written(const fs::path& path, uint32_t width, uint32_t height, const std::string& what) {
+    std::fprintf(g_written_stream, "wrote %s%s (%ux%u)\n", what.empty() ? "" : (what + " ").c_str(),
+                 fs::absolute(path).lexically_normal().c_str(), width, height);
+    std::fflush(g_written_stream);
+}
+
+void say_written_on_stderr() {
+    g_written_stream = stderr;
+}
+
 void write_image(const fs::path& path, uint32_t width, uint32_t height,
                  const std::vector<uint8_t>& rgba) {
     check_writable(path, width, height);

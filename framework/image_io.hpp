@@ -35,4 +35,11 @@ void check_writable(const std::filesystem::path& path, uint32_t width = 0, uint3
 void write_image(const std::filesystem::path& path, uint32_t width, uint32_t height,
                  const std::vector<uint8_t>& rgba);
 
+// Says that `path` was written, on one line: "wrote [WHAT ]PATH (WxH)", PATH absolute. On
+// standard output, or on standard error once --batch has asked (its standard output holds
+// nothing but its replies).
+void say_written(const std::filesystem::path& path, uint32_t width, uint32_t height,
+                 const std::string& what = {});
+void say_written_on_stderr();
+
 } // namespace lit

@@ -82,6 +82,7 @@ void NormalMapOptions::write(const Context& ctx, const Image& normals) const {
         return;
     const ImageData texels = download(ctx, normals, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
     write_image(output_path_, texels.width, texels.height, texels.rgba);
+    say_written(output_path_, texels.width, texels.height, "normal map");
 }
 
 } // namespace lit

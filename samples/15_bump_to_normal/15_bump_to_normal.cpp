@@ -123,8 +123,7 @@ public:
         const lit::ImageData normals =
             lit::download(ctx, normal_, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
         lit::write_image(output_path_, normals.width, normals.height, normals.rgba);
-        std::printf("wrote normal map %s (%ux%u)\n", output_path_.c_str(), normals.width,
-                    normals.height);
+        lit::say_written(output_path_, normals.width, normals.height, "normal map");
     }
 
 private:

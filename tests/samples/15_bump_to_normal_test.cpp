@@ -4,6 +4,7 @@
 #include "scene.hpp"
 
 #include <algorithm>
+#include <fstream>
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>
 
@@ -148,4 +149,21 @@ TEST(BumpToNormal, BadPathsAreNamed) {
               std::string::npos)
         << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
+}
+
+// Under --batch, standard output holds the replies alone: the normal map, written when the
+// batch ends, is reported on standard error.
+TEST(BumpToNormal, UnderBatchTheNormalMapIsReportedOnStderr) {
+    const fs::path dir = artifact_dir(LIT_SAMPLE_ID);
+    const fs::path frame = dir / "batch-frame.ppm", normals = dir / "batch-normals.png";
+    fs::remove(normals);
+    const fs::path requests = dir / "batch-requests.txt";
+    std::ofstream(requests) << "--output\n" << frame.string() << "\n--size\n64x32\n\n";
+    const RunResult r = run(LIT_SAMPLE_ID, {"--batch", "--output-normal-map", normals.string()},
+                            {.input = requests});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.out, "done " + frame.string() + " validation_messages=0\n");
+    EXPECT_NE(r.err.find("wrote normal map " + normals.string() + " (256x256)"), std::string::npos)
+        << r.err;
+    EXPECT_TRUE(fs::exists(normals));
 }
