@@ -324,6 +324,13 @@ Options parse(int argc, char** argv, Params& params, VkExtent2D default_size) {
     if (o.screenshot_at && o.frames && *o.screenshot_at > *o.frames)
         throw UsageError("--screenshot-at " + std::to_string(*o.screenshot_at) +
                          ": after the last frame (--frames " + std::to_string(*o.frames) + ")");
+    // A sample's own output (--output-normal-map) written over the frame, or the other way.
+    for (const auto& [flag, value] : o.sample_options) {
+        std::error_code ec;
+        if (o.output && flag.starts_with("--output") &&
+            fs::weakly_canonical(value, ec) == fs::weakly_canonical(*o.output, ec))
+            throw UsageError(flag + " and --output name the same file, " + value);
+    }
     return o;
 }
 

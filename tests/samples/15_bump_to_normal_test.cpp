@@ -139,6 +139,14 @@ TEST(BumpToNormal, BadPathsAreNamed) {
     r = run(LIT_SAMPLE_ID, {"--height-map"});
     EXPECT_EQ(r.exit_code, 2) << r.err;
 
+    // The normal map would overwrite the frame.
+    const fs::path same = artifact_dir(LIT_SAMPLE_ID) / "same.png";
+    r = run(LIT_SAMPLE_ID, {"--output", same.string(), "--output-normal-map",
+                            (same.parent_path() / "." / same.filename()).string(), "--headless"});
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find("--output-normal-map and --output name the same file"), std::string::npos)
+        << r.err;
+
     // A file wider than the suite reads (16384, lavapipe's largest image too): refused before its
     // pixels are decoded.
     const fs::path wide = write_height_map("height-wide.png", 16385, 1, [](int, int) { return 0; });
