@@ -174,24 +174,42 @@ const char* kWindowKeys = R"(Window controls:
   Esc                 quit
 )";
 
+// The whole of `text` as a number, in the plain form --set takes too: no sign "+", no spaces,
+// no hexadecimal; nothing when it is not one.
 template <typename T>
-T parse_number(const std::string& option, const std::string& text) {
+std::optional<T> number(const std::string& text) {
     T value{};
     auto [end, err] = std::from_chars(text.data(), text.data() + text.size(), value);
     if (err != std::errc() || end != text.data() + text.size())
-        throw UsageError(option + " " + text + ": not a valid number");
+        return std::nullopt;
     return value;
+}
+
+template <typename T>
+T parse_number(const std::string& option, const std::string& text) {
+    if (const std::optional<T> value = number<T>(text))
+        return *value;
+    throw UsageError(option + " " + text + ": not a valid number");
+}
+
+// Seconds: a finite number.
+double parse_seconds(const std::string& option, const std::string& text) {
+    const std::optional<double> s = number<double>(text);
+    if (!s || !std::isfinite(*s))
+        throw UsageError(option + " " + text + ": not a valid number of seconds");
+    return *s;
 }
 
 VkExtent2D parse_size(const std::string& text) {
     const auto x = text.find('x');
-    if (x == std::string::npos)
+    const std::optional<int64_t> w = number<int64_t>(text.substr(0, x));
+    const std::optional<int64_t> h =
+        x == std::string::npos ? std::nullopt : number<int64_t>(text.substr(x + 1));
+    if (!w || !h)
         throw UsageError("--size " + text + ": expected WxH, e.g. 800x600");
-    const auto w = parse_number<int64_t>("--size", text.substr(0, x));
-    const auto h = parse_number<int64_t>("--size", text.substr(x + 1));
-    if (w < 1 || h < 1 || w > kMaxSide || h > kMaxSide)
+    if (*w < 1 || *h < 1 || *w > kMaxSide || *h > kMaxSide)
         throw UsageError("--size " + text + ": each side must be 1.." + std::to_string(kMaxSide));
-    return {uint32_t(w), uint32_t(h)};
+    return {uint32_t(*w), uint32_t(*h)};
 }
 
 VkPresentModeKHR parse_present_mode(const std::string& text) {
@@ -246,10 +264,7 @@ Options parse(int argc, char** argv, Params& params, VkExtent2D default_size) {
             o.batch = true;
         } else if (arg == "--duration") {
             const std::string text = value();
-            char* end = nullptr;
-            const double s = std::strtod(text.c_str(), &end);
-            if (text.empty() || *end != '\0' || !std::isfinite(s))
-                throw UsageError("--duration " + text + ": not a valid number of seconds");
+            const double s = parse_seconds(arg, text);
             if (s < 0.1 || s > 3600)
                 throw UsageError("--duration " + text + ": must be 0.1..3600 seconds");
             o.duration = s;
@@ -267,12 +282,7 @@ Options parse(int argc, char** argv, Params& params, VkExtent2D default_size) {
                 throw UsageError("--frames " + text + ": must be at least 1");
             o.frames = uint64_t(n);
         } else if (arg == "--time") {
-            const std::string text = value();
-            char* end = nullptr;
-            const float t = std::strtof(text.c_str(), &end);
-            if (text.empty() || *end != '\0' || !std::isfinite(t))
-                throw UsageError("--time " + text + ": not a valid number of seconds");
-            o.time = t;
+            o.time = float(parse_seconds(arg, value()));
         } else if (arg == "--set") {
             o.sets.push_back(value());
             params.set(o.sets.back());

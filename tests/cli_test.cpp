@@ -72,9 +72,14 @@ TEST(CommandLine, BadOptionsAreUsageErrors) {
     expect_usage_error({"--size", "-5x10"}, "-5x10");
     expect_usage_error({"--size", "100000x100000"}, "100000x100000");
     expect_usage_error({"--size", "garbage"}, "garbage");
+    expect_usage_error({"--size", "10x"}, "--size 10x: expected WxH");
+    expect_usage_error({"--size", "10x10x10"}, "--size 10x10x10: expected WxH");
     expect_usage_error({"--frames", "0"}, "--frames");
     expect_usage_error({"--frames", "many"}, "many");
     expect_usage_error({"--time", "soon"}, "soon");
+    // Numbers as --set takes them: no sign "+", spaces or hexadecimal.
+    for (const char* odd : {"+1", " 1", "0x1"})
+        expect_usage_error({"--time", odd}, std::string("--time ") + odd + ": not a valid number");
     expect_usage_error({"--output"}, "--output");
     expect_usage_error({"--set", "nope=1"}, "nope");
     expect_usage_error({"--set", "spin=fast"}, "spin=fast");
