@@ -2,6 +2,7 @@
 
 #include "vk.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <sstream>
@@ -173,10 +174,18 @@ std::string label(int key) {
 }
 
 int from_label(std::string_view name) {
+    // Named keys in any case, as single characters are ("r" is R, so "left" is Left).
+    auto same = [name](std::string_view label) {
+        return name.size() == label.size() &&
+               std::equal(name.begin(), name.end(), label.begin(), [](char a, char b) {
+                   return std::tolower(static_cast<unsigned char>(a)) ==
+                          std::tolower(static_cast<unsigned char>(b));
+               });
+    };
     for (const auto& [code, label] : kNamed)
-        if (name == label)
+        if (same(label))
             return code;
-    if (name == "Esc")
+    if (same("Esc"))
         return Escape;
     // Printable keys: GLFW's codes for them are their upper-case ASCII characters.
     if (name.size() == 1 && name[0] > ' ' && name[0] < 127)

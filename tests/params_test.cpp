@@ -57,6 +57,8 @@ TEST(Params, KeyLabelsReadBack) {
         EXPECT_EQ(keys::from_label(keys::label(key)), key) << keys::label(key);
     EXPECT_EQ(keys::from_label("a"), 'A');
     EXPECT_EQ(keys::from_label("Esc"), keys::Escape);
+    EXPECT_EQ(keys::from_label("left"), keys::Left); // any case, as "a" is A
+    EXPECT_EQ(keys::from_label("f12"), keys::F12);
     EXPECT_EQ(keys::from_label("NoSuchKey"), -1);
     EXPECT_EQ(keys::from_label(""), -1);
 }
