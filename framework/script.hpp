@@ -72,6 +72,8 @@ public:
     // frame. Throws Error when a step cannot finish.
     void advance(ScriptHost& host);
     bool done() const { return next_ == steps_.size(); }
+    // The step the script is at; only while not done().
+    const std::string& current() const { return steps_[next_].text; }
 
 private:
     bool start(ScriptHost& host, const ScriptStep& step); // true when already finished

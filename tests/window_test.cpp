@@ -368,13 +368,18 @@ TEST(Screenshot, AtAFrameToTheOutputPathAndTheWindowClosesAfterFrames) {
 TEST(Screenshot, AtAFrameWithoutOutputGoesToTheWorkingDirectory) {
     REQUIRE_XVFB();
     const fs::path dir = fresh_dir("screenshot-at-cwd");
-    const RunResult r = run_window(
-        kSample,
-        {"--no-ui", "--size", "160x120", "--time", "0.5", "--screenshot-at", "2", "--frames", "3"},
-        dir);
+    const RunResult r =
+        run_window(kSample,
+                   {"--no-ui", "--size", "160x120", "--time", "0.5", "--screenshot-at", "2",
+                    "--frames", "3", "--script", "frames 1; frames 100"},
+                   dir);
     expect_clean_exit(r);
     expect_headless_frame(dir / "01_unlit-1.png", kSample, "window-at-cwd-reference",
                           {"--time", "0.5"}, "160x120");
+    // --frames ended the run with the script unfinished: said, not an error.
+    EXPECT_NE(r.err.find("warning: --frames 3 ended the run at --script step 'frames 100'"),
+              std::string::npos)
+        << r.err;
 }
 
 namespace {
