@@ -1,10 +1,11 @@
 // 21_gltf_model: the bundled model agrees with the oracle, which samples the model's maps on the
-// CPU and applies them as glTF defines them (base colour x factor, normalTexture.scale on the
-// decoded x and y, roughness in green, occlusion in red with its strength) to the lecture's
-// equation; each map, and each switch, changes what it should. The .glb form of the model, with
-// its maps embedded, renders the same frame, and a moved, hundredfold model is framed the same.
-// Broken models, written here at test time, either render with the documented fallback (which
-// the oracle reproduces) or end with a one-line error naming the file.
+// CPU and reads them as glTF defines them (base colour x factor, normalTexture.scale on the
+// decoded x and y, roughness in green, occlusion in red with its strength), applied to the
+// lecture's equation as the sample's README maps them; each map, and each switch, changes what it
+// should. The .glb form of the model, with its maps embedded, renders the same frame, and a moved,
+// hundredfold model is framed the same. Broken models, written here at test time, either render
+// with the documented fallback (which the oracle reproduces) or end with a one-line error naming
+// the file.
 #include "cpu_texture.hpp"
 #include "gltf.hpp"
 #include "lighting_case.hpp"
