@@ -192,9 +192,10 @@ T parse_number(const std::string& option, const std::string& text) {
     throw UsageError(option + " " + text + ": not a valid number");
 }
 
-// Seconds: a finite number.
-double parse_seconds(const std::string& option, const std::string& text) {
-    const std::optional<double> s = number<double>(text);
+// Seconds: a finite number, in the type the option keeps it in.
+template <typename T>
+T parse_seconds(const std::string& option, const std::string& text) {
+    const std::optional<T> s = number<T>(text);
     if (!s || !std::isfinite(*s))
         throw UsageError(option + " " + text + ": not a valid number of seconds");
     return *s;
@@ -264,7 +265,7 @@ Options parse(int argc, char** argv, Params& params, VkExtent2D default_size) {
             o.batch = true;
         } else if (arg == "--duration") {
             const std::string text = value();
-            const double s = parse_seconds(arg, text);
+            const double s = parse_seconds<double>(arg, text);
             if (s < 0.1 || s > 3600)
                 throw UsageError("--duration " + text + ": must be 0.1..3600 seconds");
             o.duration = s;
@@ -282,7 +283,7 @@ Options parse(int argc, char** argv, Params& params, VkExtent2D default_size) {
                 throw UsageError("--frames " + text + ": must be at least 1");
             o.frames = uint64_t(n);
         } else if (arg == "--time") {
-            o.time = float(parse_seconds(arg, value()));
+            o.time = parse_seconds<float>(arg, value());
         } else if (arg == "--set") {
             o.sets.push_back(value());
             params.set(o.sets.back());
@@ -334,14 +335,27 @@ Options parse(int argc, char** argv, Params& params, VkExtent2D default_size) {
     if (o.screenshot_at && o.frames && *o.screenshot_at > *o.frames)
         throw UsageError("--screenshot-at " + std::to_string(*o.screenshot_at) +
                          ": after the last frame (--frames " + std::to_string(*o.frames) + ")");
-    // A sample's own output (--output-normal-map) written over the frame, or the other way.
-    for (const auto& [flag, value] : o.sample_options) {
-        std::error_code ec;
-        if (o.output && flag.starts_with("--output") &&
-            fs::weakly_canonical(value, ec) == fs::weakly_canonical(*o.output, ec))
-            throw UsageError(flag + " and --output name the same file, " + value);
-    }
     return o;
+}
+
+// A sample's own output (--output-normal-map) must not be the file the frame goes to, `frame`:
+// one would overwrite the other. Paths that cannot be resolved are left to the writers.
+void check_outputs_differ(const std::vector<std::pair<std::string, std::string>>& sample_options,
+                          const fs::path& frame) {
+    auto resolved = [](const fs::path& p) {
+        std::error_code ec;
+        const fs::path r = fs::weakly_canonical(fs::absolute(p, ec), ec);
+        return ec ? fs::path() : r;
+    };
+    const fs::path target = resolved(frame);
+    for (const auto& [flag, value] : sample_options)
+        if (flag.starts_with("--output") && !target.empty() && resolved(value) == target)
+            throw UsageError(flag + " " + value + " is the file the frame is written to");
+}
+
+// Where a headless run without --output writes its frame.
+fs::path default_output(const SampleInfo& info) {
+    return std::string(info.id) + ".png";
 }
 
 bool has_display() {
@@ -843,6 +857,7 @@ void serve_batch(const Options& o, const SampleInfo& info, Context& ctx, Instanc
                 throw UsageError(
                     "a request takes --output PATH, and --size, --time, --set or --frames");
             check_writable(*request.output, request.size.width, request.size.height);
+            check_outputs_differ(o.sample_options, *request.output);
         } catch (const std::exception& e) {
             reply_error(e.what());
             continue;
@@ -877,7 +892,7 @@ void serve_batch(const Options& o, const SampleInfo& info, Context& ctx, Instanc
 }
 
 void run_headless(const Options& o, const SampleInfo& info, SampleFactory make) {
-    const fs::path output = o.output.value_or(fs::path(std::string(info.id) + ".png"));
+    const fs::path output = o.output.value_or(default_output(info));
     if (!o.benchmark && !o.batch)
         check_writable(output, o.size.width, o.size.height);
 
@@ -1279,7 +1294,7 @@ void run_windowed(const Options& o, const SampleInfo& info, SampleFactory make) 
                          swapchain.format());
                 } catch (const Error& e) {
                     // A screenshot asked for from the window fails alone: the session goes on.
-                    if (to_wanted)
+                    if (to_wanted && !o.output)
                         throw;
                     std::fprintf(stderr, "%s: warning: %s\n", info.id, e.what());
                 }
@@ -1300,6 +1315,8 @@ void run_windowed(const Options& o, const SampleInfo& info, SampleFactory make) 
         }
     }
     check(vkDeviceWaitIdle(ctx.device()), "vkDeviceWaitIdle");
+    if (o.frames && loop.frames() >= *o.frames && !script.done())
+        script.advance(host); // its last step may have finished with the last frame
     if (o.frames && loop.frames() >= *o.frames && !script.done())
         std::fprintf(stderr, "%s: warning: --frames %llu ended the run at --script step '%s'\n",
                      info.id, static_cast<unsigned long long>(*o.frames), script.current().c_str());
@@ -1348,8 +1365,12 @@ int run(int argc, char** argv, const SampleInfo& info, SampleFactory make) {
     Options options;
     try {
         options = parse(argc, argv, params, probe->size);
-        if (!options.help && !options.script.empty() && (options.headless || !has_display()))
+        const bool headless = options.headless || !has_display();
+        if (!options.help && !options.script.empty() && headless)
             throw UsageError("--script drives a window: it needs a display, and no --headless");
+        if (options.output || (headless && !options.batch && !options.benchmark))
+            check_outputs_differ(options.sample_options,
+                                 options.output.value_or(default_output(info)));
     } catch (const UsageError& e) {
         std::fprintf(stderr, "%s: %s (%s --help lists the options)\n", info.id, e.what(), info.id);
         return 2;

@@ -274,6 +274,10 @@ void write_image(const fs::path& path, uint32_t width, uint32_t height,
         if (fs::file_size(temp, size_error) == 0)
             throw Error("cannot write " + path.string() + ": its writer wrote nothing");
         fs::rename(temp, path);
+    } catch (const fs::filesystem_error& e) { // the rename: its message names both files
+        std::error_code ec;
+        fs::remove(temp, ec);
+        throw Error("cannot write " + path.string() + ": " + e.code().message());
     } catch (const std::exception& e) {
         std::error_code ec;
         fs::remove(temp, ec);

@@ -113,7 +113,8 @@ std::vector<ScriptStep> parse_script(const std::string& text) {
             throw bad("the window is hidden by an earlier 'hide'; 'show' it first");
         if (s.kind == ScriptStep::Kind::Hide || s.kind == ScriptStep::Kind::Show)
             hidden = s.kind == ScriptStep::Kind::Hide;
-        if (s.kind == ScriptStep::Kind::Close)
+        if (s.kind == ScriptStep::Kind::Close ||
+            (s.kind == ScriptStep::Kind::Key && s.key == keys::Escape))
             hidden = false;
         steps.push_back(std::move(s));
     }

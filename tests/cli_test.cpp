@@ -78,7 +78,7 @@ TEST(CommandLine, BadOptionsAreUsageErrors) {
     expect_usage_error({"--frames", "many"}, "many");
     expect_usage_error({"--time", "soon"}, "soon");
     // Numbers as --set takes them: no sign "+", spaces or hexadecimal.
-    for (const char* odd : {"+1", " 1", "0x1"})
+    for (const char* odd : {"+1", " 1", "0x1", "1e39"}) // 1e39: no float holds it
         expect_usage_error({"--time", odd}, std::string("--time ") + odd + ": not a valid number");
     expect_usage_error({"--output"}, "--output");
     expect_usage_error({"--set", "nope=1"}, "nope");
@@ -105,6 +105,10 @@ TEST(CommandLine, BadOptionsAreUsageErrors) {
                        "'size 64x48': the window is hidden");
     expect_usage_error({"--script", "hide; ui color=1,0,0; show"}, "the window is hidden");
     expect_usage_error({"--script", "frames 1; hide"}, "ends with the window hidden");
+    // ... which Escape, like close, ends: this one is valid, and fails only for want of a display.
+    EXPECT_EQ(run(kSample, {"--script", "frames 1; hide; key Escape"}, {.unset = {"DISPLAY"}})
+                  .err.find("ends with the window hidden"),
+              std::string::npos);
     expect_usage_error({"--script", "scroll nan"}, "'scroll nan'");
     expect_usage_error({"--script", "drag left inf,0 1,1"}, "'drag left inf,0 1,1'");
     expect_usage_error({"--headless", "--script", "frames 1"}, "--script");

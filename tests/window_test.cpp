@@ -376,6 +376,11 @@ TEST(Screenshot, AtAFrameWithoutOutputGoesToTheWorkingDirectory) {
     expect_clean_exit(r);
     expect_headless_frame(dir / "01_unlit-1.png", kSample, "window-at-cwd-reference",
                           {"--time", "0.5"}, "160x120");
+    EXPECT_EQ(
+        run_window(kSample, {"--no-ui", "--size", "64x48", "--frames", "2", "--script", "frames 2"})
+            .err.find("ended the run"),
+        std::string::npos)
+        << "the script's last step finished with the last frame";
     // --frames ended the run with the script unfinished: said, not an error.
     EXPECT_NE(r.err.find("warning: --frames 3 ended the run at --script step 'frames 100'"),
               std::string::npos)
@@ -463,8 +468,6 @@ TEST(PresentMode, EachModeShowsTheHeadlessFrame) {
     }
 }
 
-// --benchmark in a window: frames back to back for the duration, then the same summary line as
-// headless, with validation clean.
 // As headless runs say it (cli_test), not as GLFW's missing surface extensions.
 TEST(RuntimeErrors, NoVulkanDriverIsNamedInAWindowToo) {
     REQUIRE_XVFB();
@@ -477,6 +480,8 @@ TEST(RuntimeErrors, NoVulkanDriverIsNamedInAWindowToo) {
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
 }
 
+// --benchmark in a window: frames back to back for the duration, then the same summary line as
+// headless, with validation clean.
 TEST(Benchmark, InAWindowPrintsTheSummaryAndExits) {
     REQUIRE_XVFB();
     const RunResult r = run_window(kSample, {"--no-ui", "--present-mode", "immediate", "--size",

@@ -139,13 +139,24 @@ TEST(BumpToNormal, BadPathsAreNamed) {
     r = run(LIT_SAMPLE_ID, {"--height-map"});
     EXPECT_EQ(r.exit_code, 2) << r.err;
 
-    // The normal map would overwrite the frame.
-    const fs::path same = artifact_dir(LIT_SAMPLE_ID) / "same.png";
-    r = run(LIT_SAMPLE_ID, {"--output", same.string(), "--output-normal-map",
-                            (same.parent_path() / "." / same.filename()).string(), "--headless"});
-    EXPECT_EQ(r.exit_code, 2) << r.err;
-    EXPECT_NE(r.err.find("--output-normal-map and --output name the same file"), std::string::npos)
-        << r.err;
+    // The normal map would overwrite the frame: a relative and an absolute path to one new file,
+    // and the default output (15_bump_to_normal.png in the working directory).
+    const fs::path dir = artifact_dir(LIT_SAMPLE_ID) / "same";
+    fs::create_directories(dir);
+    fs::remove(dir / "same.png");
+    for (const auto& [output, normals] :
+         {std::pair<std::vector<std::string>, std::string>{{"--output", "same.png"},
+                                                           (dir / "same.png").string()},
+          {{}, (dir / "15_bump_to_normal.png").string()}}) {
+        std::vector<std::string> args = output;
+        args.insert(args.end(), {"--headless", "--output-normal-map", normals});
+        r = run(LIT_SAMPLE_ID, args, {.cwd = dir});
+        EXPECT_EQ(r.exit_code, 2) << r.err;
+        EXPECT_NE(r.err.find("--output-normal-map " + normals + " is the file the frame is"),
+                  std::string::npos)
+            << r.err;
+    }
+    EXPECT_TRUE(fs::is_empty(dir)) << "nothing written";
 
     // A file wider than the suite reads (16384, lavapipe's largest image too): refused before its
     // pixels are decoded.
