@@ -142,8 +142,8 @@ TEST(BumpToNormal, BadPathsAreNamed) {
     // The normal map would overwrite the frame: a relative and an absolute path to one new file,
     // and the default output (15_bump_to_normal.png in the working directory).
     const fs::path dir = artifact_dir(LIT_SAMPLE_ID) / "same";
+    fs::remove_all(dir);
     fs::create_directories(dir);
-    fs::remove(dir / "same.png");
     for (const auto& [output, normals] :
          {std::pair<std::vector<std::string>, std::string>{{"--output", "same.png"},
                                                            (dir / "same.png").string()},
