@@ -1354,6 +1354,9 @@ int run(int argc, char** argv, const SampleInfo& info, SampleFactory make) {
     // costs at most what one frame needs.
     mallopt(M_MMAP_THRESHOLD, 32 << 20);
     mallopt(M_TRIM_THRESHOLD, 256 << 20);
+    // First, so a signal at any point of the run ends it through its destructors.
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
     Params params;
     std::unique_ptr<Sample> probe = make();
     try {
@@ -1388,8 +1391,6 @@ int run(int argc, char** argv, const SampleInfo& info, SampleFactory make) {
         return 0;
     }
 
-    std::signal(SIGINT, on_signal);
-    std::signal(SIGTERM, on_signal);
     try {
         if (options.headless || options.batch || !has_display())
             run_headless(options, info, make);
