@@ -230,13 +230,15 @@ TEST(RuntimeErrors, NoVulkanDriver) {
 }
 
 // SIGINT two seconds into a run of many frames, during setup or while rendering: the run ends
-// with status 0, as a window's does, saying that nothing was written.
+// with status 0, as a window's does, saying that nothing was written. One signal: without
+// --foreground, timeout signals its process group as well, and the second signal's default
+// action (by design: a stuck sample can still be stopped) would end the run with 130.
 TEST(RuntimeErrors, SignalBeforeTheFrameIsWrittenIsSaid) {
     const fs::path out = fresh_dir("signal") / "x.ppm";
     const RunResult r =
         run(kSample,
             {"--headless", "--size", "16x16", "--frames", "100000000", "--output", out.string()},
-            {.wrapper = {"timeout", "--preserve-status", "-s", "INT", "2"}});
+            {.wrapper = {"timeout", "--foreground", "--preserve-status", "-s", "INT", "2"}});
     EXPECT_EQ(r.exit_code, 0) << r.err;
     EXPECT_NE(r.err.find("01_unlit: stopped by a signal before frame 100000000; nothing written"),
               std::string::npos)
