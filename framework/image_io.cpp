@@ -133,10 +133,8 @@ void write_png(const fs::path& path, uint32_t width, uint32_t height,
 
 // Before decoding: see LIT_MAX_IMAGE_SIDE.
 void check_side(const std::string& what, uint64_t width, uint64_t height) {
-    if (width > LIT_MAX_IMAGE_SIDE || height > LIT_MAX_IMAGE_SIDE)
-        throw Error("cannot read " + what + ": it is " + std::to_string(width) + "x" +
-                    std::to_string(height) + ", larger than " + std::to_string(LIT_MAX_IMAGE_SIDE) +
-                    " pixels a side");
+    if (const std::string why = lit_image_size_problem(width, height); !why.empty())
+        throw Error("cannot read " + what + ": " + why);
 }
 
 ImageData read_ppm(const fs::path& path) {
@@ -145,8 +143,7 @@ ImageData read_ppm(const fs::path& path) {
     uint32_t width = 0, height = 0, maxval = 0;
     in >> magic >> width >> height >> maxval;
     in.get(); // the one whitespace byte before the pixels
-    if (!in || magic != "P6" || maxval != 255 || width == 0 || height == 0 || width > 65536 ||
-        height > 65536)
+    if (!in || magic != "P6" || maxval != 255 || width == 0 || height == 0)
         throw Error("cannot read " + path.string() + ": not an 8-bit binary PPM");
     check_side(path.string(), width, height);
     std::vector<char> rgb(size_t(width) * height * 3);

@@ -60,10 +60,9 @@ int read_open(OIIO::ImageInput& in, LitPixels* out, char* err, size_t err_size) 
     const OIIO::ImageSpec& spec = in.spec();
     if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
         return fail(err, err_size, "it has no pixels");
-    if (uint32_t(spec.width) > LIT_MAX_IMAGE_SIDE || uint32_t(spec.height) > LIT_MAX_IMAGE_SIDE)
-        return fail(err, err_size,
-                    "it is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
-                        ", larger than " + std::to_string(LIT_MAX_IMAGE_SIDE) + " pixels a side");
+    if (const std::string why = lit_image_size_problem(uint64_t(spec.width), uint64_t(spec.height));
+        !why.empty())
+        return fail(err, err_size, why);
     const int channels = spec.nchannels;
     const size_t count = size_t(spec.width) * size_t(spec.height);
     std::vector<uint8_t> raw(count * size_t(channels));

@@ -4,11 +4,21 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 
 // The largest side of an image file that is read, checked before its pixels are decoded: a small
 // file can claim a huge image (a PNG of 1.5 MB decodes to 40000x40000, 6 GB). No image of the
 // suite's can be larger on lavapipe (maxImageDimension2D).
 #define LIT_MAX_IMAGE_SIDE 16384u
+
+// Why an image of `width` x `height` is not read, or nothing; for both image_io.cpp's own readers
+// and the module's.
+inline std::string lit_image_size_problem(uint64_t width, uint64_t height) {
+    if (width <= LIT_MAX_IMAGE_SIDE && height <= LIT_MAX_IMAGE_SIDE)
+        return {};
+    return "it is " + std::to_string(width) + "x" + std::to_string(height) + ", larger than " +
+           std::to_string(LIT_MAX_IMAGE_SIDE) + " pixels a side";
+}
 
 extern "C" {
 
