@@ -1315,11 +1315,13 @@ void run_windowed(const Options& o, const SampleInfo& info, SampleFactory make) 
         }
     }
     check(vkDeviceWaitIdle(ctx.device()), "vkDeviceWaitIdle");
-    if (o.frames && loop.frames() >= *o.frames && !script.done())
+    if (o.frames && loop.frames() >= *o.frames && !script.done()) {
         script.advance(host); // its last step may have finished with the last frame
-    if (o.frames && loop.frames() >= *o.frames && !script.done())
-        std::fprintf(stderr, "%s: warning: --frames %llu ended the run at --script step '%s'\n",
-                     info.id, static_cast<unsigned long long>(*o.frames), script.current().c_str());
+        if (!script.done())
+            std::fprintf(stderr, "%s: warning: --frames %llu ended the run at --script step '%s'\n",
+                         info.id, static_cast<unsigned long long>(*o.frames),
+                         script.current().c_str());
+    }
     if (bench && loop.frames() > 0)
         bench->print(info, swapchain.extent());
     if (loop.frames() > 0)

@@ -13,7 +13,10 @@
 #include "sample_info.hpp"
 #include "shared.h"
 
+#include <cstdio>
 #include <memory>
+#include <string>
+#include <vector>
 
 namespace lit {
 
@@ -98,6 +101,13 @@ using SampleFactory = std::unique_ptr<Sample> (*)();
 int run(int argc, char** argv, const SampleInfo& info, SampleFactory make);
 
 // The main() of every sample: `return lit::run<MySample>(argc, argv);`.
+// What a loader made up for a file (ModelData::warnings: flat normals, tangents, a missing map),
+// named on stderr one line each: the documented fallback, not an error.
+inline void report_warnings(const std::vector<std::string>& warnings) {
+    for (const std::string& warning : warnings)
+        std::fprintf(stderr, "%s: warning: %s\n", kThisSample.id, warning.c_str());
+}
+
 template <typename S>
 int run(int argc, char** argv) {
     return run(argc, argv, kThisSample, [] { return std::unique_ptr<Sample>(new S()); });

@@ -71,8 +71,7 @@ public:
             surface_ = renderer.mesh(maps::plane());
         } else {
             const lit::ModelData model = lit::load_gltf(model_path_);
-            for (const std::string& warning : model.warnings) // what the loader made up
-                std::fprintf(stderr, "%s: warning: %s\n", lit::kThisSample.id, warning.c_str());
+            lit::report_warnings(model.warnings);
             surface_ = renderer.mesh(model.parts.front().mesh);
         }
         // One shader, one pipeline per choice of normal (a specialization constant).

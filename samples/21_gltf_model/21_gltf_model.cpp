@@ -58,8 +58,7 @@ public:
         const lit::ModelData data =
             lit::load_gltf(model_path_.empty() ? lit::asset_dir() / model::kModel
                                                : std::filesystem::path(model_path_));
-        for (const std::string& warning : data.warnings)
-            std::fprintf(stderr, "%s: warning: %s\n", lit::kThisSample.id, warning.c_str());
+        lit::report_warnings(data.warnings);
         frame_ = model::frame(data.bounds_min, data.bounds_max);
         camera = model::camera(frame_);
         // docs:end load
