@@ -20,6 +20,9 @@
 #include <functional>
 #include <glm/gtc/matrix_transform.hpp>
 #include <malloc.h>
+#if defined(__SANITIZE_ADDRESS__)
+#include <sanitizer/allocator_interface.h>
+#endif
 #include <optional>
 #include <unistd.h>
 
@@ -137,9 +140,10 @@ const char* kUsage = R"(Options:
                       the same plus the layer's best-practices checks (not the vendor ones);
                       the samples trip some of them by choice (tests/best_practices_allowed.txt
                       says which and why), so expect status 3
-  --stats             headless: after the last frame, print resident memory and live Vulkan
-                      objects, after warm-up (a tenth of the frames; with --benchmark, the
-                      first frame) and at the end
+  --stats             headless: after the last frame, print resident memory and the heap in
+                      use after warm-up (a tenth of the frames; with --benchmark, the first
+                      frame), at each further tenth of the frames and at the end, and live
+                      Vulkan objects after warm-up and at the end
   --benchmark         render frames back to back (frames in flight, nothing read back or
                       written) for --duration seconds after the first frame and half a second
                       of warm-up (at most the duration), headless or in a window, then print
@@ -602,27 +606,59 @@ Image make_depth(const Context& ctx, VkExtent2D extent) {
 // ---------------------------------------------------------------------------------------------
 // The two ways to run
 
-// Resident memory and live Vulkan objects, after warm-up and at the end: what a soak test
-// watches for growth.
-struct Usage {
-    int64_t rss_kib = 0, objects = 0;
-    static Usage now() {
+// Bytes the program holds from malloc (under AddressSanitizer, which replaces malloc, its count).
+int64_t heap_bytes() {
+#if defined(__SANITIZE_ADDRESS__)
+    return static_cast<int64_t>(__sanitizer_get_current_allocated_bytes());
+#else
+    const struct mallinfo2 m = mallinfo2();
+    return static_cast<int64_t>(m.uordblks + m.hblkhd);
+#endif
+}
+
+// --stats: resident memory and the heap in use after warm-up, at each further tenth of the run
+// and at the end, and live Vulkan objects after warm-up and at the end. A soak test reads growth
+// that goes on from tenth to tenth as a leak, and tells it from a step (in some runs lavapipe
+// takes a new MiB of pages every ~4100 frames, once or twice, then holds). The heap sees what
+// resident memory cannot: a leak first fills the megabytes malloc keeps free (see lit::run).
+class Stats {
+public:
+    Stats() { sample(); }
+    void sample() {
         long pages = 0, resident = 0;
         if (FILE* f = std::fopen("/proc/self/statm", "r")) {
             if (std::fscanf(f, "%ld %ld", &pages, &resident) != 2)
                 resident = 0;
             std::fclose(f);
         }
-        return {resident * (sysconf(_SC_PAGESIZE) / 1024), g_live_objects.load()};
+        rss_kib_.push_back(resident * (sysconf(_SC_PAGESIZE) / 1024));
+        heap_kib_.push_back(heap_bytes() / 1024);
+        objects_.push_back(g_live_objects.load());
     }
-};
+    // Starts over: what came before was warm-up.
+    void warm() {
+        rss_kib_.clear();
+        heap_kib_.clear();
+        objects_.clear();
+        sample();
+    }
+    void print(uint64_t frames) {
+        sample();
+        const auto list = [](const std::vector<int64_t>& values) {
+            std::string text;
+            for (int64_t v : values)
+                text += " " + std::to_string(v);
+            return text;
+        };
+        std::printf("stats: frames %llu, rss_kib%s, heap_kib%s, vulkan_objects %lld -> %lld\n",
+                    static_cast<unsigned long long>(frames), list(rss_kib_).c_str(),
+                    list(heap_kib_).c_str(), static_cast<long long>(objects_.front()),
+                    static_cast<long long>(objects_.back()));
+    }
 
-void print_stats(uint64_t frames, const Usage& warm, const Usage& end) {
-    std::printf("stats: frames %llu, rss_kib %lld -> %lld, vulkan_objects %lld -> %lld\n",
-                static_cast<unsigned long long>(frames), static_cast<long long>(warm.rss_kib),
-                static_cast<long long>(end.rss_kib), static_cast<long long>(warm.objects),
-                static_cast<long long>(end.objects));
-}
+private:
+    std::vector<int64_t> rss_kib_, heap_kib_, objects_;
+};
 
 // --benchmark: the first frame timed alone, half a second of warm-up, then the interval between
 // consecutive frames for the duration. Each interval is measured after waiting for the frame
@@ -915,7 +951,7 @@ void run_headless(const Options& o, const SampleInfo& info, SampleFactory make) 
         loop.submit(first, VK_NULL_HANDLE, VK_NULL_HANDLE);
         loop.wait(first);
         bench.first_frame(began);
-        const Usage warm = Usage::now();
+        Stats stats;
         while (!g_stop) {
             FrameSlot& slot = loop.begin_slot();
             if (!bench.next())
@@ -926,15 +962,20 @@ void run_headless(const Options& o, const SampleInfo& info, SampleFactory make) 
         check(vkDeviceWaitIdle(ctx.device()), "vkDeviceWaitIdle");
         bench.print(info, o.size);
         if (o.stats)
-            print_stats(loop.frames(), warm, Usage::now());
+            stats.print(loop.frames());
         return;
     }
     const uint64_t frames = o.frames.value_or(o.screenshot_at.value_or(1));
     const uint64_t kept = o.screenshot_at.value_or(frames); // the frame written
-    Usage warm = Usage::now();
+    Stats stats;
+    uint64_t tenth = 1; // the next tenth of the frames to sample at; the first ends warm-up
     if (render_frames(ctx, loop, offscreen, frames, kept, [&](uint64_t i) {
-            if (i == frames / 10)
-                warm = Usage::now();
+            for (; tenth < 10 && i == frames * tenth / 10; ++tenth) {
+                if (tenth == 1)
+                    stats.warm();
+                else
+                    stats.sample();
+            }
         })) {
         save(output, offscreen.readback, o.size, Offscreen::kColorFormat);
         sample->finish(ctx);
@@ -944,7 +985,7 @@ void run_headless(const Options& o, const SampleInfo& info, SampleFactory make) 
                      info.id, static_cast<unsigned long long>(kept));
     }
     if (o.stats)
-        print_stats(loop.frames(), warm, Usage::now());
+        stats.print(loop.frames());
 }
 
 // ---------------------------------------------------------------------------------------------

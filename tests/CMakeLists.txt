@@ -124,14 +124,9 @@ add_test(NAME soak_test COMMAND soak_test)
 # no timing history, and a long test started last is a tail the other job cannot share.
 # Under the asan preset, freed memory waits in ASan's quarantine, so resident memory would grow
 # by design; without a quarantine the soak measures the suite again (elsewhere it changes nothing).
-# And malloc without the test presets' huge pages (resident memory would grow in steps of 2 MiB),
-# with one arena: a rasterizer thread that first allocates a few seconds in gets an arena of its
-# own, whose first ~1 MiB of pages is a step in resident memory at the bound, not a leak (one
-# run in five failed on it; with one arena the growth over 5000 frames is 4 KiB in nine runs of
-# ten, and a step of about 1 MiB remains in the tenth).
 set_tests_properties(soak_test PROPERTIES ENVIRONMENT "${LIT_TEST_ENVIRONMENT}" LABELS "soak"
     ENVIRONMENT_MODIFICATION
-        "ASAN_OPTIONS=string_append::quarantine_size_mb=0:thread_local_quarantine_size_kb=0;GLIBC_TUNABLES=set:glibc.malloc.arena_max=1"
+        "ASAN_OPTIONS=string_append::quarantine_size_mb=0:thread_local_quarantine_size_kb=0"
     TIMEOUT 600 COST 15)
 
 # For the asan preset (see tests/sanitizer/no_dlclose.cpp).
