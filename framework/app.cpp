@@ -20,9 +20,6 @@
 #include <functional>
 #include <glm/gtc/matrix_transform.hpp>
 #include <malloc.h>
-#if defined(__SANITIZE_ADDRESS__)
-#include <sanitizer/allocator_interface.h>
-#endif
 #include <optional>
 #include <unistd.h>
 
@@ -605,6 +602,11 @@ Image make_depth(const Context& ctx, VkExtent2D extent) {
 
 // ---------------------------------------------------------------------------------------------
 // The two ways to run
+
+#if defined(__SANITIZE_ADDRESS__)
+// The sanitizer runtime's own count (GCC ships no allocator_interface.h that declares it).
+extern "C" size_t __sanitizer_get_current_allocated_bytes();
+#endif
 
 // Bytes the program holds from malloc (under AddressSanitizer, which replaces malloc, its count).
 int64_t heap_bytes() {

@@ -4,6 +4,7 @@
 #include "vk.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cstring>
 #include <fstream>
 #include <glm/gtc/matrix_transform.hpp>
@@ -20,6 +21,24 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr int kTriangles = 4; // glTF primitive mode
+
+// The file a uri names: a uri is a URI reference, "my%20tiles.png" is "my tiles.png" (tinygltf
+// decodes it the same way to read the file).
+std::string decode_uri(const std::string& uri) {
+    std::string out;
+    for (size_t i = 0; i < uri.size(); ++i) {
+        unsigned byte = 0;
+        if (uri[i] == '%' && i + 2 < uri.size() &&
+            std::from_chars(uri.data() + i + 1, uri.data() + i + 3, byte, 16).ptr ==
+                uri.data() + i + 3) {
+            out += char(byte);
+            i += 2;
+        } else {
+            out += uri[i];
+        }
+    }
+    return out;
+}
 
 // Decodes each image with OpenImageIO, so a glTF can reference any format it reads.
 bool decode(tinygltf::Image* image, const int index, std::string* err, std::string*, int, int,
@@ -434,7 +453,8 @@ ModelData load_gltf(const fs::path& path) {
     for (const tinygltf::Image& image : model.images) {
         if (image.image.empty()) {
             out.images.emplace_back();
-            const std::optional<std::string> why = why_unreadable(path.parent_path() / image.uri);
+            const std::optional<std::string> why =
+                why_unreadable(path.parent_path() / decode_uri(image.uri));
             out.warnings.push_back("texture " + image.uri + " cannot be read (" +
                                    why.value_or("no such file") +
                                    "): its map is replaced by its material factor");
