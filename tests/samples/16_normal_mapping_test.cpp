@@ -6,6 +6,7 @@
 #include "maps_case.hpp"
 
 #include <cstring>
+#include <fstream>
 #include <gtest/gtest.h>
 
 using namespace lit;
@@ -155,6 +156,28 @@ TEST(NormalMapping, TangentsAreMadePerpendicularToTheNormal) {
     ASSERT_FALSE(square.empty());
     const img::DiffReport d = img::diff(frame, square, 1);
     EXPECT_EQ(d.over_tolerance, 0u) << d.describe();
+}
+
+TEST(NormalMapping, WhatTheLoaderMadeUpIsSaid) {
+    // The square without its tangents: lit with generated ones, and the sample says so.
+    const fs::path model = artifact_dir(LIT_SAMPLE_ID) / "no-tangents.gltf";
+    save_gltf(model, maps::plane(), "no tangents");
+    std::string text;
+    {
+        std::ifstream in(model);
+        text.assign(std::istreambuf_iterator<char>(in), {});
+    }
+    const size_t at = text.find("\"TANGENT\": 3,");
+    ASSERT_NE(at, std::string::npos) << "save_gltf wrote the tangents elsewhere";
+    text.erase(at, std::strlen("\"TANGENT\": 3,"));
+    std::ofstream(model) << text;
+    const RunResult r = run(LIT_SAMPLE_ID, {"--headless", "--model", model.string(), "--output",
+                                            (artifact_dir(LIT_SAMPLE_ID) / "x.ppm").string()});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.err.find(std::string(LIT_SAMPLE_ID) +
+                         ": warning: a primitive has no tangents: they were generated"),
+              std::string::npos)
+        << r.err;
 }
 
 TEST(NormalMapping, BadModelIsNamed) {
