@@ -929,10 +929,11 @@ void serve_batch(const Options& o, const SampleInfo& info, Context& ctx, Instanc
         sample.finish(ctx);
 }
 
+// `o.output` is where the frame goes (run() defaults it), unless the run is a batch or a
+// benchmark.
 void run_headless(const Options& o, const SampleInfo& info, SampleFactory make) {
-    const fs::path output = o.output.value_or(default_output(info));
-    if (!o.benchmark && !o.batch)
-        check_writable(output, o.size.width, o.size.height);
+    if (o.output)
+        check_writable(*o.output, o.size.width, o.size.height);
 
     Context ctx({.validation = o.validation, .best_practices = o.best_practices});
     Renderer renderer(ctx, {Offscreen::kColorFormat, kDepthFormat});
@@ -979,7 +980,7 @@ void run_headless(const Options& o, const SampleInfo& info, SampleFactory make) 
                     stats.sample();
             }
         })) {
-        save(output, offscreen.readback, o.size, Offscreen::kColorFormat);
+        save(*o.output, offscreen.readback, o.size, Offscreen::kColorFormat);
         sample->finish(ctx);
     } else {
         // As a window closed early says it: the status stays 0, as for any signal.
@@ -1411,14 +1412,16 @@ int run(int argc, char** argv, const SampleInfo& info, SampleFactory make) {
         return 1;
     }
     Options options;
+    bool headless = false;
     try {
         options = parse(argc, argv, params, probe->size);
-        const bool headless = options.headless || !has_display();
+        headless = options.headless || options.batch || !has_display();
         if (!options.help && !options.script.empty() && headless)
             throw UsageError("--script drives a window: it needs a display, and no --headless");
-        if (options.output || (headless && !options.batch && !options.benchmark))
-            check_outputs_differ(options.sample_options,
-                                 options.output.value_or(default_output(info)));
+        if (headless && !options.batch && !options.benchmark && !options.output)
+            options.output = default_output(info);
+        if (options.output)
+            check_outputs_differ(options.sample_options, *options.output);
     } catch (const UsageError& e) {
         std::fprintf(stderr, "%s: %s (%s --help lists the options)\n", info.id, e.what(), info.id);
         return 2;
@@ -1437,7 +1440,7 @@ int run(int argc, char** argv, const SampleInfo& info, SampleFactory make) {
     }
 
     try {
-        if (options.headless || options.batch || !has_display())
+        if (headless)
             run_headless(options, info, make);
         else
             run_windowed(options, info, make);
