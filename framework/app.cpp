@@ -138,9 +138,9 @@ const char* kUsage = R"(Options:
                       the samples trip some of them by choice (tests/best_practices_allowed.txt
                       says which and why), so expect status 3
   --stats             headless: after the last frame, print resident memory and the heap in
-                      use after warm-up (a tenth of the frames; with --benchmark, the first
-                      frame), at each further tenth of the frames and at the end, and live
-                      Vulkan objects after warm-up and at the end
+                      use after warm-up (a tenth of the frames), at each further tenth and at
+                      the end (with --benchmark: after the first frame and at the end), and
+                      live Vulkan objects after warm-up and at the end
   --benchmark         render frames back to back (frames in flight, nothing read back or
                       written) for --duration seconds after the first frame and half a second
                       of warm-up (at most the duration), headless or in a window, then print
