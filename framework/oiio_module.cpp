@@ -10,6 +10,9 @@
 #include <cstdlib>
 #include <cstring>
 #include <fcntl.h>
+#if defined(__SANITIZE_ADDRESS__)
+#include <sanitizer/common_interface_defs.h>
+#endif
 #include <sstream>
 #include <unistd.h>
 
@@ -30,14 +33,17 @@ int fail(char* err, size_t size, const std::string& why) {
 // libpng, under OpenImageIO, prints a bad file's error to stderr itself ("libpng error: ..."),
 // as well as through OpenImageIO, whose message the caller reports. So stderr goes to /dev/null
 // while an image is read (at setup, where nothing else prints), and a bad file stays one line.
+// AddressSanitizer's report of an error in there still goes to the real stderr.
 class QuietStderr {
 public:
     QuietStderr() {
         std::fflush(stderr);
         saved_ = fcntl(STDERR_FILENO, F_DUPFD_CLOEXEC, 0);
         const int null = open("/dev/null", O_WRONLY | O_CLOEXEC);
-        if (saved_ >= 0 && null >= 0)
+        if (saved_ >= 0 && null >= 0) {
+            report_to(saved_);
             dup2(null, STDERR_FILENO);
+        }
         if (null >= 0)
             close(null);
     }
@@ -45,6 +51,7 @@ public:
         std::fflush(stderr);
         if (saved_ >= 0) {
             dup2(saved_, STDERR_FILENO);
+            report_to(STDERR_FILENO);
             close(saved_);
         }
     }
@@ -52,6 +59,14 @@ public:
     QuietStderr& operator=(const QuietStderr&) = delete;
 
 private:
+    static void report_to([[maybe_unused]] int fd) {
+#if defined(__SANITIZE_ADDRESS__)
+        const char* path = __sanitizer_get_report_path(); // "" unless ASAN_OPTIONS names a file
+        if (path == nullptr || *path == '\0')
+            __sanitizer_set_report_fd(reinterpret_cast<void*>(intptr_t(fd)));
+#endif
+    }
+
     int saved_ = -1;
 };
 
