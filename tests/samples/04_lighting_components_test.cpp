@@ -96,3 +96,12 @@ TEST(LightingComponents, OtherColoursAndTheDiffuseTermOff) {
              set("material_specular", c.material.specular) + set("diffuse_term", false);
     check(c);
 }
+
+TEST(LightingComponents, AmbientAndSpecularTermsOff) {
+    // Their panels go black, and the sum is the diffuse term alone.
+    Case c{"no-ambient-no-specular"};
+    c.terms.ambient = false;
+    c.terms.specular = false;
+    c.args = set("ambient_term", false) + set("specular_term", false);
+    check(c);
+}

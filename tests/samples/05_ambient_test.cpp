@@ -14,20 +14,21 @@ namespace {
 const glm::vec3 kBackground{0.08f, 0.08f, 0.10f}; // lit::Sample's default clear colour
 
 void check(const std::string& tag, const std::vector<std::string>& args, const PointLight& l,
-           const Material& m) {
+           const Material& m, bool ambient_on = true) {
     const img::Image frame = render(LIT_SAMPLE_ID, tag, args);
     ASSERT_FALSE(frame.empty());
     const MeshData sphere = lighting::sphere();
     const OrbitCamera camera = lighting::camera();
     const oracle::Light light = to_oracle(l);
-    const oracle::Expected expected =
-        oracle::expect(camera, full_frame(frame), frame.width, frame.height, {{&sphere}},
-                       oracle::equation(light, to_oracle(m), {true, false, false}, camera.eye()));
+    const oracle::Expected expected = oracle::expect(
+        camera, full_frame(frame), frame.width, frame.height, {{&sphere}},
+        oracle::equation(light, to_oracle(m), {ambient_on, false, false}, camera.eye()));
     oracle::expect_agreement(frame, expected, tag, artifact_dir(LIT_SAMPLE_ID));
 
     // No direction, so nothing varies: every pixel whose centre ray hits the sphere, its
     // silhouette included, has the one colour; the rest is background.
-    const img::Rgba object = to_rgba8(oracle::ambient_term(light, to_oracle(m)));
+    const img::Rgba object =
+        to_rgba8(ambient_on ? oracle::ambient_term(light, to_oracle(m)) : glm::vec3(0));
     const img::Rgba clear = to_rgba8(kBackground);
     std::map<img::Rgba, size_t> on_object;
     size_t wrong_background = 0;
@@ -75,4 +76,8 @@ TEST(Ambient, MovingTheLightChangesNothing) {
     PointLight light = lighting::light();
     light.position = {-3.0f, -2.0f, 4.0f};
     check("light-moved", set("light_position", light.position), light, lighting::material());
+}
+
+TEST(Ambient, TermSwitchedOffLeavesTheSphereBlack) {
+    check("off", set("ambient_term", false), lighting::light(), lighting::material(), false);
 }

@@ -12,15 +12,15 @@ using namespace lit::test;
 namespace {
 
 void check(const std::string& tag, const std::vector<std::string>& args, const PointLight& l,
-           const Material& m) {
+           const Material& m, bool diffuse_on = true) {
     const img::Image frame = render(LIT_SAMPLE_ID, tag, args);
     ASSERT_FALSE(frame.empty());
     const MeshData sphere = lighting::sphere();
     const OrbitCamera camera = lighting::camera();
     const oracle::Light light = to_oracle(l);
-    const oracle::Expected expected =
-        oracle::expect(camera, full_frame(frame), frame.width, frame.height, {{&sphere}},
-                       oracle::equation(light, to_oracle(m), {false, true, false}, camera.eye()));
+    const oracle::Expected expected = oracle::expect(
+        camera, full_frame(frame), frame.width, frame.height, {{&sphere}},
+        oracle::equation(light, to_oracle(m), {false, diffuse_on, false}, camera.eye()));
     oracle::expect_agreement(frame, expected, tag, artifact_dir(LIT_SAMPLE_ID));
 
     // Past the terminator (L.N <= 0) there is no light at all: exactly zero. The background is
@@ -63,4 +63,8 @@ TEST(Diffuse, OtherColours) {
           set("light_diffuse", light.diffuse) + set("material_diffuse", material.diffuse) +
               set("light_position", light.position),
           light, material);
+}
+
+TEST(Diffuse, TermSwitchedOffLeavesTheSphereBlack) {
+    check("off", set("diffuse_term", false), lighting::light(), lighting::material(), false);
 }

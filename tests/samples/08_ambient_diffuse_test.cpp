@@ -81,3 +81,10 @@ TEST(AmbientDiffuse, OtherColoursWithoutAttenuation) {
               set("material_diffuse", material.diffuse) + set("attenuation", false),
           light, material, terms);
 }
+
+TEST(AmbientDiffuse, AmbientTermOff) {
+    // Past the terminator, black.
+    Terms terms;
+    terms.ambient = false;
+    check("no-ambient", set("ambient_term", false), together::light(), together::material(), terms);
+}

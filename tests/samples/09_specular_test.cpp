@@ -97,3 +97,15 @@ TEST(Specular, SharpHighlightInColour) {
               set("material_specular", material.specular) + set("shininess", material.shininess),
           light, material);
 }
+
+TEST(Specular, TermSwitchedOffLeavesTheSphereBlack) {
+    const img::Image frame = render(LIT_SAMPLE_ID, "off", set("specular_term", false));
+    ASSERT_FALSE(frame.empty());
+    const MeshData sphere = lighting::sphere();
+    const OrbitCamera camera = lighting::camera();
+    const oracle::Expected expected = oracle::expect(
+        camera, full_frame(frame), frame.width, frame.height, {{&sphere}},
+        oracle::equation(to_oracle(lighting::light()), to_oracle(lighting::material()),
+                         {false, false, false}, camera.eye()));
+    oracle::expect_agreement(frame, expected, "off", artifact_dir(LIT_SAMPLE_ID));
+}

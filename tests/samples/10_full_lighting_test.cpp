@@ -61,6 +61,14 @@ TEST(FullLighting, TermsSwitchedOff) {
     terms.attenuation = false;
     check("no-ambient-unattenuated", set("ambient_term", false) + set("attenuation", false),
           together::light(), together::material(), terms);
+    Terms no_diffuse;
+    no_diffuse.diffuse = false;
+    check("no-diffuse", set("diffuse_term", false), together::light(), together::material(),
+          no_diffuse);
+    Terms no_specular;
+    no_specular.specular = false;
+    check("no-specular", set("specular_term", false), together::light(), together::material(),
+          no_specular);
 }
 
 // light_directional: L is the direction light_position alone, the same at every point, and
