@@ -22,6 +22,7 @@ void check(const std::string& tag, const std::vector<std::string>& args, const P
         camera, full_frame(frame), frame.width, frame.height, {{&sphere}},
         oracle::equation(light, to_oracle(m), {false, diffuse_on, false}, camera.eye()));
     oracle::expect_agreement(frame, expected, tag, artifact_dir(LIT_SAMPLE_ID));
+    expect_exact_agreement(frame, expected, tag);
 
     // Past the terminator (L.N <= 0) there is no light at all: exactly zero. The background is
     // not black, so these are object pixels drawn black.

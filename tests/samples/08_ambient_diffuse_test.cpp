@@ -24,6 +24,7 @@ void check(const std::string& tag, const std::vector<std::string>& args, const P
                        {{&sphere}, {&floor, together::floor_model()}},
                        oracle::equation(light, to_oracle(m), to_oracle(terms), camera.eye()));
     oracle::expect_agreement(frame, expected, tag, artifact_dir(LIT_SAMPLE_ID));
+    expect_exact_agreement(frame, expected, tag);
 
     // The unlit side of the sphere is the ambient colour, unattenuated.
     const img::Rgba ambient =

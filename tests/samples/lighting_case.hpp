@@ -64,6 +64,15 @@ inline std::vector<std::pair<int, int>> past_terminator(const oracle::Expected& 
     return out;
 }
 
+// The oracle's rule (2/255) cannot see a normal left unnormalized after interpolation: across
+// one of the sphere's triangles it is at most about 0.5% short, one level at full brightness.
+// Exact agreement can: with normalize() lavapipe's frame equals the oracle's on 99.9% of the
+// pixels (one level off on the rest), without it on 66-95% of them (06 and 08's cases).
+inline void expect_exact_agreement(const img::Image& frame, const oracle::Expected& expected,
+                                   const std::string& tag) {
+    oracle::expect_agreement(frame, expected, tag + "-exact", {}, 0, 0.99);
+}
+
 inline std::vector<std::string> operator+(std::vector<std::string> a,
                                           const std::vector<std::string>& b) {
     a.insert(a.end(), b.begin(), b.end());
