@@ -31,8 +31,8 @@ public:
                    "depth bias added to every stored depth, in units of the depth format's "
                    "resolution");
         params.add("depth_bias_slope", bias_slope_, 0.0f, 1000.0f,
-                   "depth bias per unit of the surface's depth slope in the map; acne-free from "
-                   "2 x pcf_radius + 1");
+                   "depth bias per unit of the surface's depth slope in the map; a plane is "
+                   "acne-free from 2 x pcf_radius + 1, the cube's and sphere's edges need more");
         params.add("pcf_radius", pcf_radius_, 0, 4,
                    "percentage-closer filtering over (2r + 1)^2 texels; 0: one comparison");
         lit::add_switch(params, 'B', "depth_bias", bias_on_,

@@ -61,15 +61,18 @@ inline glm::mat4 light_view_proj(glm::vec3 light) {
     return proj * view;
 }
 
-// Parameter defaults. The acne-free point: a sample of the map is taken up to half a texel
-// from where the depth pass evaluated the depth, and PCF reaches r texels further, so a
-// surface sloped by m (depth per texel) needs a bias of about (2r + 1) m: slope factor
-// 2r + 1, plus a few units of constant bias for rounding. That bounds the worst case; less
-// often suffices.
+// Parameter defaults. The acne-free point of a plane: a sample of the map is taken up to half a
+// texel from where the depth pass evaluated the depth, and PCF reaches r texels further, so a
+// surface sloped by m (depth per texel) needs a bias of about (2r + 1) m: slope factor 2r + 1.
+// That clears the floor. Where two faces meet (the cube's edges, the sphere's facets) a PCF tap
+// reads across the edge into the other face's depths, which the bias of the face the pixel is
+// on does not cover: at radius 1 this view needs a slope factor of 7 before the last speck of
+// acne on the cube and the sphere goes (3 leaves about 60 pixels on each at 480x360); 8 for a
+// margin. The constant bias is a few units of the format's resolution for rounding.
 inline constexpr int kMapSize = 1024, kMaxMapSize = 2048;
 inline constexpr int kPcfRadius = 1;
 inline constexpr float kBiasConstant = 4.0f;
-inline constexpr float kBiasSlope = 2.0f * kPcfRadius + 1.0f;
+inline constexpr float kBiasSlope = 8.0f;
 
 inline constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 

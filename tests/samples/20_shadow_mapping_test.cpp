@@ -1,7 +1,8 @@
 // 20_shadow_mapping: pixels a CPU ray towards the light finds blocked are ambient-only, pixels it
 // finds unblocked are the lecture's equation (both away from a narrow band at shadow edges);
-// with no depth bias the lit floor is full of false shadow (acne), and from the documented bias
-// on there is none; far too much bias lets light under the cube (peter-panning).
+// with no depth bias the lit floor is full of false shadow (acne), from the plane's bound on the
+// floor has none, and at the default bias no object has any; far too much bias lets light under
+// the cube (peter-panning).
 #include "harness.hpp"
 #include "lighting_case.hpp"
 #include "scene.hpp"
@@ -175,8 +176,8 @@ TEST(ShadowMapping, LightFromTheLeftWithoutPcf) {
           light);
 }
 
-// Acne: with no bias half the comparisons on the lit floor fail; with the documented slope
-// factor 2r + 1 none do, for a single comparison and for a PCF kernel alike.
+// Acne: with no bias half the comparisons on the lit floor fail; with the plane's bound, slope
+// factor 2r + 1, none do, for a single comparison and for a PCF kernel alike.
 TEST(ShadowMapping, BiasRemovesAcne) {
     const PointLight light = shadows::light();
     struct Case {
@@ -201,6 +202,33 @@ TEST(ShadowMapping, BiasRemovesAcne) {
             EXPECT_GT(floor.wrong, floor.pixels / 5) << c.tag << ": expected acne";
         else
             EXPECT_EQ(floor.wrong, 0u) << c.tag << ": acne remains";
+    }
+}
+
+// Where faces meet, at the cube's edges and between the sphere's facets, PCF reads across the
+// edge: the plane's bound leaves specks there, and the default bias none on any object.
+TEST(ShadowMapping, DefaultBiasLeavesNoAcneWhereFacesMeet) {
+    const PointLight light = shadows::light();
+    const std::string size = "480x360"; // the docs picture's size: specks are a pixel or two
+    const float plane_bound = 2.0f * shadows::kPcfRadius + 1.0f;
+    for (const float slope : {plane_bound, shadows::kBiasSlope}) {
+        const std::string tag = "edges-slope-" + text(slope);
+        const img::Image frame = render(
+            LIT_SAMPLE_ID, tag, bias(shadows::kPcfRadius, shadows::kBiasConstant, slope), size);
+        ASSERT_FALSE(frame.empty());
+        const Shadowed s = classify(frame, light, shadows::material());
+        const Count cube = count(frame, s, Lit, 1), sphere = count(frame, s, Lit, 2);
+        std::printf("[acne] %s: falsely shadowed, %zu of %zu lit cube pixels, %zu of %zu sphere\n",
+                    tag.c_str(), cube.wrong, cube.pixels, sphere.wrong, sphere.pixels);
+        ASSERT_GT(cube.pixels, 2000u);
+        ASSERT_GT(sphere.pixels, 2000u);
+        if (slope == shadows::kBiasSlope) {
+            EXPECT_EQ(cube.wrong + sphere.wrong + count(frame, s, Lit, 0).wrong, 0u)
+                << tag << ": acne remains at the default bias";
+        } else {
+            EXPECT_GT(cube.wrong, 10u) << tag << ": the plane's bound should leave specks";
+            EXPECT_GT(sphere.wrong, 10u) << tag << ": the plane's bound should leave specks";
+        }
     }
 }
 
