@@ -525,3 +525,21 @@ INSTANTIATE_TEST_SUITE_P(Window, Exit,
                              std::replace(name.begin(), name.end(), ':', '_');
                              return name;
                          });
+
+// A key that steps a parameter and wraps around covers the parameter's whole range: 19's T
+// goes from 15 to 16, then back to 1.
+TEST(Keys, ToonBandsStepThroughTheWholeRange) {
+    REQUIRE_XVFB();
+    const RunResult r =
+        run_window("19_programmable_lighting",
+                   {"--set", "bands=15", "--script",
+                    "frames 1; key T; frames 1; ui-state; key T; frames 1; ui-state; close"});
+    expect_clean_exit(r);
+    std::vector<std::string> bands;
+    for (const std::string& line : ui_lines(r.out))
+        if (line.rfind("ui param bands ", 0) == 0)
+            bands.push_back(line);
+    EXPECT_EQ(bands, (std::vector<std::string>{"ui param bands int-slider 16",
+                                               "ui param bands int-slider 1"}))
+        << r.out;
+}

@@ -25,9 +25,11 @@ public:
         lit::declare_light_and_material(params, light_, material_, {});
         params.add("equation", equation_, 0, 1,
                    "the right panel's own equation: 0 cel (toon) bands, 1 half-Lambert wrap");
-        params.add("bands", bands_, 1, 16, "brightness levels of the toon equation");
+        params.add("bands", bands_, 1, programmable::kMaxBands,
+                   "brightness levels of the toon equation");
         params.key('E', "next equation of the right panel", [this] { equation_ = 1 - equation_; });
-        params.key('T', "more toon bands (wraps around)", [this] { bands_ = bands_ % 8 + 1; });
+        params.key('T', "more toon bands (wraps around)",
+                   [this] { bands_ = bands_ % programmable::kMaxBands + 1; });
     }
 
     void setup(lit::Renderer& renderer) override {

@@ -21,5 +21,6 @@ inline lit::MeshData sphere() {
 
 inline constexpr int kToon = 0, kHalfLambert = 1; // as LIT_EQUATION_* in programmable.h
 inline constexpr int kBands = 4;
+inline constexpr int kMaxBands = 16;
 
 } // namespace programmable
