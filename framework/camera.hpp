@@ -13,7 +13,9 @@ struct OrbitCamera {
     float fov_y = 0.7854f; // 45 degrees
     float near_plane = 0.1f;
     float far_plane = 100.0f;
-    float min_distance = 0.2f, max_distance = 50.0f; // how far zoom() goes
+    // How far zoom() goes. The samples' objects lie within about a unit of the target: any
+    // closer and the eye would be inside them, where they vanish.
+    float min_distance = 1.5f, max_distance = 50.0f;
 
     glm::vec3 eye() const;
     glm::mat4 view() const;

@@ -6,6 +6,7 @@
 // In-window actions are driven by the sample's --script (frame counts and window state, no
 // sleeps); the ways out come from outside the process, through tests/x_driver.sh.
 #include "harness.hpp"
+#include "raycast.hpp"
 
 #include <csignal>
 #include <cstdio>
@@ -542,4 +543,28 @@ TEST(Keys, ToonBandsStepThroughTheWholeRange) {
     EXPECT_EQ(bands, (std::vector<std::string>{"ui param bands int-slider 16",
                                                "ui param bands int-slider 1"}))
         << r.out;
+}
+
+// Zoomed in as far as the wheel goes, the eye stays outside the object, which then fills the
+// frame (inside it, the frame was all background).
+TEST(Camera, ZoomingInStopsOutsideTheObject) {
+    REQUIRE_XVFB();
+    for (const std::string id : {"09_specular", "21_gltf_model"}) {
+        const fs::path dir = fresh_dir("zoom-" + id);
+        const RunResult r = run_window(id,
+                                       {"--no-ui", "--size", "160x120", "--script",
+                                        "frames 1; scroll 60; frames 1; key F12; frames 1; close"},
+                                       dir);
+        expect_clean_exit(r);
+        const fs::path shot = dir / (id + "-1.png");
+        ASSERT_TRUE(fs::exists(shot)) << r.out;
+        const img::Image frame = img::load(shot);
+        const img::Rgba background = to_rgba8({0.08f, 0.08f, 0.10f}); // lit::Sample's default
+        size_t shown = 0;
+        for (int y = 0; y < frame.height; ++y)
+            for (int x = 0; x < frame.width; ++x)
+                shown += frame.at(x, y) != background;
+        EXPECT_GT(shown, size_t(frame.width * frame.height) * 9 / 10)
+            << id << ": zoomed all the way in, the object should fill the frame";
+    }
 }

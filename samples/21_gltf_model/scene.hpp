@@ -32,7 +32,7 @@ inline lit::OrbitCamera camera(const Frame& f) {
     c.distance = f.radius / std::sin(c.fov_y / 2) * 1.1f;
     c.near_plane = c.distance * 0.02f;
     c.far_plane = c.distance * 20.0f;
-    c.min_distance = c.distance * 0.05f;
+    c.min_distance = f.radius + c.near_plane; // the eye stays outside the bounding sphere
     c.max_distance = c.distance * 12.5f;
     return c;
 }

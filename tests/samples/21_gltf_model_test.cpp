@@ -392,6 +392,10 @@ TEST(GltfModel, ZoomFollowsTheModelsSize) {
         c.zoom(1.0f / 0.8f);
         c.zoom(1.25f);
         EXPECT_FLOAT_EQ(c.distance, fitted * 1.25f) << "radius " << radius;
+        // As far in as it goes, the whole model stays beyond the near plane.
+        for (int i = 0; i < 100; ++i)
+            c.zoom(0.5f);
+        EXPECT_GE(c.distance - radius, c.near_plane) << "radius " << radius;
     }
 }
 
