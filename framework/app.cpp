@@ -161,8 +161,8 @@ const char* kUsage = R"(Options:
                       messages since the start) or 'error: REASON'; a Vulkan failure ends the
                       process (status 1)
   --help              show this help
-Exit status: 0 success (also when the window is closed, Esc is pressed, or on SIGINT or
-SIGTERM), 1 runtime failure, 2 bad command line, 3 validation messages.
+Exit status: 0 success (also when the window is closed, Esc is pressed, or on SIGINT,
+SIGTERM or SIGHUP), 1 runtime failure, 2 bad command line, 3 validation messages.
 )";
 
 const char* kWindowKeys = R"(Window controls:
@@ -365,8 +365,9 @@ bool has_display() {
     return (x11 && *x11) || (wayland && *wayland);
 }
 
-// SIGINT/SIGTERM end the frame loop, so the sample still exits through its destructors, with
-// status 0. A second signal gets the default action: a stuck sample can still be stopped.
+// SIGINT, SIGTERM and SIGHUP (the terminal it was started from closed) end the frame loop, so
+// the sample still exits through its destructors, with status 0. A second signal gets the default
+// action: a stuck sample can still be stopped.
 std::atomic<bool> g_stop{false};
 extern "C" void on_signal(int signal) {
     g_stop = true;
@@ -839,12 +840,12 @@ std::optional<std::string> read_line() {
 void serve_batch(const Options& o, const SampleInfo& info, Context& ctx, Instance& instance,
                  Loop& loop) {
     say_written_on_stderr();
-    // Without SA_RESTART (which std::signal sets), SIGINT and SIGTERM also end a wait for the
-    // next request.
+    // Without SA_RESTART (which std::signal sets), the signals also end a wait for the next
+    // request.
     struct sigaction stop {};
     stop.sa_handler = on_signal;
-    sigaction(SIGINT, &stop, nullptr);
-    sigaction(SIGTERM, &stop, nullptr);
+    for (int signal : {SIGINT, SIGTERM, SIGHUP})
+        sigaction(signal, &stop, nullptr);
 
     Sample& sample = *instance.sample;
     const OrbitCamera initial_camera = sample.camera; // as setup() left it
@@ -1401,8 +1402,8 @@ int run(int argc, char** argv, const SampleInfo& info, SampleFactory make) {
     mallopt(M_MMAP_THRESHOLD, 32 << 20);
     mallopt(M_TRIM_THRESHOLD, 256 << 20);
     // First, so a signal at any point of the run ends it through its destructors.
-    std::signal(SIGINT, on_signal);
-    std::signal(SIGTERM, on_signal);
+    for (int signal : {SIGINT, SIGTERM, SIGHUP})
+        std::signal(signal, on_signal);
     Params params;
     std::unique_ptr<Sample> probe = make();
     try {

@@ -520,7 +520,8 @@ TEST_P(Exit, IsCleanWithStatusZero) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Window, Exit,
-                         ::testing::Values("key:Escape", "signal:INT", "signal:TERM", "close"),
+                         ::testing::Values("key:Escape", "signal:INT", "signal:TERM", "signal:HUP",
+                                           "close"),
                          [](const auto& info) {
                              std::string name = info.param;
                              std::replace(name.begin(), name.end(), ':', '_');
