@@ -8,6 +8,7 @@
 // the file.
 #include "cpu_texture.hpp"
 #include "gltf.hpp"
+#include "image_io.hpp"
 #include "lighting_case.hpp"
 #include "scene.hpp"
 
@@ -243,6 +244,67 @@ TEST(GltfModel, MovedAndScaledModelIsFramedTheSame) {
     const img::Image original = render(LIT_SAMPLE_ID, "default", {}, kSize);
     const img::DiffReport d = img::diff(frame, original, 2);
     EXPECT_LT(d.over_tolerance, size_t(frame.width * frame.height) / 200) << d.describe();
+}
+
+// Factors other than 1, as models carry them, and occlusion packed with roughness and metallic
+// in one texture (R, G, B: the common "ORM" map): the oracle reads each as glTF defines it, so
+// a shader that ignored a factor, or read occlusion from another channel, would disagree.
+TEST(GltfModel, FactorsAndAPackedOcclusionMapAgreeWithTheOracle) {
+    const fs::path dir = artifact_dir(LIT_SAMPLE_ID) / "factors";
+    fs::create_directories(dir);
+    const fs::path maps = asset("models");
+    for (const char* map : {"tiled_box_color.png", "tiled_box_normal.png"})
+        fs::copy_file(maps / map, dir / map, fs::copy_options::overwrite_existing);
+    // R from the occlusion map, G and B from the metallic-roughness map: the channels differ.
+    const ImageData occlusion = read_image(maps / "tiled_box_occlusion.png");
+    ImageData orm = read_image(maps / "tiled_box_metallic_roughness.png");
+    ASSERT_EQ(orm.width, occlusion.width);
+    ASSERT_EQ(orm.height, occlusion.height);
+    size_t channels_differ = 0;
+    for (size_t i = 0; i < orm.rgba.size(); i += 4) {
+        orm.rgba[i] = occlusion.rgba[i];
+        channels_differ += std::abs(int(orm.rgba[i]) - int(orm.rgba[i + 1])) > 16;
+    }
+    ASSERT_GT(channels_differ, orm.rgba.size() / 4 / 10) << "occlusion and roughness too alike";
+    write_image(dir / "orm.png", orm.width, orm.height, orm.rgba);
+
+    MaterialFiles files;
+    files.factors = bundled().materials.at(0);
+    files.factors.base_color = {0.9f, 0.55f, 0.35f, 1.0f};
+    files.factors.normal_scale = 0.35f;
+    files.factors.occlusion_strength = 0.5f;
+    files.base_color = dir / "tiled_box_color.png";
+    files.normal = dir / "tiled_box_normal.png";
+    files.metallic_roughness = dir / "orm.png";
+    files.occlusion = dir / "orm.png";
+    const fs::path path = dir / "factors.gltf";
+    save_gltf(path, bundled().parts[0].mesh, "factors", &files);
+    const ModelData data = load_gltf(path);
+    ASSERT_EQ(data.materials.size(), 1u);
+    ModelData plain = data; // the same maps with every factor 1
+    plain.materials[0].base_color = glm::vec4(1.0f);
+    plain.materials[0].normal_scale = plain.materials[0].occlusion_strength = 1.0f;
+
+    const img::Image frame = render(LIT_SAMPLE_ID, "factors", {"--model", path.string()}, kSize);
+    ASSERT_FALSE(frame.empty());
+    oracle::expect_agreement(frame, expect_model(frame, data, kLo, kHi), "factors",
+                             artifact_dir(LIT_SAMPLE_ID), 2, kLitFraction);
+    EXPECT_GT(differing(frame, expect_model(frame, plain, kLo, kHi)), 5000u)
+        << "the factors should show";
+    // The ambient term alone, where occlusion and its strength show.
+    const img::Image ambient = render(LIT_SAMPLE_ID, "factors-ambient",
+                                      std::vector<std::string>{"--model", path.string()} +
+                                          set("diffuse_term", false) + set("specular_term", false),
+                                      kSize);
+    ASSERT_FALSE(ambient.empty());
+    const oracle::Terms ambient_only{true, false, false};
+    oracle::expect_agreement(ambient, expect_model(ambient, data, kLo, kHi, ambient_only),
+                             "factors-ambient", artifact_dir(LIT_SAMPLE_ID), 1);
+    ModelData full_strength = data;
+    full_strength.materials[0].occlusion_strength = 1.0f;
+    EXPECT_GT(differing(ambient, expect_model(ambient, full_strength, kLo, kHi, ambient_only)),
+              1000u)
+        << "the occlusion strength should show";
 }
 
 // ---------------------------------------------------------------------------------------------
