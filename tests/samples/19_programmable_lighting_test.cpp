@@ -138,8 +138,10 @@ TEST(ProgrammableLighting, PerPixelMatchesWherePerVertexCannot) {
 TEST(ProgrammableLighting, HalfLambertWrapsPastTheTerminator) {
     PointLight l = lighting::light();
     l.position = {3.5f, 0.5f, -2.0f}; // side on: half the visible side faces away
+    l.kl = 0.1f, l.kq = 0.02f;        // and attenuated, as the lecture's terms are
     const img::Image frame =
-        render_case("half-lambert", set("equation", 1.0f) + set("light_position", l.position));
+        render_case("half-lambert", set("equation", 1.0f) + set("light_position", l.position) +
+                                        set("kl", l.kl) + set("kq", l.kq));
     ASSERT_FALSE(frame.empty());
     const OrbitCamera camera = programmable::camera();
     const oracle::Light light = to_oracle(l);
@@ -164,12 +166,14 @@ TEST(ProgrammableLighting, HalfLambertWrapsPastTheTerminator) {
 TEST(ProgrammableLighting, SharpHighlightWithAttenuation) {
     PointLight l = lighting::light();
     Material m = lighting::material();
-    l.kc = 0.5f, l.kl = 0.1f, l.kq = 0.03f;
+    l.kc = 0.5f, l.kl = 0.3f, l.kq = 0.03f;
     l.diffuse = {0.9f, 1.0f, 0.8f};
+    l.specular = glm::vec3(0.6f); // dim enough that the attenuated highlight does not saturate
     m.shininess = 128.0f;
     const img::Image frame =
         render_case("sharp", set("kc", l.kc) + set("kl", l.kl) + set("kq", l.kq) +
-                                 set("light_diffuse", l.diffuse) + set("shininess", m.shininess));
+                                 set("light_diffuse", l.diffuse) +
+                                 set("light_specular", l.specular) + set("shininess", m.shininess));
     ASSERT_FALSE(frame.empty());
     const OrbitCamera camera = programmable::camera();
     const oracle::Shader equation = oracle::equation(to_oracle(l), to_oracle(m), {}, camera.eye());
@@ -185,4 +189,31 @@ TEST(ProgrammableLighting, SharpHighlightWithAttenuation) {
         expect_panel(frame, programmable::Custom, oracle::Shading::PerPixel,
                      toon(to_oracle(l), to_oracle(m), camera.eye(), programmable::kBands)),
         "sharp-toon", artifacts);
+}
+
+// Past the terminator the toon highlight is off, as the lecture's specular term is, even where
+// H.N is large: the light side on and a low exponent put such pixels in view.
+TEST(ProgrammableLighting, ToonHighlightStopsAtTheTerminator) {
+    PointLight l = lighting::light();
+    Material m = lighting::material();
+    l.position = {3.5f, 0.5f, -2.0f};
+    m.shininess = 2.0f;
+    const img::Image frame = render_case("toon-terminator", set("light_position", l.position) +
+                                                                set("shininess", m.shininess));
+    ASSERT_FALSE(frame.empty());
+    const OrbitCamera camera = programmable::camera();
+    const oracle::Light light = to_oracle(l);
+    const oracle::Expected expected =
+        expect_panel(frame, programmable::Custom, oracle::Shading::PerPixel,
+                     toon(light, to_oracle(m), camera.eye(), programmable::kBands));
+    oracle::expect_agreement(frame, expected, "toon-terminator", artifact_dir(LIT_SAMPLE_ID));
+    size_t would_glow = 0; // past the terminator, where the all-or-nothing test alone says on
+    for (auto [x, y] : past_terminator(expected, light)) {
+        const oracle::Surface& p = expected.at(x, y).surface;
+        const glm::vec3 L = oracle::to_light(light, p),
+                        V = glm::normalize(camera.eye() - p.position);
+        would_glow +=
+            std::pow(std::max(glm::dot(glm::normalize(L + V), p.normal), 0.0f), m.shininess) > 0.5f;
+    }
+    EXPECT_GT(would_glow, 200u) << "the case must have H.N large past the terminator";
 }
