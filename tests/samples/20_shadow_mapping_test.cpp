@@ -232,6 +232,83 @@ TEST(ShadowMapping, DefaultBiasLeavesNoAcneWhereFacesMeet) {
     }
 }
 
+// PCF from its definition, on a map coarse enough that its texels show. The map stores, at each
+// texel's centre, the depth of the nearest surface along the light's ray through it, pushed
+// back by the slope-scaled bias (slope factor x the triangle's largest depth change per texel;
+// the constant part is a few units of a float's resolution, nothing here); a point's visibility
+// is the share of the (2r + 1)^2 texels around its spot (nearest texel, one texel apart,
+// clamped to the drawn part) whose stored depth is not nearer than the point's.
+TEST(ShadowMapping, PcfIsTheShareOfLitTexelsAround) {
+    const PointLight l = shadows::light();
+    const int map = 64, r = 2;
+    const img::Image frame =
+        render(LIT_SAMPLE_ID, "pcf",
+               set("shadow_map_size", float(map)) + set("pcf_radius", float(r)), kSize);
+    ASSERT_FALSE(frame.empty());
+    const std::vector<shadows::Object> objects = shadows::objects();
+    std::vector<oracle::Object> placed;
+    for (const shadows::Object& o : objects)
+        placed.push_back({&o.mesh, o.model});
+    const OrbitCamera camera = shadows::camera();
+    const oracle::Light light = to_oracle(l);
+    const oracle::Material material = to_oracle(shadows::material());
+    oracle::Expected expected =
+        oracle::expect(camera, full_frame(frame), frame.width, frame.height, placed,
+                       oracle::equation(light, material, {}, camera.eye()));
+    const std::vector<Occluder> scene = occluders(objects);
+    const glm::mat4 view_proj = shadows::light_view_proj(l.position);
+    const glm::mat4 unproject = glm::inverse(view_proj);
+    // World to the map's window: x and y in texels, z the depth.
+    auto window = [&](glm::vec3 p) {
+        const glm::vec4 clip = view_proj * glm::vec4(p, 1.0f);
+        const glm::vec3 ndc = glm::vec3(clip) / clip.w;
+        return glm::vec3((glm::vec2(ndc) * 0.5f + 0.5f) * float(map), ndc.z);
+    };
+    auto depth_at = [&](glm::vec2 texel_centre) {
+        const glm::vec2 ndc = texel_centre / float(map) * 2.0f - 1.0f;
+        const glm::vec4 far = unproject * glm::vec4(ndc, 0.5f, 1.0f);
+        const Ray ray{l.position, glm::normalize(glm::vec3(far) / far.w - l.position)};
+        float nearest = 1e30f;
+        const std::array<glm::vec3, 3>* hit = nullptr;
+        for (const Occluder& o : scene)
+            for (const auto& t : o.triangles)
+                if (auto h = intersect_triangle(ray, t[0], t[1], t[2]); h && h->distance < nearest)
+                    nearest = h->distance, hit = &t;
+        if (!hit)
+            return 1.0f; // the cleared map
+        const glm::vec3 a = window((*hit)[0]), b = window((*hit)[1]), c = window((*hit)[2]);
+        const glm::vec3 n = glm::cross(b - a, c - a); // the plane's z gradient: -n.xy / n.z
+        const float m = std::max(std::abs(n.x), std::abs(n.y)) / std::abs(n.z);
+        const float z = window(ray.origin + nearest * ray.direction).z;
+        return std::min(z + shadows::kBiasSlope * m, 1.0f);
+    };
+    std::vector<float> stored(size_t(map * map));
+    for (int y = 0; y < map; ++y)
+        for (int x = 0; x < map; ++x)
+            stored[size_t(y * map + x)] = depth_at(glm::vec2(x, y) + 0.5f);
+    const glm::vec3 ambient = oracle::ambient_term(light, material);
+    size_t penumbra = 0;
+    for (oracle::Pixel& p : expected.pixels) {
+        if (p.object != 0) {
+            p.interior = false; // the floor only
+            continue;
+        }
+        const glm::vec3 at = window(p.surface.position);
+        int lit = 0;
+        for (int dy = -r; dy <= r; ++dy)
+            for (int dx = -r; dx <= r; ++dx) {
+                const glm::vec2 t = glm::clamp(glm::vec2(at) + glm::vec2(dx, dy), glm::vec2(0.5f),
+                                               glm::vec2(float(map) - 0.5f));
+                lit += at.z <= stored[size_t(int(t.y) * map + int(t.x))];
+            }
+        const float visibility = float(lit) / float((2 * r + 1) * (2 * r + 1));
+        penumbra += visibility > 0.0f && visibility < 1.0f;
+        p.color = ambient + visibility * (p.color - ambient);
+    }
+    EXPECT_GT(penumbra, 1000u) << "the case should show wide soft edges";
+    oracle::expect_agreement(frame, expected, "pcf", artifact_dir(LIT_SAMPLE_ID), 2, 0.99);
+}
+
 // Peter-panning: a bias far past the acne-free point pushes the floor's stored depth below the
 // cube's foot, so floor pixels a ray finds blocked by the cube are lit; at the default none are.
 TEST(ShadowMapping, TooMuchBiasDetachesTheShadow) {
