@@ -22,6 +22,7 @@
 #include <malloc.h>
 #include <optional>
 #include <unistd.h>
+#include <utility>
 
 namespace lit {
 
@@ -1221,9 +1222,22 @@ void run_windowed(const Options& o, const SampleInfo& info, SampleFactory make) 
 
     Image depth;
     bool ready = false; // the swapchain, depth buffer and overlay targets match the window
+    bool said_too_large = false;
     auto rebuild = [&]() {
         check(vkDeviceWaitIdle(ctx.device()), "vkDeviceWaitIdle");
-        if (!swapchain.resize(window.framebuffer_size()))
+        const VkExtent2D size = window.framebuffer_size();
+        const uint32_t largest = ctx.properties().limits.maxImageDimension2D;
+        if (size.width > largest || size.height > largest) {
+            const VkExtent2D fits{std::min(size.width, largest), std::min(size.height, largest)};
+            if (!std::exchange(said_too_large, true))
+                std::fprintf(stderr,
+                             "%s: warning: a window of %ux%u is larger than this device's largest "
+                             "image, %u pixels a side: resized to %ux%u\n",
+                             info.id, size.width, size.height, largest, fits.width, fits.height);
+            window.set_size(fits);
+            return false;
+        }
+        if (!swapchain.resize(size))
             return false;
         depth = make_depth(ctx, swapchain.extent());
         std::vector<VkImageView> views;

@@ -569,3 +569,18 @@ TEST(Camera, ZoomingInStopsOutsideTheObject) {
             << id << ": zoomed all the way in, the object should fill the frame";
     }
 }
+
+// A window made larger than the device's largest image (16384 pixels a side on lavapipe) cannot
+// have a swapchain: it is shrunk to fit, with a warning, and the run goes on.
+TEST(WindowResize, LargerThanTheDevicesLargestImageIsShrunkToFit) {
+    REQUIRE_XVFB();
+    if (!have_xdotool())
+        GTEST_SKIP() << "xdotool is not installed";
+    const RunResult r =
+        run_window("09_specular", {"--no-ui", "--size", "160x120"}, {}, "resize:16385,120");
+    expect_clean_exit(r);
+    EXPECT_NE(r.err.find("09_specular: warning: a window of 16385x120 is larger than this "
+                         "device's largest image, 16384 pixels a side: resized to 16384x120"),
+              std::string::npos)
+        << r.err;
+}

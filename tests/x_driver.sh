@@ -5,8 +5,9 @@
 #   x_driver.sh ACTION SAMPLE [ARGS...]
 #
 # ACTION is key:NAME (an X key event to the window, e.g. key:Escape), signal:NAME (kill -NAME
-# the sample, e.g. signal:TERM) or close:HELPER (HELPER sends WM_DELETE_WINDOW, which is what a
-# window manager's close button does). The sample is killed after 60 s, so a sample that
+# the sample, e.g. signal:TERM), close:HELPER (HELPER sends WM_DELETE_WINDOW, which is what a
+# window manager's close button does) or resize:W,H (the window resized from outside, then,
+# a second later, Escape). The sample is killed after 60 s, so a sample that
 # ignores the action fails its test instead of hanging it.
 set -u
 action=$1
@@ -28,6 +29,12 @@ case $action in
 key:*) xdotool key --window "$window" "${action#key:}" ;;
 signal:*) kill -s "${action#signal:}" "$pid" ;;
 close:*) "${action#close:}" "$window" ;;
+resize:*)
+    size=${action#resize:}
+    xdotool windowsize "$window" "${size%,*}" "${size#*,}"
+    sleep 1
+    xdotool key --window "$window" Escape
+    ;;
 *) echo "x_driver.sh: unknown action $action" >&2 ;;
 esac
 wait "$pid"
