@@ -1021,7 +1021,7 @@ struct WindowInput {
             }
             return;
         }
-        if (overlay.wants_mouse() || drag_button != -1)
+        if (overlay.wants_mouse(x, y) || drag_button != -1)
             return;
         if (which == GLFW_MOUSE_BUTTON_RIGHT ||
             (which == GLFW_MOUSE_BUTTON_LEFT && (mods & GLFW_MOD_SHIFT)))
@@ -1049,8 +1049,9 @@ struct WindowInput {
         }
     }
 
-    void scroll(double dy) {
-        if (!overlay.wants_mouse())
+    // With the pointer at x, y.
+    void scroll(double dy, double x, double y) {
+        if (!overlay.wants_mouse(x, y))
             camera.zoom(std::pow(0.9f, float(dy)));
     }
 
@@ -1095,7 +1096,9 @@ void install_input(GLFWwindow* window, WindowInput& input) {
                              [](GLFWwindow* w, double x, double y) { input_of(w).move(x, y); });
     glfwSetScrollCallback(window, [](GLFWwindow* w, double dx, double dy) {
         Overlay::scroll(w, dx, dy);
-        input_of(w).scroll(dy);
+        double x = 0, y = 0;
+        glfwGetCursorPos(w, &x, &y);
+        input_of(w).scroll(dy, x, y);
     });
     glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int scancode, int action, int mods) {
         Overlay::key(w, key, scancode, action, mods);
@@ -1184,7 +1187,8 @@ struct WindowHost : ScriptHost {
         input.move(x1, y1);
         input.button(glfw_button, false, mods, x1, y1);
     }
-    void scroll(double dy) override { input.scroll(dy); }
+    // Where the script's last drag left the pointer.
+    void scroll(double dy) override { input.scroll(dy, input.last_x, input.last_y); }
     bool ui_visible() const override { return overlay.visible(); }
     void ui_inject(const std::string& assignment) override { overlay.inject(assignment); }
     bool ui_injecting() const override { return overlay.injecting(); }

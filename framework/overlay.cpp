@@ -125,8 +125,12 @@ void Overlay::set_targets(const std::vector<VkImageView>& views, VkExtent2D exte
     }
 }
 
-bool Overlay::wants_mouse() const {
-    return ImGui::GetIO().WantCaptureMouse;
+bool Overlay::wants_mouse(double x, double y) const {
+    // Dear ImGui learns where the pointer is at the next frame; an event that comes with the
+    // pointer just moved onto the panel (a scroll right after the move) is tested here.
+    const bool over_panel = drawn_ && x >= rect_[0] && y >= rect_[1] && x < rect_[0] + rect_[2] &&
+                            y < rect_[1] + rect_[3];
+    return ImGui::GetIO().WantCaptureMouse || over_panel;
 }
 
 bool Overlay::wants_keyboard() const {

@@ -38,9 +38,9 @@ public:
 
     bool visible() const { return visible_; }
     void toggle() { visible_ = !visible_; }
-    // True while the pointer is over the panel or a widget is being dragged or typed into: the
-    // camera and the window keys leave such input to the panel.
-    bool wants_mouse() const;
+    // True while the pointer, at window coordinates x, y, is over the panel or a widget is being
+    // dragged or typed into: the camera and the window keys leave such input to the panel.
+    bool wants_mouse(double x, double y) const;
     bool wants_keyboard() const;
 
     // Builds this frame's panel. Parameter edits are applied here, before the frame is recorded,

@@ -584,3 +584,26 @@ TEST(WindowResize, LargerThanTheDevicesLargestImageIsShrunkToFit) {
               std::string::npos)
         << r.err;
 }
+
+// A scroll with the pointer over the panel is the panel's, even when the pointer has only just
+// got there (Dear ImGui learns where the pointer is at the next frame): the camera stays put.
+TEST(Overlay, AScrollOverThePanelLeavesTheCameraAlone) {
+    REQUIRE_XVFB();
+    const fs::path dir = fresh_dir("scroll-over-panel");
+    // The zero-length drag puts the script's pointer at 20,20, inside the panel.
+    const RunResult r =
+        run_window(kSample,
+                   {"--size", "320x240", "--set", "spin=0", "--script",
+                    "frames 1; key F12; frames 1; drag left 20,20 20,20; scroll 5; frames 1; "
+                    "key F12; frames 1; drag left 300,200 300,200; scroll 5; frames 1; key F12; "
+                    "frames 1; close"},
+                   dir);
+    expect_clean_exit(r);
+    const img::Image before = img::load(dir / "01_unlit-1.png");
+    const img::Image over_panel = img::load(dir / "01_unlit-2.png");
+    const img::Image elsewhere = img::load(dir / "01_unlit-3.png");
+    EXPECT_EQ(img::diff(over_panel, before, 0).over_tolerance, 0u)
+        << "a scroll over the panel zoomed the camera";
+    EXPECT_GT(img::diff(elsewhere, before, 1).over_tolerance, 500u)
+        << "a scroll away from the panel should zoom";
+}
