@@ -2,6 +2,7 @@
 
 #include "descriptors.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
@@ -159,6 +160,10 @@ Overlay::Requests Overlay::build(float frame_ms) {
 
 void Overlay::panel(float frame_ms, Requests& requests) {
     ImGui::SetNextWindowPos({10, 10}, ImGuiCond_FirstUseEver);
+    // A window made smaller than the panel pushes the panel past its top-left corner, where it
+    // would stay once the window is large again: it comes back into view.
+    if (rect_[0] < 0 || rect_[1] < 0)
+        ImGui::SetNextWindowPos({std::max(rect_[0], 10.0f), std::max(rect_[1], 10.0f)});
     ImGui::SetNextWindowBgAlpha(0.85f);
     const bool open = ImGui::Begin(title_.c_str(), nullptr, ImGuiWindowFlags_AlwaysAutoResize);
     const ImVec2 pos = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();

@@ -607,3 +607,19 @@ TEST(Overlay, AScrollOverThePanelLeavesTheCameraAlone) {
     EXPECT_GT(img::diff(elsewhere, before, 1).over_tolerance, 500u)
         << "a scroll away from the panel should zoom";
 }
+
+// Shrunk to 1x1 and grown again, the window shows the whole panel: none of it left off the top
+// left corner, where the tiny window had pushed it.
+TEST(Overlay, ComesBackIntoViewAfterTheWindowWasTiny) {
+    REQUIRE_XVFB();
+    const RunResult r = run_window(kSample, {"--size", "480x360", "--script",
+                                             "frames 2; size 1x1; frames 2; size 480x360; "
+                                             "frames 2; ui-state; close"});
+    expect_clean_exit(r);
+    float x = -1, y = -1;
+    for (const std::string& line : ui_lines(r.out))
+        if (line.rfind("ui window ", 0) == 0)
+            std::sscanf(line.c_str(), "ui window %f %f", &x, &y);
+    EXPECT_GE(x, 0.0f) << r.out;
+    EXPECT_GE(y, 0.0f) << r.out;
+}
