@@ -117,12 +117,21 @@ TEST(BumpToNormal, ThePanelsShowTheHeightAndTheNormalMap) {
     ASSERT_FALSE(frame.empty());
     const img::Image heights = img::load(kHeightMap);
     const img::Image normals = reference(heights, bump_to_normal::kDefaultStrength);
-    // Panel i shows its 256x256 texture on a 256x256 viewport: texel (x, y) at pixel (x, y).
-    for (int y = 8; y < 256; y += 37)
-        for (int x = 8; x < 256; x += 41) {
-            EXPECT_LE(std::abs(frame.at(x, y).r - heights.at(x, y).r), 1) << x << "," << y;
-            EXPECT_LE(std::abs(frame.at(256 + x, y).g - normals.at(x, y).g), 1) << x << "," << y;
-        }
+    // Panel i shows its 256x256 texture on a 256x256 viewport: texel (x, y) at pixel (x, y),
+    // every channel, row 0 at the top.
+    size_t wrong = 0;
+    for (int y = 0; y < 256; ++y)
+        for (int x = 0; x < 256; ++x)
+            for (const auto& [panel, texture] : {std::pair{0, &heights}, std::pair{1, &normals}}) {
+                const img::Rgba got = frame.at(256 * panel + x, y), want = texture->at(x, y);
+                if (std::max({std::abs(got.r - want.r), std::abs(got.g - want.g),
+                              std::abs(got.b - want.b)}) > 1 &&
+                    ++wrong <= 5)
+                    ADD_FAILURE() << "panel " << panel << " pixel " << x << "," << y << " is "
+                                  << img::to_string(got) << ", its texel is "
+                                  << img::to_string(want);
+            }
+    EXPECT_EQ(wrong, 0u) << "pixels unlike their texel";
 }
 
 TEST(BumpToNormal, BadPathsAreNamed) {
