@@ -1004,8 +1004,8 @@ struct WindowInput {
     Overlay& overlay;
     OrbitCamera& camera;
     const OrbitCamera initial; // what R resets to
-    const std::vector<KeyBinding>& bindings;
-    bool screenshot = false; // F12: save the next frame
+    const Params& params;      // the sample's, with its keys
+    bool screenshot = false;   // F12: save the next frame
     double last_x = 0, last_y = 0;
     bool rotating = false, panning = false;
     int drag_button = -1;
@@ -1073,9 +1073,19 @@ struct WindowInput {
                 return;
             }
         }
-        for (const KeyBinding& binding : bindings)
-            if (binding.key == key)
-                return binding.action();
+        for (const KeyBinding& binding : params.key_bindings())
+            if (binding.key == key) {
+                // Says what the key changed, as --set takes it back.
+                std::vector<std::string> before;
+                for (const Param& p : params.all())
+                    before.push_back(Params::format(p));
+                binding.action();
+                for (size_t i = 0; i < before.size(); ++i)
+                    if (const std::string now = Params::format(params.all()[i]); now != before[i])
+                        std::printf("%s=%s\n", params.all()[i].name.c_str(), now.c_str());
+                std::fflush(stdout);
+                return;
+            }
     }
 };
 
@@ -1218,8 +1228,7 @@ void run_windowed(const Options& o, const SampleInfo& info, SampleFactory make) 
 
     Overlay overlay(ctx, window.handle(), swapchain.format(), instance.params,
                     std::string(info.id).substr(0, 2) + " " + info.title, !o.no_ui);
-    WindowInput input{window, overlay, sample.camera, sample.camera,
-                      instance.params.key_bindings()};
+    WindowInput input{window, overlay, sample.camera, sample.camera, instance.params};
     install_input(window.handle(), input);
     std::printf("%s%s", kWindowKeys, instance.params.describe_keys().c_str());
     std::fflush(stdout);

@@ -2,7 +2,6 @@
 
 #include "shared.h"
 
-#include <cstdio>
 #include <limits>
 
 namespace lit {
@@ -42,19 +41,13 @@ void bind_light_keys(Params& params, glm::vec3& position, float step) {
     for (const Move& m : moves)
         params.key(m.key, m.help, [&position, delta = m.delta * step, lo, hi] {
             position = glm::clamp(position + delta, glm::vec3(lo), glm::vec3(hi));
-            std::printf("light_position=%g,%g,%g\n", position.x, position.y, position.z);
-            std::fflush(stdout);
         });
 }
 
 void add_switch(Params& params, int key, const std::string& name, bool& on,
                 const std::string& help) {
     params.add(name, on, help);
-    params.key(key, "toggle " + name, [&on, name] {
-        on = !on;
-        std::printf("%s=%s\n", name.c_str(), on ? "on" : "off");
-        std::fflush(stdout);
-    });
+    params.key(key, "toggle " + name, [&on] { on = !on; });
 }
 
 void declare_light_and_material(Params& params, PointLight& light, Material& material,

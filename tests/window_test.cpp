@@ -623,3 +623,29 @@ TEST(Overlay, ComesBackIntoViewAfterTheWindowWasTiny) {
     EXPECT_GE(x, 0.0f) << r.out;
     EXPECT_GE(y, 0.0f) << r.out;
 }
+
+// A sample's key says what it changed, one NAME=VALUE line each, which --set takes back.
+TEST(Keys, SayWhatTheyChangedAsSetTakesIt) {
+    REQUIRE_XVFB();
+    const std::string id = "20_shadow_mapping";
+    const RunResult r =
+        run_window(id, {"--no-ui", "--size", "160x120", "--script",
+                        "frames 1; key P; key B; key Right; key PageUp; frames 1; close"});
+    expect_clean_exit(r);
+    std::vector<std::string> said;
+    std::istringstream out(r.out);
+    for (std::string line; std::getline(out, line);)
+        if (line.find('=') != std::string::npos && line.find(' ') == std::string::npos)
+            said.push_back(line);
+    ASSERT_EQ(said.size(), 4u) << r.out; // P, B and two light moves
+    EXPECT_EQ(said[0], "pcf_radius=2");
+    EXPECT_EQ(said[1], "depth_bias=off");
+    EXPECT_EQ(said[2].rfind("light_position=", 0), 0u) << said[2];
+    EXPECT_NE(said[3], said[2]) << "the second move should say the new position";
+    std::vector<std::string> args = {"--headless", "--size", "32x24", "--output",
+                                     (fresh_dir("keys-said") / "frame.ppm").string()};
+    for (const std::string& line : said)
+        args.insert(args.end(), {"--set", line});
+    const RunResult back = run(id, args);
+    EXPECT_EQ(back.exit_code, 0) << back.err;
+}

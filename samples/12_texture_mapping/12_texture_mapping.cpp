@@ -22,10 +22,8 @@ public:
     void declare(lit::Params& params) override {
         params.add("filter", filter_, 0, texture_mapping::kFilters - 1,
                    "0: nearest texel, 1: bilinear, 2: trilinear (bilinear in two mip levels)");
-        params.key('F', "cycle the filter: nearest, bilinear, trilinear", [this] {
-            filter_ = (filter_ + 1) % texture_mapping::kFilters;
-            std::printf("filter=%d\n", filter_);
-        });
+        params.key('F', "cycle the filter: nearest, bilinear, trilinear",
+                   [this] { filter_ = (filter_ + 1) % texture_mapping::kFilters; });
         lit::add_switch(params, 'C', "uv_checker", checker_,
                         "show the UV checker texture instead of the tiles");
         params.add("light_position", light_.position, -20.0f, 20.0f,
