@@ -554,6 +554,16 @@ TEST(GltfLoader, BadFilesAreNamed) {
     EXPECT_NE(why.find("no_bin.gltf"), std::string::npos) << why;
     EXPECT_NE(why.find("absent.bin"), std::string::npos) << why;
 
+    // An image given as a model: said in words, not with the JSON parser's dump of its bytes.
+    const fs::path png = scratch("picture.gltf");
+    fs::copy_file(kAssets / "textures" / "uv_checker.png", png,
+                  fs::copy_options::overwrite_existing);
+    why = error_of([&] { load_gltf(png); });
+    EXPECT_NE(why.find("picture.gltf: not glTF: neither JSON nor binary glTF"), std::string::npos)
+        << why;
+    EXPECT_TRUE(std::all_of(why.begin(), why.end(), [](char c) { return c >= 32 && c < 127; }))
+        << why;
+
     const fs::path empty = scratch("empty.glb");
     write_file(empty, "");
     EXPECT_NE(error_of([&] { load_gltf(empty); }).find("empty"), std::string::npos);
