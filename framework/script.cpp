@@ -87,9 +87,10 @@ std::vector<ScriptStep> parse_script(const std::string& text) {
             s.shift = b == "shift-left";
         } else if (verb == "scroll") {
             s.kind = ScriptStep::Kind::Scroll;
-            char* end = nullptr;
-            s.amount = std::strtod(arg.c_str(), &end);
-            if (arg.empty() || *end != '\0' || !std::isfinite(s.amount))
+            // Read as --set reads numbers: decimal, no sign but '-', no hexadecimal.
+            const auto [end, err] = std::from_chars(arg.data(), arg.data() + arg.size(), s.amount);
+            if (arg.empty() || err != std::errc() || end != arg.data() + arg.size() ||
+                !std::isfinite(s.amount))
                 throw bad("expected a number of steps");
         } else if (verb == "ui") {
             s.kind = ScriptStep::Kind::Ui;
