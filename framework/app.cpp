@@ -131,7 +131,8 @@ const char* kUsage = R"(Options:
                       which then renders N frames unless --frames says more
   --script STEPS      drive the window, for tests: steps separated by ';' from frames N,
                       size WxH, hide, show, key NAME, drag BUTTON X,Y X,Y, scroll N,
-                      ui NAME=VALUE, ui-state, close (see README)
+                      ui NAME=VALUE, ui-state, close (see README); without a closing
+                      close the window stays open after the last step
   --validation        enable VK_LAYER_KHRONOS_validation with synchronization validation;
                       any message makes the sample exit with status 3
   --validation=best-practices
