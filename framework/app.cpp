@@ -846,8 +846,11 @@ void serve_batch(const Options& o, const SampleInfo& info, Context& ctx, Instanc
     // request.
     struct sigaction stop {};
     stop.sa_handler = on_signal;
-    for (int signal : {SIGINT, SIGTERM, SIGHUP})
-        sigaction(signal, &stop, nullptr);
+    for (int signal : {SIGINT, SIGTERM, SIGHUP}) {
+        struct sigaction was {};
+        if (sigaction(signal, nullptr, &was) == 0 && was.sa_handler != SIG_IGN) // nohup
+            sigaction(signal, &stop, nullptr);
+    }
 
     Sample& sample = *instance.sample;
     const OrbitCamera initial_camera = sample.camera; // as setup() left it
@@ -1075,18 +1078,8 @@ struct WindowInput {
             }
         }
         for (const KeyBinding& binding : params.key_bindings())
-            if (binding.key == key) {
-                // Says what the key changed, as --set takes it back.
-                std::vector<std::string> before;
-                for (const Param& p : params.all())
-                    before.push_back(Params::format(p));
-                binding.action();
-                for (size_t i = 0; i < before.size(); ++i)
-                    if (const std::string now = Params::format(params.all()[i]); now != before[i])
-                        std::printf("%s=%s\n", params.all()[i].name.c_str(), now.c_str());
-                std::fflush(stdout);
-                return;
-            }
+            if (binding.key == key)
+                return params.press(binding);
     }
 };
 
@@ -1430,8 +1423,10 @@ int run(int argc, char** argv, const SampleInfo& info, SampleFactory make) {
     mallopt(M_MMAP_THRESHOLD, 32 << 20);
     mallopt(M_TRIM_THRESHOLD, 256 << 20);
     // First, so a signal at any point of the run ends it through its destructors.
-    for (int signal : {SIGINT, SIGTERM, SIGHUP})
-        std::signal(signal, on_signal);
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+    if (std::signal(SIGHUP, on_signal) == SIG_IGN) // nohup: the run is to outlive the terminal
+        std::signal(SIGHUP, SIG_IGN);
     Params params;
     std::unique_ptr<Sample> probe = make();
     try {

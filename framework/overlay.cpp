@@ -183,7 +183,7 @@ void Overlay::panel(float frame_ms, Requests& requests) {
             for (const KeyBinding& k : params_.key_bindings()) {
                 ImGui::PushID(id++);
                 if (ImGui::Button(k.label.c_str()))
-                    k.action();
+                    params_.press(k);
                 ImGui::PopID();
                 ImGui::SameLine();
                 ImGui::TextUnformatted(k.help.c_str());

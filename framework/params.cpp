@@ -1,5 +1,7 @@
 #include "params.hpp"
 
+#include <cstdio>
+
 #include "vk.hpp"
 
 #include <algorithm>
@@ -62,6 +64,17 @@ void put(std::string& out, float v) {
 }
 
 } // namespace
+
+void Params::press(const KeyBinding& key) const {
+    std::vector<std::string> before;
+    for (const Param& p : params_)
+        before.push_back(format(p));
+    key.action();
+    for (size_t i = 0; i < before.size(); ++i)
+        if (const std::string now = format(params_[i]); now != before[i])
+            std::printf("%s=%s\n", params_[i].name.c_str(), now.c_str());
+    std::fflush(stdout);
+}
 
 std::string Params::format(const Param& p) {
     std::string s;

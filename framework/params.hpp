@@ -75,6 +75,9 @@ public:
     const std::vector<Param>& all() const { return params_; }
     const Param* find(std::string_view name) const;
     const std::vector<KeyBinding>& key_bindings() const { return keys_; }
+    // Runs a key's action, from the keyboard or the overlay's button, and prints each
+    // parameter it changed as a NAME=VALUE line, as --set takes it back.
+    void press(const KeyBinding& key) const;
     const std::vector<SampleOption>& options() const { return options_; }
     std::string describe() const;         // the --help section on parameters
     std::string describe_keys() const;    // and on the sample's keys

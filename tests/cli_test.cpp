@@ -247,6 +247,21 @@ TEST(RuntimeErrors, SignalBeforeTheFrameIsWrittenIsSaid) {
     EXPECT_FALSE(fs::exists(out));
 }
 
+// Started with SIGHUP ignored (nohup), a run outlives the terminal: SIGHUP does not stop it,
+// SIGTERM still does.
+TEST(RuntimeErrors, IgnoredHangupStaysIgnored) {
+    const fs::path out = fresh_dir("nohup") / "x.ppm";
+    const RunResult r = run(
+        kSample,
+        {"--headless", "--size", "16x16", "--frames", "100000000", "--output", out.string()},
+        {.wrapper = {"sh", "-c",
+                     "trap '' HUP; \"$@\" & p=$!; sleep 0.3; kill -HUP $p; sleep 0.3; "
+                     "kill -0 $p 2>/dev/null && echo alive after SIGHUP; kill -TERM $p; wait $p",
+                     "sh"}});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find("alive after SIGHUP"), std::string::npos) << r.out << r.err;
+}
+
 TEST(RuntimeErrors, HelpThatCannotBeWrittenFails) {
     const RunResult r =
         run(kSample, {"--help"}, {.wrapper = {"sh", "-c", "exec \"$@\" >/dev/full", "sh"}});
