@@ -83,9 +83,13 @@ TEST(AmbientDiffuse, OtherColoursWithoutAttenuation) {
           light, material, terms);
 }
 
-TEST(AmbientDiffuse, AmbientTermOff) {
-    // Past the terminator, black.
+TEST(AmbientDiffuse, EachTermOff) {
+    // Without the ambient term, black past the terminator; without the diffuse one, the ambient
+    // colour everywhere.
     Terms terms;
     terms.ambient = false;
     check("no-ambient", set("ambient_term", false), together::light(), together::material(), terms);
+    terms = {};
+    terms.diffuse = false;
+    check("no-diffuse", set("diffuse_term", false), together::light(), together::material(), terms);
 }
