@@ -590,21 +590,32 @@ TEST(WindowResize, LargerThanTheDevicesLargestImageIsShrunkToFit) {
 TEST(Overlay, AScrollOverThePanelLeavesTheCameraAlone) {
     REQUIRE_XVFB();
     const fs::path dir = fresh_dir("scroll-over-panel");
-    // The zero-length drag puts the script's pointer at 20,20, inside the panel.
+    // The zero-length drags put the script's pointer at 20,20, inside the panel, then at
+    // 460,340, outside it.
     const RunResult r =
         run_window(kSample,
-                   {"--size", "320x240", "--set", "spin=0", "--script",
-                    "frames 1; key F12; frames 1; drag left 20,20 20,20; scroll 5; frames 1; "
-                    "key F12; frames 1; drag left 300,200 300,200; scroll 5; frames 1; key F12; "
-                    "frames 1; close"},
+                   {"--size", "480x360", "--set", "spin=0", "--script",
+                    "frames 1; ui-state; key F12; frames 1; drag left 20,20 20,20; scroll 5; "
+                    "frames 1; key F12; frames 1; drag left 460,340 460,340; scroll 5; frames 1; "
+                    "key F12; frames 1; close"},
                    dir);
     expect_clean_exit(r);
+    float x = 0, y = 0, w = 0, h = 0;
+    for (const std::string& line : ui_lines(r.out))
+        if (line.rfind("ui window ", 0) == 0)
+            std::sscanf(line.c_str(), "ui window %f %f %f %f", &x, &y, &w, &h);
+    ASSERT_TRUE(x < 20 && y < 20 && x + w > 20 && y + h > 20 && x + w < 460 && y + h < 340)
+        << "the panel should hold 20,20 and not 460,340: " << r.out;
+    // The scene outside the panel (the panel itself shows the frame time, which changes).
+    const img::Mask scene = [&](int px, int py) {
+        return px < x - 1 || py < y - 1 || px > x + w + 1 || py > y + h + 1;
+    };
     const img::Image before = img::load(dir / "01_unlit-1.png");
     const img::Image over_panel = img::load(dir / "01_unlit-2.png");
     const img::Image elsewhere = img::load(dir / "01_unlit-3.png");
-    EXPECT_EQ(img::diff(over_panel, before, 0).over_tolerance, 0u)
+    EXPECT_EQ(img::diff(over_panel, before, 0, scene).over_tolerance, 0u)
         << "a scroll over the panel zoomed the camera";
-    EXPECT_GT(img::diff(elsewhere, before, 1).over_tolerance, 500u)
+    EXPECT_GT(img::diff(elsewhere, before, 1, scene).over_tolerance, 500u)
         << "a scroll away from the panel should zoom";
 }
 
