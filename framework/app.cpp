@@ -1235,13 +1235,19 @@ void run_windowed(const Options& o, const SampleInfo& info, SampleFactory make) 
         const VkExtent2D size = window.framebuffer_size();
         const uint32_t largest = ctx.properties().limits.maxImageDimension2D;
         if (size.width > largest || size.height > largest) {
-            const VkExtent2D fits{std::min(size.width, largest), std::min(size.height, largest)};
+            // The window's size is in screen coordinates, its framebuffer's in pixels.
+            int width = 0, height = 0;
+            glfwGetWindowSize(window.handle(), &width, &height);
+            const auto fit = [&](int side, uint32_t pixels) {
+                return pixels > largest ? uint32_t(uint64_t(side) * largest / pixels)
+                                        : uint32_t(side);
+            };
             if (!std::exchange(said_too_large, true))
                 std::fprintf(stderr,
-                             "%s: warning: a window of %ux%u is larger than this device's largest "
-                             "image, %u pixels a side: resized to %ux%u\n",
-                             info.id, size.width, size.height, largest, fits.width, fits.height);
-            window.set_size(fits);
+                             "%s: warning: a window of %ux%u pixels is larger than this device's "
+                             "largest image, %u pixels a side: made smaller\n",
+                             info.id, size.width, size.height, largest);
+            window.set_size({fit(width, size.width), fit(height, size.height)});
             return false;
         }
         if (!swapchain.resize(size))

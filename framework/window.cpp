@@ -142,11 +142,6 @@ bool Swapchain::resize(VkExtent2D size) {
         std::clamp(extent.height, caps.minImageExtent.height, caps.maxImageExtent.height);
     if (extent.width == 0 || extent.height == 0)
         return false;
-    // An X11 swapchain's images are the window's size, which can exceed the device's largest
-    // image: there is none to make until the window is smaller (run_windowed shrinks it).
-    const uint32_t largest = ctx_.properties().limits.maxImageDimension2D;
-    if (extent.width > largest || extent.height > largest)
-        return false;
 
     uint32_t image_count = caps.minImageCount + 1;
     if (caps.maxImageCount)

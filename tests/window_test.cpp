@@ -570,19 +570,26 @@ TEST(Camera, ZoomingInStopsOutsideTheObject) {
     }
 }
 
-// A window made larger than the device's largest image (16384 pixels a side on lavapipe) cannot
-// have a swapchain: it is shrunk to fit, with a warning, and the run goes on.
-TEST(WindowResize, LargerThanTheDevicesLargestImageIsShrunkToFit) {
+// A window made larger than the device's largest image (16384 pixels a side on lavapipe, the
+// tests' driver) cannot have a swapchain: it is made smaller, with a warning, and the run goes
+// on at the largest size (F12 after the resize saves a frame that wide).
+TEST(WindowResize, LargerThanTheDevicesLargestImageIsMadeSmaller) {
     REQUIRE_XVFB();
     if (!have_xdotool())
         GTEST_SKIP() << "xdotool is not installed";
+    const fs::path dir = fresh_dir("too-large");
     const RunResult r =
-        run_window("09_specular", {"--no-ui", "--size", "160x120"}, {}, "resize:16385,120");
+        run_window("09_specular", {"--no-ui", "--size", "160x120"}, dir, "resize:16385,120");
     expect_clean_exit(r);
-    EXPECT_NE(r.err.find("09_specular: warning: a window of 16385x120 is larger than this "
-                         "device's largest image, 16384 pixels a side: resized to 16384x120"),
+    EXPECT_NE(r.err.find("09_specular: warning: a window of 16385x120 pixels is larger than this "
+                         "device's largest image, 16384 pixels a side: made smaller"),
               std::string::npos)
         << r.err;
+    const fs::path shot = dir / "09_specular-1.png";
+    ASSERT_TRUE(fs::exists(shot)) << r.out << r.err;
+    const img::Image frame = img::load(shot);
+    EXPECT_EQ(frame.width, 16384);
+    EXPECT_EQ(frame.height, 120);
 }
 
 // A scroll with the pointer over the panel is the panel's, even when the pointer has only just

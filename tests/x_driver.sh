@@ -6,8 +6,8 @@
 #
 # ACTION is key:NAME (an X key event to the window, e.g. key:Escape), signal:NAME (kill -NAME
 # the sample, e.g. signal:TERM), close:HELPER (HELPER sends WM_DELETE_WINDOW, which is what a
-# window manager's close button does) or resize:W,H (the window resized from outside, then,
-# a second later, Escape). The sample is killed after 60 s, so a sample that
+# window manager's close button does) or resize:W,H (the window resized from outside; a second
+# later F12, and a second after that Escape). The sample is killed after 60 s, so a sample that
 # ignores the action fails its test instead of hanging it.
 set -u
 action=$1
@@ -32,6 +32,8 @@ close:*) "${action#close:}" "$window" ;;
 resize:*)
     size=${action#resize:}
     xdotool windowsize "$window" "${size%,*}" "${size#*,}"
+    sleep 1
+    xdotool key --window "$window" F12
     sleep 1
     xdotool key --window "$window" Escape
     ;;
