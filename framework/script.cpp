@@ -4,8 +4,7 @@
 
 #include <charconv>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
+#include <sstream>
 
 namespace lit {
 
@@ -22,6 +21,20 @@ std::string trim(std::string_view s) {
 bool parse_count(std::string_view text, uint64_t& out) {
     auto [end, err] = std::from_chars(text.data(), text.data() + text.size(), out);
     return err == std::errc() && end == text.data() + text.size() && out > 0;
+}
+
+// A finite number as --set reads one: decimal, no sign but '-', no hexadecimal.
+bool parse_number(std::string_view text, double& out) {
+    auto [end, err] = std::from_chars(text.data(), text.data() + text.size(), out);
+    return !text.empty() && err == std::errc() && end == text.data() + text.size() &&
+           std::isfinite(out);
+}
+
+// "X,Y" as two numbers.
+bool parse_point(std::string_view text, double& x, double& y) {
+    const size_t comma = text.find(',');
+    return comma != std::string_view::npos && parse_number(text.substr(0, comma), x) &&
+           parse_number(text.substr(comma + 1), y);
 }
 
 } // namespace
@@ -74,23 +87,18 @@ std::vector<ScriptStep> parse_script(const std::string& text) {
                 throw bad("expected a key: a character, Escape, F1, F12, Left, Up, ...");
         } else if (verb == "drag") {
             s.kind = ScriptStep::Kind::Drag;
-            char button[16] = {};
-            int used = 0;
-            if (std::sscanf(arg.c_str(), "%15s %lf,%lf %lf,%lf%n", button, &s.x0, &s.y0, &s.x1,
-                            &s.y1, &used) != 5 ||
-                size_t(used) != arg.size() || !std::isfinite(s.x0 + s.y0 + s.x1 + s.y1))
+            std::istringstream words(arg);
+            std::string b, from, to, more;
+            if (!(words >> b >> from >> to) || (words >> more) || !parse_point(from, s.x0, s.y0) ||
+                !parse_point(to, s.x1, s.y1))
                 throw bad("expected left|right|shift-left X,Y X,Y");
-            const std::string b = button;
             if (b != "left" && b != "right" && b != "shift-left")
                 throw bad("the button is left, right or shift-left");
             s.button = b == "right" ? 1 : 0;
             s.shift = b == "shift-left";
         } else if (verb == "scroll") {
             s.kind = ScriptStep::Kind::Scroll;
-            // Read as --set reads numbers: decimal, no sign but '-', no hexadecimal.
-            const auto [end, err] = std::from_chars(arg.data(), arg.data() + arg.size(), s.amount);
-            if (arg.empty() || err != std::errc() || end != arg.data() + arg.size() ||
-                !std::isfinite(s.amount))
+            if (!parse_number(arg, s.amount))
                 throw bad("expected a number of steps");
         } else if (verb == "ui") {
             s.kind = ScriptStep::Kind::Ui;

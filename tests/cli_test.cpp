@@ -111,6 +111,7 @@ TEST(CommandLine, BadOptionsAreUsageErrors) {
               std::string::npos);
     expect_usage_error({"--script", "scroll nan"}, "'scroll nan'");
     expect_usage_error({"--script", "scroll 0x10"}, "'scroll 0x10'");
+    expect_usage_error({"--script", "drag left 0x10,+1 1,1"}, "'drag left 0x10,+1 1,1'");
     expect_usage_error({"--script", "drag left inf,0 1,1"}, "'drag left inf,0 1,1'");
     expect_usage_error({"--headless", "--script", "frames 1"}, "--script");
 }
