@@ -22,15 +22,17 @@ namespace {
 
 constexpr int kTriangles = 4; // glTF primitive mode
 
-// The file a uri names: a uri is a URI reference, "my%20tiles.png" is "my tiles.png" (tinygltf
-// decodes it the same way to read the file).
+// The file tinygltf reads for a uri: a uri is a URI reference, "my%20tiles.png" names
+// "my tiles.png"; and tinygltf also reads '+' as a space, as web forms do.
 std::string decode_uri(const std::string& uri) {
     std::string out;
     for (size_t i = 0; i < uri.size(); ++i) {
         unsigned byte = 0;
-        if (uri[i] == '%' && i + 2 < uri.size() &&
-            std::from_chars(uri.data() + i + 1, uri.data() + i + 3, byte, 16).ptr ==
-                uri.data() + i + 3) {
+        if (uri[i] == '+') {
+            out += ' ';
+        } else if (uri[i] == '%' && i + 2 < uri.size() &&
+                   std::from_chars(uri.data() + i + 1, uri.data() + i + 3, byte, 16).ptr ==
+                       uri.data() + i + 3) {
             out += char(byte);
             i += 2;
         } else {

@@ -588,18 +588,23 @@ TEST(GltfLoader, BadFilesAreNamed) {
 }
 
 TEST(GltfLoader, UnreadableTextureIsReportedWithWhy) {
-    // A uri is a URI reference: its percent escapes name the file "a directory.png".
+    // A uri is a URI reference: its percent escapes name the file "a directory.png" (and
+    // tinygltf reads "a+directory.png" as that file too).
     const fs::path path = scratch("texture_dir.gltf");
     fs::create_directories(scratch("a directory.png"));
-    write_file(path, triangle_gltf(true, R"(, "material": 0)",
-                                   R"(, "materials": [{"pbrMetallicRoughness":
-                                          {"baseColorTexture": {"index": 0}}}],
-                                      "textures": [{"source": 0}],
-                                      "images": [{"uri": "a%20directory.png"}])"));
-    const ModelData model = load_gltf(path);
-    ASSERT_FALSE(model.warnings.empty());
-    EXPECT_EQ(model.warnings[0], "texture a%20directory.png cannot be read (it is a directory): "
-                                 "its map is replaced by its material factor");
+    for (const std::string uri : {"a%20directory.png", "a+directory.png"}) {
+        write_file(path, triangle_gltf(true, R"(, "material": 0)",
+                                       R"(, "materials": [{"pbrMetallicRoughness":
+                                              {"baseColorTexture": {"index": 0}}}],
+                                          "textures": [{"source": 0}],
+                                          "images": [{"uri": ")" +
+                                           uri + R"("}])"));
+        const ModelData model = load_gltf(path);
+        ASSERT_FALSE(model.warnings.empty());
+        EXPECT_EQ(model.warnings[0], "texture " + uri +
+                                         " cannot be read (it is a directory): its map is "
+                                         "replaced by its material factor");
+    }
 }
 
 TEST(Tangents, GeneratedTangentsMatchTheGeneratorsOwn) {
