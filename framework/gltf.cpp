@@ -423,7 +423,7 @@ ModelData load_gltf(const fs::path& path) {
     const size_t first =
         bytes.find_first_not_of(" \t\r\n", bytes.starts_with("\xEF\xBB\xBF") ? 3 : 0);
     if (!binary && first != std::string::npos && bytes[first] != '{')
-        throw Error("cannot read model " + what + ": not glTF: neither JSON nor binary glTF");
+        throw Error("cannot read model " + what + ": not glTF: neither JSON nor a binary .glb");
     if (json_depth(binary ? glb_json(bytes) : bytes) > kMaxJsonDepth)
         throw Error("cannot read model " + what + ": its JSON nests deeper than " +
                     std::to_string(kMaxJsonDepth) + " levels");

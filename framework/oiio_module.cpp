@@ -61,8 +61,9 @@ public:
 private:
     static void report_to([[maybe_unused]] int fd) {
 #if defined(__SANITIZE_ADDRESS__)
-        const char* path = __sanitizer_get_report_path(); // "" unless ASAN_OPTIONS names a file
-        if (path == nullptr || *path == '\0')
+        // Unless ASAN_OPTIONS sends reports elsewhere (log_path=FILE, stdout or stderr).
+        const char* options = std::getenv("ASAN_OPTIONS");
+        if (options == nullptr || std::strstr(options, "log_path") == nullptr)
             __sanitizer_set_report_fd(reinterpret_cast<void*>(intptr_t(fd)));
 #endif
     }

@@ -161,9 +161,12 @@ Overlay::Requests Overlay::build(float frame_ms) {
 void Overlay::panel(float frame_ms, Requests& requests) {
     ImGui::SetNextWindowPos({10, 10}, ImGuiCond_FirstUseEver);
     // A window made smaller than the panel pushes the panel past its top-left corner, where it
-    // would stay once the window is large again: it comes back into view.
-    if (rect_[0] < 0 || rect_[1] < 0)
+    // would stay once the window is large again: when the window's size changes, it comes back
+    // into view (at other times it stays where the user dragged it).
+    const ImVec2 display = ImGui::GetIO().DisplaySize;
+    if ((display.x != display_[0] || display.y != display_[1]) && (rect_[0] < 0 || rect_[1] < 0))
         ImGui::SetNextWindowPos({std::max(rect_[0], 10.0f), std::max(rect_[1], 10.0f)});
+    display_[0] = display.x, display_[1] = display.y;
     ImGui::SetNextWindowBgAlpha(0.85f);
     const bool open = ImGui::Begin(title_.c_str(), nullptr, ImGuiWindowFlags_AlwaysAutoResize);
     const ImVec2 pos = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();

@@ -104,8 +104,9 @@ private:
     VkExtent2D extent_{};
     std::map<std::string, std::string> injected_; // parameter name -> value text
     std::vector<Shown> shown_;
-    float rect_[4] = {}; // x, y, width, height of the panel at the last build
-    std::string error_;  // the last refused edit
+    float rect_[4] = {};    // x, y, width, height of the panel at the last build
+    float display_[2] = {}; // the window's size then
+    std::string error_;     // the last refused edit
     std::string set_line_shown_;
     // Declared last, so they run first: the Vulkan backend's objects go before the render pass
     // and descriptor pool they were made with.

@@ -124,6 +124,8 @@ add_test(NAME soak_test COMMAND soak_test)
 # no timing history, and a long test started last is a tail the other job cannot share.
 # Under the asan preset, freed memory waits in ASan's quarantine, so resident memory would grow
 # by design; without a quarantine the soak measures the suite again (elsewhere it changes nothing).
+# The presets' huge pages for malloc stay: resident memory then moves in steps of 2 MiB, which
+# land in one tenth of the run, and the test takes the median tenth.
 set_tests_properties(soak_test PROPERTIES ENVIRONMENT "${LIT_TEST_ENVIRONMENT}" LABELS "soak"
     ENVIRONMENT_MODIFICATION
         "ASAN_OPTIONS=string_append::quarantine_size_mb=0:thread_local_quarantine_size_kb=0"

@@ -559,7 +559,7 @@ TEST(GltfLoader, BadFilesAreNamed) {
     fs::copy_file(kAssets / "textures" / "uv_checker.png", png,
                   fs::copy_options::overwrite_existing);
     why = error_of([&] { load_gltf(png); });
-    EXPECT_NE(why.find("picture.gltf: not glTF: neither JSON nor binary glTF"), std::string::npos)
+    EXPECT_NE(why.find("picture.gltf: not glTF: neither JSON nor a binary .glb"), std::string::npos)
         << why;
     EXPECT_TRUE(std::all_of(why.begin(), why.end(), [](char c) { return c >= 32 && c < 127; }))
         << why;

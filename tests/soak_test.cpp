@@ -56,7 +56,7 @@ TEST(Soak, ThousandsOfFramesHoldMemoryAndObjectsSteady) {
     ASSERT_NE(at, std::string::npos) << r.out;
     const std::string stats = r.out.substr(at, r.out.find('\n', at) - at);
 
-    // 64 KiB over 3000 frames is about 22 bytes a frame.
+    // 64 KiB over the 2700 frames after warm-up is about 24 bytes a frame.
     expect_no_lasting_growth(numbers_after(stats, "heap_kib"), 64, "the heap in use");
     // Page by page, and what is mapped outside malloc too.
     expect_no_lasting_growth(numbers_after(stats, "rss_kib"), 1024, "resident memory");

@@ -118,7 +118,7 @@ TEST(BumpToNormal, ThePanelsShowTheHeightAndTheNormalMap) {
     const img::Image heights = img::load(kHeightMap);
     const img::Image normals = reference(heights, bump_to_normal::kDefaultStrength);
     // Panel i shows its 256x256 texture on a 256x256 viewport: texel (x, y) at pixel (x, y),
-    // every channel, row 0 at the top.
+    // in every colour channel, row 0 at the top.
     size_t wrong = 0;
     for (int y = 0; y < 256; ++y)
         for (int x = 0; x < 256; ++x)

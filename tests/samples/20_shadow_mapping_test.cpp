@@ -306,7 +306,7 @@ TEST(ShadowMapping, PcfIsTheShareOfLitTexelsAround) {
         p.color = ambient + visibility * (p.color - ambient);
     }
     EXPECT_GT(penumbra, 1000u) << "the case should show wide soft edges";
-    oracle::expect_agreement(frame, expected, "pcf", artifact_dir(LIT_SAMPLE_ID), 2, 0.99);
+    oracle::expect_agreement(frame, expected, "pcf", artifact_dir(LIT_SAMPLE_ID), 2, 0.999);
 }
 
 // Peter-panning: a bias far past the acne-free point pushes the floor's stored depth below the
