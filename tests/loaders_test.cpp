@@ -445,6 +445,16 @@ TEST(GltfLoader, MissingTextureFallsBackToTheFactor) {
     EXPECT_NE(model.warnings[0].find("nowhere.png"), std::string::npos) << model.warnings[0];
 }
 
+// The triangle with a base colour map read from `uri`.
+std::string textured_triangle(const std::string& uri) {
+    return triangle_gltf(true, R"(, "material": 0)",
+                         R"(, "materials": [{"pbrMetallicRoughness":
+                                {"baseColorTexture": {"index": 0}}}],
+                            "textures": [{"source": 0}],
+                            "images": [{"uri": ")" +
+                             uri + R"("}])");
+}
+
 TEST(GltfLoader, EmbeddedAndExternalTexturesLoad) {
     const std::string png = read_file(kAssets / "textures" / "uv_checker.png");
     fs::copy_file(kAssets / "textures" / "uv_checker.png", scratch("checker.png"),
@@ -452,12 +462,7 @@ TEST(GltfLoader, EmbeddedAndExternalTexturesLoad) {
     for (const std::string& uri :
          {std::string("checker.png"), "data:image/png;base64," + base64(png)}) {
         const fs::path path = scratch("textured.gltf");
-        write_file(path, triangle_gltf(true, R"(, "material": 0)",
-                                       R"(, "materials": [{"pbrMetallicRoughness":
-                                              {"baseColorTexture": {"index": 0}}}],
-                                          "textures": [{"source": 0}],
-                                          "images": [{"uri": ")" +
-                                           uri + R"("}])"));
+        write_file(path, textured_triangle(uri));
         const ModelData model = load_gltf(path);
         ASSERT_EQ(model.images.size(), 1u);
         ASSERT_TRUE(model.images[0].has_value()) << uri.substr(0, 20);
@@ -593,12 +598,7 @@ TEST(GltfLoader, UnreadableTextureIsReportedWithWhy) {
     const fs::path path = scratch("texture_dir.gltf");
     fs::create_directories(scratch("a directory.png"));
     for (const std::string uri : {"a%20directory.png", "a+directory.png"}) {
-        write_file(path, triangle_gltf(true, R"(, "material": 0)",
-                                       R"(, "materials": [{"pbrMetallicRoughness":
-                                              {"baseColorTexture": {"index": 0}}}],
-                                          "textures": [{"source": 0}],
-                                          "images": [{"uri": ")" +
-                                           uri + R"("}])"));
+        write_file(path, textured_triangle(uri));
         const ModelData model = load_gltf(path);
         ASSERT_FALSE(model.warnings.empty());
         EXPECT_EQ(model.warnings[0], "texture " + uri +

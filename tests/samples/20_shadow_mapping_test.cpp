@@ -78,18 +78,23 @@ bool occluded(const std::vector<Occluder>& scene, const oracle::Pixel& p, glm::v
     return false;
 }
 
-Shadowed classify(const img::Image& frame, const PointLight& l, const Material& m) {
+// The oracle's frame of the scene, lit everywhere: no shadows yet.
+oracle::Expected expect_unshadowed(const img::Image& frame, const PointLight& l,
+                                   const Material& m) {
     const std::vector<shadows::Object> objects = shadows::objects();
     std::vector<oracle::Object> placed;
     for (const shadows::Object& o : objects)
         placed.push_back({&o.mesh, o.model});
     const OrbitCamera camera = shadows::camera();
+    return oracle::expect(camera, full_frame(frame), frame.width, frame.height, placed,
+                          oracle::equation(to_oracle(l), to_oracle(m), {}, camera.eye()));
+}
+
+Shadowed classify(const img::Image& frame, const PointLight& l, const Material& m) {
+    const std::vector<shadows::Object> objects = shadows::objects();
     const oracle::Light light = to_oracle(l);
     const oracle::Material material = to_oracle(m);
-    Shadowed s{oracle::expect(camera, full_frame(frame), frame.width, frame.height, placed,
-                              oracle::equation(light, material, {}, camera.eye())),
-               {},
-               {}};
+    Shadowed s{expect_unshadowed(frame, l, m), {}, {}};
     const int w = frame.width, h = frame.height;
     const std::vector<Occluder> scene = occluders(objects);
     s.state.assign(size_t(w * h), None);
@@ -245,17 +250,10 @@ TEST(ShadowMapping, PcfIsTheShareOfLitTexelsAround) {
         render(LIT_SAMPLE_ID, "pcf",
                set("shadow_map_size", float(map)) + set("pcf_radius", float(r)), kSize);
     ASSERT_FALSE(frame.empty());
-    const std::vector<shadows::Object> objects = shadows::objects();
-    std::vector<oracle::Object> placed;
-    for (const shadows::Object& o : objects)
-        placed.push_back({&o.mesh, o.model});
-    const OrbitCamera camera = shadows::camera();
     const oracle::Light light = to_oracle(l);
     const oracle::Material material = to_oracle(shadows::material());
-    oracle::Expected expected =
-        oracle::expect(camera, full_frame(frame), frame.width, frame.height, placed,
-                       oracle::equation(light, material, {}, camera.eye()));
-    const std::vector<Occluder> scene = occluders(objects);
+    oracle::Expected expected = expect_unshadowed(frame, l, shadows::material());
+    const std::vector<Occluder> scene = occluders(shadows::objects());
     const glm::mat4 view_proj = shadows::light_view_proj(l.position);
     const glm::mat4 unproject = glm::inverse(view_proj);
     // World to the map's window: x and y in texels, z the depth.
