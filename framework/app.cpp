@@ -10,7 +10,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <charconv>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -176,17 +175,6 @@ const char* kWindowKeys = R"(Window controls:
   F12                 save the frame as shown, overlay included, to ./<sample>-<k>.png
   Esc                 quit
 )";
-
-// The whole of `text` as a number, in the plain form --set takes too: no sign "+", no spaces,
-// no hexadecimal; nothing when it is not one.
-template <typename T>
-std::optional<T> number(const std::string& text) {
-    T value{};
-    auto [end, err] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (err != std::errc() || end != text.data() + text.size())
-        return std::nullopt;
-    return value;
-}
 
 template <typename T>
 T parse_number(const std::string& option, const std::string& text) {

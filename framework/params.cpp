@@ -1,12 +1,10 @@
 #include "params.hpp"
 
-#include <cstdio>
-
 #include "vk.hpp"
 
 #include <algorithm>
 #include <cctype>
-#include <charconv>
+#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 
@@ -15,8 +13,11 @@ namespace lit {
 namespace {
 
 bool parse_float(std::string_view text, float& out) {
-    auto [end, err] = std::from_chars(text.data(), text.data() + text.size(), out);
-    return err == std::errc() && end == text.data() + text.size() && std::isfinite(out);
+    const std::optional<float> v = number<float>(text);
+    if (!v || !std::isfinite(*v))
+        return false;
+    out = *v;
+    return true;
 }
 
 std::string range_text(const Param& p) {
@@ -130,10 +131,10 @@ void Params::set(const std::string& assignment) {
         break;
     }
     case Param::Kind::Int: {
-        int v;
-        auto [end, err] = std::from_chars(text.data(), text.data() + text.size(), v);
-        if (err != std::errc() || end != text.data() + text.size())
+        const std::optional<int> parsed = number<int>(text);
+        if (!parsed)
             throw bad("not an integer");
+        const int v = *parsed;
         if (!in_range(float(v)))
             throw bad("out of range " + range_text(*param));
         *std::get<int*>(param->value) = v;

@@ -4,14 +4,27 @@
 // is declared once, next to the variable it drives.
 #pragma once
 
+#include <charconv>
 #include <functional>
 #include <glm/glm.hpp>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <variant>
 #include <vector>
 
 namespace lit {
+
+// The whole of `text` as a number, in the plain form --set reads: no sign "+", no spaces, no
+// hexadecimal; nothing when it is not one. The command line and --script read numbers so too.
+template <typename T>
+std::optional<T> number(std::string_view text) {
+    T value{};
+    auto [end, err] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (err != std::errc() || end != text.data() + text.size())
+        return std::nullopt;
+    return value;
+}
 
 struct Param {
     enum class Kind { Float, Int, Bool, Vec3, Color };

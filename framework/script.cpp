@@ -2,7 +2,6 @@
 
 #include "params.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <sstream>
 
@@ -19,15 +18,19 @@ std::string trim(std::string_view s) {
 }
 
 bool parse_count(std::string_view text, uint64_t& out) {
-    auto [end, err] = std::from_chars(text.data(), text.data() + text.size(), out);
-    return err == std::errc() && end == text.data() + text.size() && out > 0;
+    const std::optional<uint64_t> n = number<uint64_t>(text);
+    if (!n || *n == 0)
+        return false;
+    out = *n;
+    return true;
 }
 
-// A finite number as --set reads one: decimal, no sign but '-', no hexadecimal.
 bool parse_number(std::string_view text, double& out) {
-    auto [end, err] = std::from_chars(text.data(), text.data() + text.size(), out);
-    return !text.empty() && err == std::errc() && end == text.data() + text.size() &&
-           std::isfinite(out);
+    const std::optional<double> v = number<double>(text);
+    if (!v || !std::isfinite(*v))
+        return false;
+    out = *v;
+    return true;
 }
 
 // "X,Y" as two numbers.
