@@ -616,7 +616,7 @@ int64_t heap_bytes() {
 // resident memory cannot: a leak first fills the megabytes malloc keeps free (see lit::run).
 class Stats {
 public:
-    Stats() { sample(); }
+    Stats() { warm(); }
     void sample() {
         long pages = 0, resident = 0;
         if (FILE* f = std::fopen("/proc/self/statm", "r")) {
@@ -626,13 +626,12 @@ public:
         }
         rss_kib_.push_back(resident * (sysconf(_SC_PAGESIZE) / 1024));
         heap_kib_.push_back(heap_bytes() / 1024);
-        objects_.push_back(g_live_objects.load());
     }
     // Starts over: what came before was warm-up.
     void warm() {
         rss_kib_.clear();
         heap_kib_.clear();
-        objects_.clear();
+        objects_warm_ = g_live_objects.load();
         sample();
     }
     void print(uint64_t frames) {
@@ -645,12 +644,13 @@ public:
         };
         std::printf("stats: frames %llu, rss_kib%s, heap_kib%s, vulkan_objects %lld -> %lld\n",
                     static_cast<unsigned long long>(frames), list(rss_kib_).c_str(),
-                    list(heap_kib_).c_str(), static_cast<long long>(objects_.front()),
-                    static_cast<long long>(objects_.back()));
+                    list(heap_kib_).c_str(), static_cast<long long>(objects_warm_),
+                    static_cast<long long>(g_live_objects.load()));
     }
 
 private:
-    std::vector<int64_t> rss_kib_, heap_kib_, objects_;
+    std::vector<int64_t> rss_kib_, heap_kib_;
+    int64_t objects_warm_ = 0;
 };
 
 // --benchmark: the first frame timed alone, half a second of warm-up, then the interval between
