@@ -14,6 +14,7 @@
 #include <fcntl.h>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <optional>
 #include <sstream>
 #include <sys/prctl.h>
 #include <sys/wait.h>
@@ -171,6 +172,22 @@ std::vector<std::string> ui_lines(const std::string& out) {
     return lines;
 }
 
+// The panel's rectangle, from --script's ui-state line "ui window X Y W H" (the first one).
+struct PanelRect {
+    float x = 0, y = 0, w = 0, h = 0;
+    // With one pixel of slack around the panel for its antialiased border.
+    bool covers(int px, int py) const {
+        return px >= x - 1 && px <= x + w + 1 && py >= y - 1 && py <= y + h + 1;
+    }
+};
+std::optional<PanelRect> panel_rect(const std::string& out) {
+    for (const std::string& line : ui_lines(out))
+        if (PanelRect r;
+            std::sscanf(line.c_str(), "ui window %f %f %f %f", &r.x, &r.y, &r.w, &r.h) == 4)
+            return r;
+    return std::nullopt;
+}
+
 bool has_line(const std::vector<std::string>& lines, const std::string& line) {
     return std::find(lines.begin(), lines.end(), line) != lines.end();
 }
@@ -270,25 +287,19 @@ TEST(Overlay, IsDrawnOnlyInsideItsPanel) {
         run_window(kSample, {"--size", "480x360", "--time", "0.5", "--output", output.string(),
                              "--script", "frames 3; ui-state; close"});
     expect_clean_exit(r);
-    float x = 0, y = 0, w = 0, h = 0;
-    bool found = false;
-    for (const std::string& line : ui_lines(r.out))
-        found = found || std::sscanf(line.c_str(), "ui window %f %f %f %f", &x, &y, &w, &h) == 4;
-    ASSERT_TRUE(found) << r.out;
-    ASSERT_GT(w, 50);
-    ASSERT_GT(h, 50);
+    const std::optional<PanelRect> rect = panel_rect(r.out);
+    ASSERT_TRUE(rect) << r.out;
+    ASSERT_GT(rect->w, 50);
+    ASSERT_GT(rect->h, 50);
     const img::Image headless =
         render(kSample, "window-ui-shown-reference", {"--time", "0.5"}, "480x360");
     ASSERT_FALSE(headless.empty());
     const img::Image shown = img::load(output);
-    // One pixel of slack around the panel for its antialiased border.
-    auto inside = [&](int px, int py) {
-        return px >= x - 1 && px <= x + w + 1 && py >= y - 1 && py <= y + h + 1;
-    };
     const img::DiffReport outside =
-        img::diff(shown, headless, 1, [&](int px, int py) { return !inside(px, py); });
+        img::diff(shown, headless, 1, [&](int px, int py) { return !rect->covers(px, py); });
     EXPECT_EQ(outside.over_tolerance, 0u) << outside.describe();
-    const img::DiffReport panel = img::diff(shown, headless, 1, inside);
+    const img::DiffReport panel =
+        img::diff(shown, headless, 1, [&](int px, int py) { return rect->covers(px, py); });
     EXPECT_GT(panel.over_tolerance, panel.compared / 4) << "the panel should cover its rectangle";
 }
 
@@ -607,16 +618,12 @@ TEST(Overlay, AScrollOverThePanelLeavesTheCameraAlone) {
                     "key F12; frames 1; close"},
                    dir);
     expect_clean_exit(r);
-    float x = 0, y = 0, w = 0, h = 0;
-    for (const std::string& line : ui_lines(r.out))
-        if (line.rfind("ui window ", 0) == 0)
-            std::sscanf(line.c_str(), "ui window %f %f %f %f", &x, &y, &w, &h);
-    ASSERT_TRUE(x < 20 && y < 20 && x + w > 20 && y + h > 20 && x + w < 460 && y + h < 340)
+    const std::optional<PanelRect> rect = panel_rect(r.out);
+    ASSERT_TRUE(rect && rect->x < 20 && rect->y < 20 && rect->x + rect->w > 20 &&
+                rect->y + rect->h > 20 && rect->x + rect->w < 460 && rect->y + rect->h < 340)
         << "the panel should hold 20,20 and not 460,340: " << r.out;
     // The scene outside the panel (the panel itself shows the frame time, which changes).
-    const img::Mask scene = [&](int px, int py) {
-        return px < x - 1 || py < y - 1 || px > x + w + 1 || py > y + h + 1;
-    };
+    const img::Mask scene = [&](int px, int py) { return !rect->covers(px, py); };
     const img::Image before = img::load(dir / "01_unlit-1.png");
     const img::Image over_panel = img::load(dir / "01_unlit-2.png");
     const img::Image elsewhere = img::load(dir / "01_unlit-3.png");
@@ -634,12 +641,10 @@ TEST(Overlay, ComesBackIntoViewAfterTheWindowWasTiny) {
                                              "frames 2; size 1x1; frames 2; size 480x360; "
                                              "frames 2; ui-state; close"});
     expect_clean_exit(r);
-    float x = -1, y = -1;
-    for (const std::string& line : ui_lines(r.out))
-        if (line.rfind("ui window ", 0) == 0)
-            std::sscanf(line.c_str(), "ui window %f %f", &x, &y);
-    EXPECT_GE(x, 0.0f) << r.out;
-    EXPECT_GE(y, 0.0f) << r.out;
+    const std::optional<PanelRect> rect = panel_rect(r.out);
+    ASSERT_TRUE(rect) << r.out;
+    EXPECT_GE(rect->x, 0.0f) << r.out;
+    EXPECT_GE(rect->y, 0.0f) << r.out;
 }
 
 // A sample's key says what it changed, one NAME=VALUE line each, which --set takes back.
