@@ -186,8 +186,8 @@ T parse_number(const std::string& option, const std::string& text) {
 // Seconds: a finite number, in the type the option keeps it in.
 template <typename T>
 T parse_seconds(const std::string& option, const std::string& text) {
-    const std::optional<T> s = number<T>(text);
-    if (!s || !std::isfinite(*s))
+    const std::optional<T> s = finite_number<T>(text);
+    if (!s)
         throw UsageError(option + " " + text + ": not a valid number of seconds");
     return *s;
 }

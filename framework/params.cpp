@@ -12,14 +12,6 @@ namespace lit {
 
 namespace {
 
-bool parse_float(std::string_view text, float& out) {
-    const std::optional<float> v = number<float>(text);
-    if (!v || !std::isfinite(*v))
-        return false;
-    out = *v;
-    return true;
-}
-
 std::string range_text(const Param& p) {
     std::ostringstream s;
     s << p.min << ".." << p.max;
@@ -122,9 +114,10 @@ void Params::set(const std::string& assignment) {
 
     switch (param->kind) {
     case Param::Kind::Float: {
-        float v;
-        if (!parse_float(text, v))
+        const std::optional<float> parsed = finite_number<float>(text);
+        if (!parsed)
             throw bad("not a number");
+        const float v = *parsed;
         if (!in_range(v))
             throw bad("out of range " + range_text(*param));
         *std::get<float*>(param->value) = v;
@@ -154,9 +147,10 @@ void Params::set(const std::string& assignment) {
         std::string_view rest = text;
         for (int i = 0; i < 3; ++i) {
             auto comma = rest.find(',');
-            if ((i < 2) != (comma != std::string_view::npos) ||
-                !parse_float(rest.substr(0, comma), v[i]))
+            const std::optional<float> component = finite_number<float>(rest.substr(0, comma));
+            if ((i < 2) != (comma != std::string_view::npos) || !component)
                 throw bad("expected three numbers x,y,z");
+            v[i] = *component;
             if (!in_range(v[i]))
                 throw bad("component out of range " + range_text(*param));
             rest = comma == std::string_view::npos ? std::string_view{} : rest.substr(comma + 1);

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <charconv>
+#include <cmath>
 #include <functional>
 #include <glm/glm.hpp>
 #include <optional>
@@ -22,6 +23,15 @@ std::optional<T> number(std::string_view text) {
     T value{};
     auto [end, err] = std::from_chars(text.data(), text.data() + text.size(), value);
     if (err != std::errc() || end != text.data() + text.size())
+        return std::nullopt;
+    return value;
+}
+
+// The same, and finite (not inf or nan).
+template <typename T>
+std::optional<T> finite_number(std::string_view text) {
+    const std::optional<T> value = number<T>(text);
+    if (!value || !std::isfinite(*value))
         return std::nullopt;
     return value;
 }

@@ -25,19 +25,17 @@ bool parse_count(std::string_view text, uint64_t& out) {
     return true;
 }
 
-bool parse_number(std::string_view text, double& out) {
-    const std::optional<double> v = number<double>(text);
-    if (!v || !std::isfinite(*v))
-        return false;
-    out = *v;
-    return true;
-}
-
 // "X,Y" as two numbers.
 bool parse_point(std::string_view text, double& x, double& y) {
     const size_t comma = text.find(',');
-    return comma != std::string_view::npos && parse_number(text.substr(0, comma), x) &&
-           parse_number(text.substr(comma + 1), y);
+    if (comma == std::string_view::npos)
+        return false;
+    const std::optional<double> px = finite_number<double>(text.substr(0, comma));
+    const std::optional<double> py = finite_number<double>(text.substr(comma + 1));
+    if (!px || !py)
+        return false;
+    x = *px, y = *py;
+    return true;
 }
 
 } // namespace
@@ -101,8 +99,10 @@ std::vector<ScriptStep> parse_script(const std::string& text) {
             s.shift = b == "shift-left";
         } else if (verb == "scroll") {
             s.kind = ScriptStep::Kind::Scroll;
-            if (!parse_number(arg, s.amount))
+            const std::optional<double> amount = finite_number<double>(arg);
+            if (!amount)
                 throw bad("expected a number of steps");
+            s.amount = *amount;
         } else if (verb == "ui") {
             s.kind = ScriptStep::Kind::Ui;
             if (arg.find('=') == std::string::npos)
