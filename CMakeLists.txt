@@ -39,6 +39,7 @@ list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 # All from Debian 12 packages (see .ci/install-deps); nothing is vendored or downloaded.
 find_package(Vulkan 1.3 REQUIRED COMPONENTS glslangValidator)
 find_package(glfw3 3.3 REQUIRED)
+find_package(X11 REQUIRED) # the window's X error handlers; GLFW draws its windows with Xlib
 find_package(glm REQUIRED)
 find_package(OpenImageIO 2.4 MODULE REQUIRED)
 find_package(TinyGLTF REQUIRED)

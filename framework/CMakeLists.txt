@@ -59,7 +59,7 @@ find_path(LIT_STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)
 target_include_directories(lit_framework PRIVATE ${LIT_STB_INCLUDE_DIR})
 target_link_libraries(lit_framework
     PUBLIC Vulkan::Vulkan glm::glm
-    PRIVATE glfw TinyGLTF::TinyGLTF lit_imgui_backends ${LIT_STB_LIBRARY} ZLIB::ZLIB
+    PRIVATE glfw TinyGLTF::TinyGLTF lit_imgui_backends ${LIT_STB_LIBRARY} ZLIB::ZLIB X11::X11
             ${CMAKE_DL_LIBS})
 add_dependencies(lit_framework lit_oiio)
 

@@ -1188,11 +1188,8 @@ struct WindowHost : ScriptHost {
     void close() override { window.request_close(); }
 };
 
-void run_windowed(const Options& o, const SampleInfo& info, SampleFactory make) {
-    if (o.output)
-        check_writable(*o.output, o.size.width, o.size.height);
-    const std::string title = std::string(info.id) + " - " + info.title;
-    Window window(title, o.size);
+void show_window(const Options& o, const SampleInfo& info, SampleFactory make, Window& window,
+                 const std::string& title) {
     ContextOptions context_options{.validation = o.validation,
                                    .best_practices = o.best_practices,
                                    .instance_extensions = Window::instance_extensions(),
@@ -1403,6 +1400,21 @@ void run_windowed(const Options& o, const SampleInfo& info, SampleFactory make) 
                         ": this window's images cannot be read back");
         std::fprintf(stderr, "%s: the window closed before frame %llu; no screenshot written\n",
                      info.id, static_cast<unsigned long long>(wanted));
+    }
+}
+
+void run_windowed(const Options& o, const SampleInfo& info, SampleFactory make) {
+    if (o.output)
+        check_writable(*o.output, o.size.width, o.size.height);
+    const std::string title = std::string(info.id) + " - " + info.title;
+    Window window(info.id, title, o.size);
+    try {
+        show_window(o, info, make, window, title);
+    } catch (const Error&) {
+        // A window another client destroyed often fails a Vulkan call first (a lost surface),
+        // before Xlib has seen the X server's error: the server's word names the problem.
+        window.check_exists();
+        throw;
     }
 }
 

@@ -2,9 +2,14 @@
 
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
+#define GLFW_EXPOSE_NATIVE_X11
+#include <GLFW/glfw3native.h>
 
 #include <algorithm>
+#include <csignal>
+#include <cstdio>
 #include <string_view>
+#include <unistd.h>
 
 namespace lit {
 
@@ -16,9 +21,33 @@ std::string glfw_error() {
     return description ? description : "unknown GLFW error";
 }
 
+// Xlib's own handlers print several lines and exit at an error on the window (another client
+// destroyed it, say) and when the connection to the server breaks. Neither can be carried on
+// from (GLFW would go on with what a failed request left unset), so these also end the process,
+// saying why in one line.
+std::string g_program;
+
+[[noreturn]] void end_for_x(const std::string& why) {
+    std::fflush(stdout);
+    std::fprintf(stderr, "%s: error: %s\n", g_program.c_str(), why.c_str());
+    _exit(1);
+}
+
+int end_at_x_error(Display* display, XErrorEvent* event) {
+    char text[160] = {};
+    XGetErrorText(display, event->error_code, text, sizeof text);
+    end_for_x(std::string("the X server refused a request on the window (") + text +
+              "): another client may have destroyed it");
+}
+
+int end_at_x_connection_lost(Display* display) {
+    end_for_x(std::string("the connection to the X server ") + DisplayString(display) +
+              " broke (the server ended, or a client killed this one)");
+}
+
 } // namespace
 
-Window::Window(const std::string& title, VkExtent2D size) {
+Window::Window(const std::string& program, const std::string& title, VkExtent2D size) {
     if (!glfwInit())
         throw Error("cannot open a window: " + glfw_error());
     if (!glfwVulkanSupported()) {
@@ -31,6 +60,21 @@ Window::Window(const std::string& title, VkExtent2D size) {
         std::string why = glfw_error();
         glfwTerminate();
         throw Error("cannot open a window: " + why);
+    }
+    if (glfwGetX11Display()) {
+        g_program = program;
+        XSetErrorHandler(end_at_x_error);
+        XSetIOErrorHandler(end_at_x_connection_lost);
+        // A connection the server closed would otherwise end the process with SIGPIPE at the
+        // next request, before Xlib sees that it broke.
+        std::signal(SIGPIPE, SIG_IGN);
+    }
+}
+
+void Window::check_exists() const {
+    if (Display* display = glfwGetX11Display()) {
+        XWindowAttributes attributes;
+        XGetWindowAttributes(display, glfwGetX11Window(window_), &attributes);
     }
 }
 

@@ -12,7 +12,8 @@ namespace lit {
 
 class Window {
 public:
-    Window(const std::string& title, VkExtent2D size); // throws Error if no window can be opened
+    // Throws Error if no window can be opened; `program` begins the line said at an X error.
+    Window(const std::string& program, const std::string& title, VkExtent2D size);
     ~Window();
     Window(const Window&) = delete;
     Window& operator=(const Window&) = delete;
@@ -23,6 +24,9 @@ public:
     // which on X11 also unmaps the window), hidden, or a zero-size framebuffer.
     bool drawable() const;
     bool should_close() const;
+    // Asks the X server about the window (a round trip). If it is gone, another client having
+    // destroyed it, the process ends there with one line saying so, as at any X error.
+    void check_exists() const;
     void request_close(); // what the window manager's close button does
     void set_title(const std::string& title);
     void set_size(VkExtent2D size);

@@ -90,7 +90,6 @@ gtest_discover_tests(validation_test DISCOVERY_MODE PRE_TEST
 # under Xvfb; xclose stands in for a window manager's close button. The program runs as a few
 # ctest tests, each a GoogleTest shard with an X server of its own: a ctest test per test would
 # start the program, and its server, for each one.
-find_package(X11 REQUIRED)
 add_executable(xclose xclose.cpp)
 target_link_libraries(xclose PRIVATE X11::X11)
 add_executable(window_test window_test.cpp)

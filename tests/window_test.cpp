@@ -539,6 +539,29 @@ INSTANTIATE_TEST_SUITE_P(Window, Exit,
                              return name;
                          });
 
+// The ways a window is lost from outside, as errors: another X client destroys it (xdotool's
+// windowclose) or kills the sample's connection to the server (windowkill). Each ends with
+// status 1 and one line naming the problem, where Xlib's own handlers print several lines.
+class Lost : public ::testing::TestWithParam<std::pair<const char*, const char*>> {};
+
+TEST_P(Lost, IsOneLineAndStatusOne) {
+    REQUIRE_XVFB();
+    if (!have_xdotool())
+        GTEST_SKIP() << "xdotool is not installed";
+    const auto [command, problem] = GetParam();
+    const RunResult r =
+        run_window(kSample, {"--size", "160x120"}, {}, std::string("xdotool:") + command);
+    EXPECT_EQ(r.exit_code, 1) << r.command << "\n" << r.err;
+    EXPECT_EQ(r.err.rfind(std::string("01_unlit: error: ") + problem, 0), 0u) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Window, Lost,
+    ::testing::Values(std::pair{"windowclose", "the X server refused a request on the window"},
+                      std::pair{"windowkill", "the connection to the X server"}),
+    [](const auto& info) { return std::string(info.param.first); });
+
 // A key that steps a parameter and wraps around covers the parameter's whole range: 19's T
 // goes from 15 to 16, then back to 1.
 TEST(Keys, ToonBandsStepThroughTheWholeRange) {

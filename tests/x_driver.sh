@@ -6,9 +6,10 @@
 #
 # ACTION is key:NAME (an X key event to the window, e.g. key:Escape), signal:NAME (kill -NAME
 # the sample, e.g. signal:TERM), close:HELPER (HELPER sends WM_DELETE_WINDOW, which is what a
-# window manager's close button does) or resize:W,H (the window resized from outside; a second
-# later F12, and a second after that Escape). The sample is killed after 60 s, so a sample that
-# ignores the action fails its test instead of hanging it.
+# window manager's close button does), resize:W,H (the window resized from outside; a second
+# later F12, and a second after that Escape) or xdotool:COMMAND (xdotool COMMAND WINDOW, e.g.
+# xdotool:windowclose, another client destroying the window). The sample is killed after 60 s,
+# so a sample that ignores the action fails its test instead of hanging it.
 set -u
 action=$1
 shift
@@ -37,6 +38,7 @@ resize:*)
     sleep 1
     xdotool key --window "$window" Escape
     ;;
+xdotool:*) xdotool "${action#xdotool:}" "$window" ;;
 *) echo "x_driver.sh: unknown action $action" >&2 ;;
 esac
 wait "$pid"
