@@ -21,5 +21,5 @@ lit_sample(16      normal_mapping    "Normal Mapping"              "Key: Normal 
 lit_sample(17      specular_map      "Specular Map"                "Specular Map")
 lit_sample(18      ambient_map       "Ambient Map"                 "Ambient Map")
 lit_sample(19      programmable_lighting "Evolution of OpenGL"       "Evolution of OpenGL")
-lit_sample(20      shadow_mapping    "Shadow Mapping"              "Summary: 'we have neglected shadow generation'")
+lit_sample(20      shadow_mapping    "Shadow Mapping"              "Summary: 'we've neglected to mention shadow generation'")
 lit_sample(21      gltf_model        "Another Bump Mapping Example" "Another Bump Mapping Example")

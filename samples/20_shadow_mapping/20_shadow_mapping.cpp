@@ -1,6 +1,6 @@
 // 20 Shadow Mapping: a depth pass from the light, then a depth comparison per pixel
 //
-// Lecture slide: Summary: "we have neglected shadow generation".
+// Lecture slide: Summary: "we've neglected to mention shadow generation".
 // What to look at: the cube and the sphere cast shadows on the floor, and the cube's faces turned
 //   from the light lie in its own shadow. First the scene is drawn from the light into a depth
 //   image, the shadow map (prepare()); then every pixel of the main pass is taken into the
