@@ -70,8 +70,8 @@ set(LIT_BUILD_DOCS ${PROJECT_SOURCE_DIR}/docs/build_docs.py)
 add_custom_target(docs_index
     COMMAND ${CMAKE_COMMAND} -DREGISTRY=${CMAKE_BINARY_DIR}/registry.json
             -DOUTPUT=${PROJECT_SOURCE_DIR}/docs/index.md -DPAGES=${PROJECT_SOURCE_DIR}/docs/pages
-            -P ${PROJECT_SOURCE_DIR}/cmake/LitDocsIndex.cmake
-    COMMENT "Writing docs/index.md from the sample registry")
+            -DREADME=${PROJECT_SOURCE_DIR}/README.md -P ${PROJECT_SOURCE_DIR}/cmake/LitDocsIndex.cmake
+    COMMENT "Writing docs/index.md and the README's table of samples from the sample registry")
 add_custom_target(docs_pages
     COMMAND ${Python3_EXECUTABLE} ${LIT_BUILD_DOCS} pages
     COMMENT "Expanding docs/pages/*.md into docs/")
@@ -88,7 +88,8 @@ if(LIT_BUILD_TESTS)
     add_test(NAME docs_index_current
         COMMAND ${CMAKE_COMMAND} -DREGISTRY=${CMAKE_BINARY_DIR}/registry.json
                 -DOUTPUT=${PROJECT_SOURCE_DIR}/docs/index.md -DPAGES=${PROJECT_SOURCE_DIR}/docs/pages
-                -DCHECK=ON -P ${PROJECT_SOURCE_DIR}/cmake/LitDocsIndex.cmake)
+                -DREADME=${PROJECT_SOURCE_DIR}/README.md -DCHECK=ON
+                -P ${PROJECT_SOURCE_DIR}/cmake/LitDocsIndex.cmake)
     add_test(NAME docs_pages_current COMMAND ${Python3_EXECUTABLE} ${LIT_BUILD_DOCS} pages --check)
     add_test(NAME docs_images_referenced COMMAND ${Python3_EXECUTABLE} ${LIT_BUILD_DOCS} check-images)
     # Builds the site in its own directory (77: mkdocs is not installed), for docs_browser.
