@@ -7,8 +7,8 @@ gnuplot, glmark2, assimp and Xvfb from Debian: `.ci/install-deps --bench`).
 Every sample runs headless with `--benchmark` at 800x600 on Mesa lavapipe, without validation.
 Then: frame time against triangle count (13_more_polygons' tessellations) and against
 resolution (10_full_lighting, 256x256 to 2048x2048); glmark2 on llvmpipe (OpenGL) beside the
-suite on the same horse model, and the suite's frame with an unlit fragment shader (the floor
-under the per-pixel comparison) and with glmark2's shader ported, at one and two rasterizer
+suite on the same horse model, both frames with an unlit fragment shader (the floor under the
+per-pixel comparison), and the suite's with glmark2's shader ported, at one and two rasterizer
 threads; the start-up levers (ICD selection, Mesa's device-selection layer, huge pages for
 malloc, Mesa's shader cache, readback and image encoding); the whole ctest suite; a clean build
 and a one-shader rebuild.
@@ -96,10 +96,12 @@ def benchmark(bin_dir, sample, args=(), duration=2.0, size=SIZE, env=None):
     return out
 
 
-def glmark2(benchmark_text, duration, env=None):
+def glmark2(benchmark_text, duration, env=None, data_path=None):
     """glmark2's frame rate for one benchmark, off-screen at 800x600 under Xvfb."""
     command = ["xvfb-run", "-a", "-s", "-screen 0 1024x768x24", "glmark2", "--off-screen",
                "-s", SIZE, "-b", f"{benchmark_text}:duration={duration}"]
+    if data_path:
+        command[5:5] = ["--data-path", str(data_path)]
     cpu = children_cpu()
     result = subprocess.run(command, capture_output=True, text=True, timeout=duration + 120,
                             env=env)
@@ -297,6 +299,16 @@ def main():
         return fps, tree
     floor_fps, _ = variant_fps("unlit", "#version 460\nlayout(location = 0) out vec4 out_color;\n"
                             "void main() { out_color = vec4(0.8, 0.3, 0.1, 1.0); }\n")
+    # glmark2's frame unlit the same way: its data directory copied with the shader replaced.
+    progress("glmark2 on the horse, unlit fragment shader")
+    glmark2_unlit = work / "glmark2-unlit"
+    shutil.copytree(GLMARK2_DATA, glmark2_unlit)
+    (glmark2_unlit / "shaders" / "light-advanced.frag").write_text(
+        "varying vec3 Normal;\nvoid main(void) { gl_FragColor = vec4(0.8, 0.3, 0.1, 1.0); }\n")
+    glmark2_floor_fps = statistics.median(
+        glmark2(peers[0][1], long_s, data_path=glmark2_unlit)["fps"] for _ in range(3))
+    print(f"glmark2 unlit: {glmark2_floor_fps:.0f} fps; the suite unlit "
+          f"{floor_fps / glmark2_floor_fps:.2f}x that", flush=True)
     # glmark2's light-advanced.frag: light and material compiled in as constants, the viewer at
     # infinity. Only the light's direction comes from the frame (the Scene block), and the half
     # vector is normalised here rather than on glmark2's CPU.
@@ -536,7 +548,12 @@ void main() {
                       f"one." if floor_fps < TARGET_RATIO * peers[0][2]["fps"] else
                       f"{TARGET_RATIO}x glmark2 leaves the lighting "
                       f"{1000 / (TARGET_RATIO * peers[0][2]['fps']) - 1000 / floor_fps:.2f} ms "
-                      f"of the frame."),
+                      f"of the frame.") +
+        f" glmark2 unlit the same way (a copy of its data directory with `light-advanced.frag` "
+        f"one constant colour, `--data-path`) renders {glmark2_floor_fps:.0f} fps: without "
+        f"lighting the suite's frame is {floor_fps / glmark2_floor_fps:.2f}x glmark2's. Lighting "
+        f"adds {1000 / peers[0][2]['fps'] - 1000 / glmark2_floor_fps:.2f} ms to glmark2's frame "
+        f"and {1000 / peers[0][5]['fps'] - 1000 / floor_fps:.2f} ms to the suite's.",
         "",
         f"The same frame with glmark2's shader ported in its place (its constants, the viewer at "
         f"infinity; the light's direction from the Scene block) renders {glmark2_fps:.0f} fps, "
