@@ -8,10 +8,12 @@
 #include <cstdio>
 #include <cstring>
 #include <dlfcn.h>
+#include <fcntl.h>
 #include <fstream>
 #include <iterator>
 #include <mutex>
 #include <optional>
+#include <random>
 #include <stb_image.h>
 #include <unistd.h>
 #include <zlib.h>
@@ -253,10 +255,36 @@ void say_written_on_stderr() {
     g_written_stream = stderr;
 }
 
+namespace {
+
+// A file beside `path` for the image to be written into and then renamed: created here, and
+// only if nothing is there yet under its random name, so a link someone left at a name they could
+// guess cannot send the image into another file.
+fs::path make_partial(const fs::path& path) {
+    std::random_device random;
+    for (int attempt = 0; attempt < 100; ++attempt) {
+        char suffix[16];
+        std::snprintf(suffix, sizeof suffix, ".%08x", unsigned(random()));
+        const fs::path temp =
+            path.parent_path() / ("." + path.filename().string() + suffix + ".partial");
+        const int fd =
+            open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+        if (fd >= 0) {
+            close(fd);
+            return temp;
+        }
+        if (errno != EEXIST)
+            throw Error("cannot write " + path.string() + ": " + std::strerror(errno));
+    }
+    throw Error("cannot write " + path.string() + ": no free name for its partial file");
+}
+
+} // namespace
+
 void write_image(const fs::path& path, uint32_t width, uint32_t height,
                  const std::vector<uint8_t>& rgba) {
     check_writable(path, width, height);
-    const fs::path temp = path.parent_path() / ("." + path.filename().string() + ".partial");
+    const fs::path temp = make_partial(path);
     try {
         char err[512];
         if (is_ppm(path))

@@ -150,7 +150,9 @@ TEST(ImageWriter, WhatAFormatCannotHoldIsNamedAndLeavesNoFile) {
         EXPECT_NE(why.find(c.why), std::string::npos) << why;
         EXPECT_EQ(why.find(".partial"), std::string::npos) << "names the temporary file: " << why;
         EXPECT_FALSE(fs::exists(path)) << c.name;
-        EXPECT_FALSE(fs::exists(path.parent_path() / ("." + std::string(c.name) + ".partial")));
+        for (const auto& entry : fs::directory_iterator(path.parent_path()))
+            EXPECT_FALSE(entry.path().filename().string().starts_with("." + std::string(c.name)))
+                << "left behind: " << entry.path();
     }
     // Known before rendering, from the size alone.
     EXPECT_NE(error_of([] {
@@ -158,6 +160,24 @@ TEST(ImageWriter, WhatAFormatCannotHoldIsNamedAndLeavesNoFile) {
               }).find("GIF output holds at most"),
               std::string::npos);
     EXPECT_EQ(error_of([] { check_writable(scratch("early.gif"), 4096, 4096); }), "");
+}
+
+// The image goes to a file of its own beside the one asked for, then takes its name: a link
+// left where that file could be guessed to be (another user's, in a shared directory) is not
+// written through.
+TEST(ImageWriter, WritesThroughNoLinkLeftBesideTheFile) {
+    const fs::path dir = scratch("links");
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const fs::path target = dir / "someone-elses.txt";
+    std::ofstream(target) << "kept";
+    fs::create_symlink(target, dir / ".frame.png.partial");
+    const ImageData image{2, 2, std::vector<uint8_t>(16, 99)};
+    write_image(dir / "frame.png", image.width, image.height, image.rgba);
+    std::ifstream in(target);
+    EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "kept");
+    EXPECT_FALSE(fs::is_symlink(dir / "frame.png"));
+    EXPECT_EQ(read_image(dir / "frame.png").rgba, image.rgba);
 }
 
 TEST(ImageWriter, PngIsLosslessAndWellFormed) {
