@@ -317,6 +317,9 @@ Options parse(int argc, char** argv, Params& params, VkExtent2D default_size) {
         if (o.output || o.frames || o.screenshot_at || !o.script.empty())
             throw UsageError("--benchmark renders for --duration without reading frames back: "
                              "it takes no --output, --frames, --screenshot-at or --script");
+        for (const auto& [flag, value] : o.sample_options)
+            if (flag.starts_with("--output")) // a sample's own output, written as a run ends
+                throw UsageError("--benchmark writes nothing: it takes no " + flag);
     }
     if (o.batch && (o.benchmark || o.output || o.frames || o.screenshot_at || !o.script.empty() ||
                     o.stats || o.no_ui || o.present_mode != VK_PRESENT_MODE_FIFO_KHR))

@@ -167,6 +167,15 @@ TEST(BumpToNormal, BadPathsAreNamed) {
     }
     EXPECT_TRUE(fs::is_empty(dir)) << "nothing written";
 
+    // A benchmark writes nothing, its normal map neither: refused rather than ignored.
+    r = run(LIT_SAMPLE_ID, {"--headless", "--benchmark", "--duration", "0.1", "--output-normal-map",
+                            (dir / "n.png").string()});
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find("--benchmark writes nothing: it takes no --output-normal-map"),
+              std::string::npos)
+        << r.err;
+    EXPECT_TRUE(fs::is_empty(dir)) << "nothing written";
+
     // A file wider than the suite reads (16384, lavapipe's largest image too): refused before its
     // pixels are decoded.
     const fs::path wide = write_height_map("height-wide.png", 16385, 1, [](int, int) { return 0; });
