@@ -75,14 +75,20 @@ bool suitable(VkPhysicalDevice device) {
 VKAPI_ATTR VkBool32 VKAPI_CALL Context::on_message(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                                    VkDebugUtilsMessageTypeFlagsEXT,
                                                    const VkDebugUtilsMessengerCallbackDataEXT* data,
-                                                   void*) {
-    ++messages_;
+                                                   void* held) {
     const char* level =
         severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT ? "error" : "warning";
     // The message ID leads the line, so a test can tell which check spoke (the test harness
     // compares it with tests/best_practices_allowed.txt).
-    std::fprintf(stderr, "validation %s [%s]: %s\n", level,
-                 data->pMessageIdName ? data->pMessageIdName : "no id", data->pMessage);
+    const std::string line = std::string("validation ") + level + " [" +
+                             (data->pMessageIdName ? data->pMessageIdName : "no id") +
+                             "]: " + data->pMessage + "\n";
+    if (held) {
+        static_cast<std::vector<std::string>*>(held)->push_back(line);
+    } else {
+        ++messages_;
+        std::fputs(line.c_str(), stderr);
+    }
     return VK_FALSE;
 }
 
@@ -108,6 +114,9 @@ Context::Context(const ContextOptions& options) {
                                          .enabledValidationFeatureCount =
                                              options.best_practices ? 2u : 1u,
                                          .pEnabledValidationFeatures = enables};
+        // What is said while the instance is created is held: if creating it fails (no driver,
+        // say), the one-line error names the problem and the loader's account of it is left out.
+        std::vector<std::string> held;
         VkDebugUtilsMessengerCreateInfoEXT messenger_info{
             .sType = VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT,
             .pNext = &features,
@@ -116,7 +125,8 @@ Context::Context(const ContextOptions& options) {
             .messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
                            VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
                            VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT,
-            .pfnUserCallback = on_message};
+            .pfnUserCallback = on_message,
+            .pUserData = &held};
 
         VkApplicationInfo app{.sType = VK_STRUCTURE_TYPE_APPLICATION_INFO,
                               .pApplicationName = "lit",
@@ -133,11 +143,15 @@ Context::Context(const ContextOptions& options) {
         if (created == VK_ERROR_INCOMPATIBLE_DRIVER)
             throw Error(kNoVulkanDriver);
         check(created, "vkCreateInstance");
+        messages_ += int(held.size());
+        for (const std::string& line : held)
+            std::fputs(line.c_str(), stderr);
 
         if (options.validation) {
             auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
                 vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
             messenger_info.pNext = nullptr;
+            messenger_info.pUserData = nullptr;
             check(create(instance_, &messenger_info, nullptr, &messenger_),
                   "vkCreateDebugUtilsMessengerEXT");
         }

@@ -220,15 +220,21 @@ TEST(RuntimeErrors, OutputPathProblemsFailBeforeRendering) {
     EXPECT_FALSE(fs::exists(dir / "missing"));
 }
 
+// With validation too: what the loader says of the missing driver is not repeated.
 TEST(RuntimeErrors, NoVulkanDriver) {
     const fs::path out = fresh_dir("no-driver") / "x.png";
-    const RunResult r = run(kSample, {"--headless", "--output", out.string()},
-                            {.set = {"VK_DRIVER_FILES=/nonexistent/icd.json",
-                                     "VK_ICD_FILENAMES=/nonexistent/icd.json"}});
-    EXPECT_EQ(r.exit_code, 1) << r.err;
-    EXPECT_NE(r.err.find("Vulkan"), std::string::npos) << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
-    EXPECT_FALSE(fs::exists(out)) << "no file at the output path";
+    for (const bool validation : {false, true}) {
+        std::vector<std::string> args{"--headless", "--output", out.string()};
+        if (validation)
+            args.push_back("--validation");
+        const RunResult r = run(kSample, args,
+                                {.set = {"VK_DRIVER_FILES=/nonexistent/icd.json",
+                                         "VK_ICD_FILENAMES=/nonexistent/icd.json"}});
+        EXPECT_EQ(r.exit_code, 1) << r.err;
+        EXPECT_NE(r.err.find("no Vulkan driver found"), std::string::npos) << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
+        EXPECT_FALSE(fs::exists(out)) << "no file at the output path";
+    }
 }
 
 // SIGINT two seconds into a run of many frames, during setup or while rendering: the run ends
