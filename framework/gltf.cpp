@@ -437,6 +437,20 @@ ModelData load_gltf(const fs::path& path) {
                : gltf.LoadASCIIFromString(&model, &err, &warn, bytes.data(), length, base_dir);
     if (!ok) {
         std::string why = err.empty() ? warn : err;
+        // tinygltf quotes a data uri it could not decode whole: megabytes, for a buffer.
+        for (size_t at = 0; (at = why.find("data:", at)) != std::string::npos;) {
+            const size_t comma = why.find(',', at);
+            if (comma == std::string::npos)
+                break;
+            const size_t end = std::min(
+                why.size(), why.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                                  "abcdefghijklmnopqrstuvwxyz0123456789+/=",
+                                                  comma + 1));
+            const std::string said = "an embedded data uri (" + std::to_string(end - comma - 1) +
+                                     " characters of base64)";
+            why.replace(at, end - at, said);
+            at += said.size();
+        }
         while (!why.empty() && (why.back() == '\n' || why.back() == ' '))
             why.pop_back();
         for (char& c : why)

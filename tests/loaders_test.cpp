@@ -499,14 +499,15 @@ TEST(GltfLoader, HostileFilesAreNamed) {
     auto gltf = [&](const std::string& accessors, const std::string& attributes,
                     const std::string& views = R"({"buffer": 0, "byteLength": 36},
                                                   {"buffer": 0, "byteOffset": 36, "byteLength": 36})",
-                    const std::string& nodes = R"([{"mesh": 0}])") {
+                    const std::string& nodes = R"([{"mesh": 0}])", int buffer_length = 72) {
         const fs::path path = scratch("hostile.gltf");
         write_file(path,
                    R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
             "nodes": )" +
                        nodes + R"(, "meshes": [{"primitives": [{"attributes": {)" + attributes +
                        R"(}}]}], "accessors": [)" + accessors + R"(], "bufferViews": [)" + views +
-                       R"(], "buffers": [{"byteLength": 72, "uri":
+                       R"(], "buffers": [{"byteLength": )" + std::to_string(buffer_length) +
+                       R"(, "uri":
             "data:application/octet-stream;base64,)" +
                        base64({reinterpret_cast<const char*>(data), sizeof data}) + R"("}]})");
         return error_of([&] { load_gltf(path); });
@@ -540,6 +541,15 @@ TEST(GltfLoader, HostileFilesAreNamed) {
                    R"("POSITION": 0)")
                   .find("more than the 16777216 the suite reads"),
               std::string::npos);
+    // An embedded buffer shorter than its byteLength: named, not quoted (a model's buffer can
+    // be megabytes of base64).
+    const std::string short_buffer =
+        gltf(positions, R"("POSITION": 0)", R"({"buffer": 0, "byteLength": 36})",
+             R"([{"mesh": 0}])", 76);
+    EXPECT_NE(short_buffer.find("an embedded data uri (96 characters of base64)"),
+              std::string::npos)
+        << short_buffer;
+    EXPECT_EQ(short_buffer.find("base64,"), std::string::npos) << short_buffer;
     // Node 0 lists node 1 twice: two copies of the mesh, and a chain of such nodes would double
     // it at every level.
     EXPECT_NE(gltf(positions, R"("POSITION": 0)", R"({"buffer": 0, "byteLength": 36})",
