@@ -401,13 +401,18 @@ std::string_view glb_json(std::string_view glb) {
 
 } // namespace
 
-ModelData load_gltf(const fs::path& path) {
+ModelData load_gltf(const fs::path& path, bool images) {
     const std::string what = path.string();
     if (const std::optional<std::string> why = why_unreadable(path))
         throw Error("cannot read model " + what + ": " + *why);
 
     tinygltf::TinyGLTF gltf;
-    gltf.SetImageLoader(decode, nullptr);
+    if (images)
+        gltf.SetImageLoader(decode, nullptr);
+    else
+        gltf.SetImageLoader([](tinygltf::Image*, int, std::string*, std::string*, int, int,
+                               const unsigned char*, int, void*) { return true; },
+                            nullptr);
     // The same for the files the model's uris name: one that cannot be read is missing.
     gltf.SetFsCallbacks(
         {.FileExists = [](const std::string& name, void*) { return !why_unreadable(name); },
@@ -470,6 +475,8 @@ ModelData load_gltf(const fs::path& path) {
     }
 
     ModelData out;
+    if (!images)
+        model.images.clear();
     for (const tinygltf::Image& image : model.images) {
         if (image.image.empty()) {
             out.images.emplace_back();
@@ -538,7 +545,7 @@ ModelData load_gltf(const fs::path& path) {
 }
 
 MeshData load_fitted_mesh(const fs::path& path, float radius) {
-    const ModelData model = load_gltf(path);
+    const ModelData model = load_gltf(path, false);
     const glm::vec3 centre = (model.bounds_min + model.bounds_max) * 0.5f;
     const float half_diagonal = glm::length(model.bounds_max - model.bounds_min) * 0.5f;
     // A model of one point has no size to scale: it stays as it is, centred.

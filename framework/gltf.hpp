@@ -48,8 +48,10 @@ struct ModelData {
 };
 
 // Loads the default scene of a .gltf or .glb file. Throws Error naming the file and the problem
-// (missing, truncated, malformed JSON, a missing buffer, no triangles at all).
-ModelData load_gltf(const std::filesystem::path& path);
+// (missing, truncated, malformed JSON, a missing buffer, no triangles at all). Without `images`
+// the images are neither decoded nor reported on (`images` stays empty): for a sample that
+// lights a model's geometry with a material of its own.
+ModelData load_gltf(const std::filesystem::path& path, bool images = true);
 
 // All triangles of a model as one mesh (materials aside), moved and uniformly scaled so that
 // its bounding box is centred at the origin with half a diagonal of `radius`: the box, and so

@@ -5,6 +5,7 @@
 #include "texture.hpp"
 #include "vk.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -635,6 +636,26 @@ TEST(GltfLoader, UnreadableTextureIsReportedWithWhy) {
                                          " cannot be read (it is a directory): its map is "
                                          "replaced by its material factor");
     }
+}
+
+// A model taken for its geometry alone (10's, 13's and 16's --model) loads whatever its images
+// are: an image that is not one (a glTF file named as its image), one that is missing, one that
+// decodes, none of them decoded or reported on.
+TEST(GltfLoader, GeometryAloneLeavesTheImagesAside) {
+    fs::copy_file(kAssets / "textures" / "uv_checker.png", scratch("checker.png"),
+                  fs::copy_options::overwrite_existing);
+    const fs::path path = scratch("geometry.gltf");
+    for (const std::string uri : {"no-such-image.png", "checker.png", "geometry.gltf"}) {
+        write_file(path, textured_triangle(uri));
+        const ModelData model = load_gltf(path, false);
+        EXPECT_TRUE(model.images.empty()) << uri;
+        EXPECT_TRUE(std::ranges::none_of(model.warnings, [](const std::string& w) {
+            return w.starts_with("texture");
+        })) << uri;
+        ASSERT_EQ(model.parts.size(), 1u) << uri;
+        EXPECT_EQ(load_fitted_mesh(path).indices.size(), 3u) << uri;
+    }
+    EXPECT_NE(error_of([&] { load_gltf(path); }), "") << "the images decoded when asked for";
 }
 
 TEST(Tangents, GeneratedTangentsMatchTheGeneratorsOwn) {

@@ -43,7 +43,7 @@ public:
         params.option("--model", "PATH", model_path_,
                       "glTF model to light instead of the square: its first primitive, with its "
                       "normals, UVs and tangents, as it is (not fitted to the view: the square "
-                      "spans -1..1 in x and z)");
+                      "spans -1..1 in x and z), in this sample's material and maps");
     }
 
     void setup(lit::Renderer& renderer) override {
@@ -70,7 +70,7 @@ public:
         if (model_path_.empty()) {
             surface_ = renderer.mesh(maps::plane());
         } else {
-            const lit::ModelData model = lit::load_gltf(model_path_);
+            const lit::ModelData model = lit::load_gltf(model_path_, false); // geometry alone
             lit::report_warnings(model.warnings);
             surface_ = renderer.mesh(model.parts.front().mesh);
         }
