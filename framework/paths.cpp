@@ -1,6 +1,9 @@
 #include "paths.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <system_error>
+#include <unistd.h>
 
 namespace lit {
 
@@ -33,6 +36,8 @@ std::optional<std::string> why_unreadable(const std::filesystem::path& path) {
         return "it is a directory";
     if (status.type() != fs::file_type::regular)
         return "it is not a regular file";
+    if (access(path.c_str(), R_OK) != 0) // not readable by this user
+        return std::strerror(errno);
     if (fs::file_size(path, ec) == 0)
         return ec ? ec.message() : "the file is empty";
     return std::nullopt;
