@@ -16,6 +16,11 @@ namespace {
 // (function bodies come last in a module).
 std::vector<uint32_t> read_spirv(const std::string& name) {
     const auto path = shader_dir() / (name + ".spv");
+    if (const std::optional<std::string> why = why_unreadable(path); why == "no such file")
+        throw Error("shader " + path.string() + " not found (was the project built?)");
+    else if (why)
+        throw Error("shader " + path.string() + " cannot be read (" + *why +
+                    "): build the project again");
     std::ifstream file(path, std::ios::binary | std::ios::ate);
     if (!file)
         throw Error("shader " + path.string() + " not found (was the project built?)");

@@ -424,4 +424,7 @@ TEST(RuntimeErrors, MissingOrDamagedShaderIsNamed) {
     expect_named("is not a whole SPIR-V module");
     write_vert(std::string(400, 'x'));
     expect_named("is not a whole SPIR-V module");
+    fs::remove(vert);
+    fs::create_directory(vert);
+    expect_named("cannot be read (it is a directory)");
 }
