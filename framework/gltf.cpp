@@ -215,6 +215,9 @@ struct Loader {
             warn("a primitive without positions was skipped");
             return;
         }
+        if (p.material >= int(model.materials.size()))
+            throw Error("a primitive's material is " + std::to_string(p.material) +
+                        ", and the file has " + std::to_string(model.materials.size()));
         const std::vector<float> pos = read_floats(model, position, 3);
         const size_t count = pos.size() / 3;
         ModelPart part;
@@ -474,6 +477,27 @@ ModelData load_gltf(const fs::path& path, bool images) {
                     "does not support: " + names);
     }
 
+    // Indices tinygltf reads without checking them against their lists.
+    const auto invalid = [&](const std::string& why) {
+        return Error("cannot read model " + what + ": " + why);
+    };
+    uint32_t glb_version = 2;
+    if (binary && bytes.size() >= 8)
+        std::memcpy(&glb_version, bytes.data() + 4, 4); // little-endian, as is this machine
+    if (glb_version != 2)
+        throw invalid("a binary glTF of version " + std::to_string(glb_version) +
+                      "; this loader reads glTF 2.0");
+    if (!model.asset.version.starts_with("2."))
+        throw invalid("it is glTF " + model.asset.version + "; this loader reads glTF 2.0");
+    if (model.defaultScene >= int(model.scenes.size()))
+        throw invalid("its scene is " + std::to_string(model.defaultScene) + ", and the file has " +
+                      std::to_string(model.scenes.size()));
+    for (size_t i = 0; i < model.textures.size(); ++i)
+        if (model.textures[i].source >= int(model.images.size()))
+            throw invalid("texture " + std::to_string(i) + "'s image is " +
+                          std::to_string(model.textures[i].source) + ", and the file has " +
+                          std::to_string(model.images.size()));
+
     ModelData out;
     if (!images)
         model.images.clear();
@@ -491,7 +515,10 @@ ModelData load_gltf(const fs::path& path, bool images) {
         }
     }
     auto texture_image = [&](int texture) {
-        if (texture < 0 || size_t(texture) >= model.textures.size())
+        if (texture >= int(model.textures.size()))
+            throw invalid("a material's texture is " + std::to_string(texture) +
+                          ", and the file has " + std::to_string(model.textures.size()));
+        if (texture < 0)
             return -1;
         const int source = model.textures[size_t(texture)].source;
         if (source < 0 || size_t(source) >= out.images.size() || !out.images[size_t(source)])

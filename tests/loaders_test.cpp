@@ -614,6 +614,40 @@ TEST(GltfLoader, BadFilesAreNamed) {
               std::string::npos)
         << why;
 
+    // Indices past the end of their lists, and other versions of glTF.
+    struct Invalid {
+        std::string text, why;
+    };
+    auto replaced = [](std::string text, const std::string& from, const std::string& to) {
+        return text.replace(text.find(from), from.size(), to);
+    };
+    const std::string materials = R"(, "materials": [{"pbrMetallicRoughness":
+                                          {"baseColorTexture": {"index": 0}}}])";
+    for (const Invalid& c :
+         {Invalid{triangle_gltf(false, R"(, "material": 99)"),
+                  "a primitive's material is 99, and the file has 0"},
+          {triangle_gltf(true, R"(, "material": 0)", materials),
+           "a material's texture is 0, and the file has 0"},
+          {triangle_gltf(true, R"(, "material": 0)",
+                         materials + R"(, "textures": [{"source": 99}])"),
+           "texture 0's image is 99, and the file has 0"},
+          {replaced(triangle_gltf(false), R"("scene": 0)", R"("scene": 7)"),
+           "its scene is 7, and the file has 1"},
+          {replaced(triangle_gltf(false), R"("version": "2.0")", R"("version": "3.0")"),
+           "it is glTF 3.0; this loader reads glTF 2.0"}}) {
+        const fs::path path = scratch("invalid.gltf");
+        write_file(path, c.text);
+        why = error_of([&] { load_gltf(path); });
+        EXPECT_NE(why.find("invalid.gltf: " + c.why), std::string::npos) << why;
+    }
+    std::string glb1 = read_file(kAssets / "meshes" / "sphere.glb");
+    glb1[4] = 1;
+    write_file(scratch("version1.glb"), glb1);
+    why = error_of([&] { load_gltf(scratch("version1.glb")); });
+    EXPECT_NE(why.find("version1.glb: a binary glTF of version 1; this loader reads glTF 2.0"),
+              std::string::npos)
+        << why;
+
     // A link to itself: what the system says, not "no such file".
     const fs::path loop = scratch("loop.glb");
     fs::remove(loop);
