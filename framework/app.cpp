@@ -859,6 +859,9 @@ void serve_batch(const Options& o, const SampleInfo& info, Context& ctx, Instanc
         std::vector<std::string> args{info.id};
         while (true) {
             std::optional<std::string> line = read_line();
+            if (!line && std::ferror(stdin) && !g_stop)
+                throw Error(std::string("cannot read the requests from standard input: ") +
+                            std::strerror(errno));
             if (!line || line->empty()) {
                 more = line.has_value();
                 break;
@@ -1485,6 +1488,13 @@ int run(int argc, char** argv, const SampleInfo& info, SampleFactory make) {
         std::fprintf(stderr, "%s: %d validation message%s\n", info.id, messages,
                      messages == 1 ? "" : "s");
         return 3;
+    }
+    // What the run printed (where a frame went, a benchmark's line, --batch's replies) must
+    // have reached its reader: a full disk or a closed pipe is a failed run.
+    if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
+        std::fprintf(stderr, "%s: error: cannot write to standard output: %s\n", info.id,
+                     std::strerror(errno));
+        return 1;
     }
     return 0;
 }

@@ -277,6 +277,21 @@ TEST(RuntimeErrors, HelpThatCannotBeWrittenFails) {
         << r.err;
 }
 
+// The same for a run's own lines (where its frame went) and for --batch's requests: a standard
+// stream that fails fails the run, in one line.
+TEST(RuntimeErrors, StandardStreamsThatFailAreSaid) {
+    const fs::path dir = fresh_dir("streams");
+    RunResult r =
+        run(kSample, {"--headless", "--size", "32x32", "--output", (dir / "x.ppm").string()},
+            {.wrapper = {"sh", "-c", "exec \"$@\" >/dev/full", "sh"}});
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_EQ(r.err, "01_unlit: error: cannot write to standard output: No space left on device\n");
+    r = run(kSample, {"--batch"}, {.input = dir});
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_EQ(r.err,
+              "01_unlit: error: cannot read the requests from standard input: Is a directory\n");
+}
+
 TEST(RuntimeErrors, DisplaySetButNoXServer) {
     const RunResult r =
         run(kSample, {"--frames", "1"}, {.set = {"DISPLAY=:97"}, .unset = {"WAYLAND_DISPLAY"}});
