@@ -5,6 +5,7 @@
 #include "vk.hpp"
 
 #include <cctype>
+#include <climits>
 #include <cstdio>
 #include <cstring>
 #include <dlfcn.h>
@@ -262,11 +263,14 @@ namespace {
 // guess cannot send the image into another file.
 fs::path make_partial(const fs::path& path) {
     std::random_device random;
+    // Named after the file, unless that would make its name longer than a name can be.
+    std::string name = "." + path.filename().string();
+    if (name.size() + std::string_view(".01234567.partial").size() > NAME_MAX)
+        name.clear();
     for (int attempt = 0; attempt < 100; ++attempt) {
         char suffix[16];
         std::snprintf(suffix, sizeof suffix, ".%08x", unsigned(random()));
-        const fs::path temp =
-            path.parent_path() / ("." + path.filename().string() + suffix + ".partial");
+        const fs::path temp = path.parent_path() / (name + suffix + ".partial");
         const int fd =
             open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
         if (fd >= 0) {

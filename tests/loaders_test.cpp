@@ -181,6 +181,17 @@ TEST(ImageWriter, WritesThroughNoLinkLeftBesideTheFile) {
     EXPECT_EQ(read_image(dir / "frame.png").rgba, image.rgba);
 }
 
+// A file whose name is as long as a name can be (255 bytes) is written: its partial file's name
+// cannot add to the name.
+TEST(ImageWriter, TheLongestNameIsWritten) {
+    const fs::path path = scratch(std::string(251, 'n') + ".png");
+    fs::remove(path);
+    const ImageData image{2, 2, std::vector<uint8_t>(16, 99)};
+    write_image(path, image.width, image.height, image.rgba);
+    EXPECT_EQ(read_image(path).rgba, image.rgba);
+    fs::remove(path);
+}
+
 TEST(ImageWriter, PngIsLosslessAndWellFormed) {
     // Gradients, noise and varying alpha, at a width that is no multiple of anything: every
     // byte must come back, through stb_image, exactly as written.
