@@ -459,6 +459,15 @@ ModelData load_gltf(const fs::path& path, bool images) {
             why.replace(at, end - at, said);
             at += said.size();
         }
+        // tinygltf says "File not found" of every file the FileExists above refused: why instead.
+        const std::string not_found = "File not found : ";
+        for (size_t at; (at = why.find(not_found)) != std::string::npos;) {
+            const size_t end = std::min(why.size(), why.find('\n', at));
+            const std::string uri = why.substr(at + not_found.size(), end - at - not_found.size());
+            why.replace(at, end - at,
+                        "cannot read " + uri + ": " +
+                            why_unreadable(path.parent_path() / uri).value_or("no such file"));
+        }
         while (!why.empty() && (why.back() == '\n' || why.back() == ' '))
             why.pop_back();
         for (char& c : why)

@@ -598,8 +598,19 @@ TEST(GltfLoader, BadFilesAreNamed) {
     write_file(no_bin, R"({"asset": {"version": "2.0"}, "buffers": [{"byteLength": 36,
                            "uri": "absent.bin"}]})");
     why = error_of([&] { load_gltf(no_bin); });
-    EXPECT_NE(why.find("no_bin.gltf"), std::string::npos) << why;
-    EXPECT_NE(why.find("absent.bin"), std::string::npos) << why;
+    EXPECT_NE(why.find("no_bin.gltf: cannot read absent.bin: no such file"), std::string::npos)
+        << why;
+    // A buffer's file that is there but no file: what it is.
+    for (const auto& [uri, what] : {std::pair{".", "it is a directory"},
+                                    std::pair{"/dev/zero", "it is not a regular file"}}) {
+        write_file(no_bin, R"({"asset": {"version": "2.0"}, "buffers": [{"byteLength": 36,
+                               "uri": ")" +
+                               std::string(uri) + R"("}]})");
+        why = error_of([&] { load_gltf(no_bin); });
+        EXPECT_NE(why.find("no_bin.gltf: cannot read " + std::string(uri) + ": " + what),
+                  std::string::npos)
+            << why;
+    }
 
     // An image given as a model: said in words, not with the JSON parser's dump of its bytes.
     const fs::path png = scratch("picture.gltf");
