@@ -304,7 +304,10 @@ struct Loader {
         }
         if (tangent < 0 && uv >= 0) {
             generate_tangents(part.mesh);
-            warn("a primitive has no tangents: they were generated");
+            // glTF: tangents are for the file's normals, and so are left with them.
+            warn(attribute("TANGENT") >= 0 ? "a primitive has tangents but no normals: tangents "
+                                             "were generated for the flat normals"
+                                           : "a primitive has no tangents: they were generated");
         }
         if (!part.mesh.indices.empty())
             out.parts.push_back(std::move(part));

@@ -456,6 +456,26 @@ TEST(GltfLoader, MissingAttributesAreMadeUpAndReported) {
     const ModelData two = load_gltf(path);
     EXPECT_EQ(two.parts.size(), 2u);
     EXPECT_EQ(two.warnings, model.warnings);
+
+    // Tangents without normals are left (they were made for normals the file does not have),
+    // and the warning says so rather than that there were none.
+    std::string tangents = triangle_gltf(true);
+    for (
+        const auto& [from, to] :
+        {std::pair<std::string, std::string>{R"("TEXCOORD_0": 1)",
+                                             R"("TEXCOORD_0": 1, "TANGENT": 2)"},
+         {R"("type": "VEC2"})",
+          R"("type": "VEC2"}, {"bufferView": 2, "componentType": 5126, "count": 3, "type": "VEC4"})"},
+         {R"("byteLength": 24})", R"("byteLength": 24}, {"buffer": 0, "byteLength": 60})"}}) {
+        ASSERT_NE(tangents.find(from), std::string::npos) << from;
+        tangents.replace(tangents.find(from), from.size(), to);
+    }
+    write_file(path, tangents);
+    const ModelData ignored = load_gltf(path);
+    EXPECT_NE(std::ranges::find(ignored.warnings, "a primitive has tangents but no normals: "
+                                                  "tangents were generated for the flat normals"),
+              ignored.warnings.end())
+        << ignored.warnings.size();
 }
 
 TEST(GltfLoader, MissingTextureFallsBackToTheFactor) {
