@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <glm/gtc/matrix_transform.hpp>
@@ -572,6 +573,23 @@ ModelData load_gltf(const fs::path& path, bool images) {
     }
     if (out.parts.empty())
         throw Error("cannot read model " + what + ": it has no triangles");
+    // Such a model would draw nothing, or nothing that can be framed.
+    bool area = false;
+    for (const ModelPart& part : out.parts) {
+        const auto& v = part.mesh.vertices;
+        for (const Vertex& vertex : v)
+            if (!std::isfinite(vertex.position.x) || !std::isfinite(vertex.position.y) ||
+                !std::isfinite(vertex.position.z))
+                throw Error("cannot read model " + what +
+                            ": a position, once transformed, is not a finite number");
+        for (size_t t = 0; t + 2 < part.mesh.indices.size() && !area; t += 3) {
+            const glm::vec3 a = v[part.mesh.indices[t]].position;
+            area = glm::length(glm::cross(v[part.mesh.indices[t + 1]].position - a,
+                                          v[part.mesh.indices[t + 2]].position - a)) > 0.0f;
+        }
+    }
+    if (!area)
+        throw Error("cannot read model " + what + ": none of its triangles has an area");
 
     out.bounds_min = glm::vec3(std::numeric_limits<float>::max());
     out.bounds_max = glm::vec3(std::numeric_limits<float>::lowest());
@@ -587,8 +605,7 @@ MeshData load_fitted_mesh(const fs::path& path, float radius) {
     const ModelData model = load_gltf(path, false);
     const glm::vec3 centre = (model.bounds_min + model.bounds_max) * 0.5f;
     const float half_diagonal = glm::length(model.bounds_max - model.bounds_min) * 0.5f;
-    // A model of one point has no size to scale: it stays as it is, centred.
-    const float scale = half_diagonal > 0.0f ? radius / half_diagonal : 1.0f;
+    const float scale = radius / half_diagonal; // load_gltf refuses a model without an area
     MeshData out;
     for (const ModelPart& part : model.parts) {
         const auto base = uint32_t(out.vertices.size());

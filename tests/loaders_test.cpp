@@ -573,6 +573,19 @@ TEST(GltfLoader, HostileFilesAreNamed) {
                    R"("POSITION": 0)")
                   .find("more than the 16777216 the suite reads"),
               std::string::npos);
+    // Nothing to draw or to frame: a node that scales the mesh to a point, an accessor without
+    // data (all zeros), a scale that overflows a float.
+    EXPECT_NE(gltf(positions, R"("POSITION": 0)", R"({"buffer": 0, "byteLength": 36})",
+                   R"([{"mesh": 0, "scale": [0, 0, 0]}])")
+                  .find("none of its triangles has an area"),
+              std::string::npos);
+    EXPECT_NE(gltf(R"({"componentType": 5126, "count": 3, "type": "VEC3"})", R"("POSITION": 0)")
+                  .find("none of its triangles has an area"),
+              std::string::npos);
+    EXPECT_NE(gltf(positions, R"("POSITION": 0)", R"({"buffer": 0, "byteLength": 36})",
+                   R"([{"mesh": 0, "scale": [1e39, 1, 1]}])")
+                  .find("a position, once transformed, is not a finite number"),
+              std::string::npos);
     // An embedded buffer shorter than its byteLength: named, not quoted (a model's buffer can
     // be megabytes of base64).
     const std::string short_buffer =
