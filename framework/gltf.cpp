@@ -584,8 +584,9 @@ ModelData load_gltf(const fs::path& path, bool images) {
                             ": a position, once transformed, is not a finite number");
         for (size_t t = 0; t + 2 < part.mesh.indices.size() && !area; t += 3) {
             const glm::vec3 a = v[part.mesh.indices[t]].position;
-            area = glm::length(glm::cross(v[part.mesh.indices[t + 1]].position - a,
-                                          v[part.mesh.indices[t + 2]].position - a)) > 0.0f;
+            // Not its length, whose square underflows for a model of nanometres.
+            area = glm::cross(v[part.mesh.indices[t + 1]].position - a,
+                              v[part.mesh.indices[t + 2]].position - a) != glm::vec3(0.0f);
         }
     }
     if (!area)

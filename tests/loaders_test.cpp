@@ -582,6 +582,10 @@ TEST(GltfLoader, HostileFilesAreNamed) {
     EXPECT_NE(gltf(R"({"componentType": 5126, "count": 3, "type": "VEC3"})", R"("POSITION": 0)")
                   .find("none of its triangles has an area"),
               std::string::npos);
+    EXPECT_EQ(gltf(positions, R"("POSITION": 0)", R"({"buffer": 0, "byteLength": 36})",
+                   R"([{"mesh": 0, "scale": [1e-20, 1e-20, 1e-20]}])"),
+              "")
+        << "small, and not nothing";
     EXPECT_NE(gltf(positions, R"("POSITION": 0)", R"({"buffer": 0, "byteLength": 36})",
                    R"([{"mesh": 0, "scale": [1e39, 1, 1]}])")
                   .find("a position, once transformed, is not a finite number"),

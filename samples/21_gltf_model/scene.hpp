@@ -20,7 +20,7 @@ struct Frame {
     float radius;
 };
 inline Frame frame(glm::vec3 lo, glm::vec3 hi) {
-    return {(lo + hi) * 0.5f, std::max(glm::length(hi - lo) * 0.5f, 1e-4f)};
+    return {(lo + hi) * 0.5f, glm::length(hi - lo) * 0.5f};
 }
 
 // An orbit around the centre, far enough that the bounding sphere fits the vertical field of

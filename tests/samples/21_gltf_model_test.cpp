@@ -212,38 +212,43 @@ TEST(GltfModel, GlbWithEmbeddedMapsRendersTheSameFrame) {
 }
 
 // Framing: the camera and the light follow the bounds, so the same model a hundred times larger
-// and elsewhere shows the same picture (the equation depends on directions only, and
-// attenuation is off), and the oracle, cast with the test's own bounds, agrees.
+// and elsewhere, or a millionth of its size (micrometres), shows the same picture (the equation
+// depends on directions only, and attenuation is off). For the larger one the oracle, cast with
+// the test's own bounds, agrees too (its ray caster's epsilons are not for micrometres).
 TEST(GltfModel, MovedAndScaledModelIsFramedTheSame) {
-    const glm::vec3 offset{50.0f, -20.0f, 7.0f};
-    const float scale = 100.0f;
-    MeshData mesh = bundled().parts[0].mesh;
-    for (Vertex& v : mesh.vertices)
-        v.position = v.position * scale + offset;
-    const fs::path dir = artifact_dir(LIT_SAMPLE_ID) / "scaled";
-    fs::create_directories(dir);
-    for (const char* map : {"tiled_box_color.png", "tiled_box_normal.png",
-                            "tiled_box_metallic_roughness.png", "tiled_box_occlusion.png"})
-        fs::copy_file(asset("models") / map, dir / map, fs::copy_options::overwrite_existing);
-    MaterialFiles files;
-    files.factors = bundled().materials.at(0);
-    files.base_color = dir / "tiled_box_color.png";
-    files.normal = dir / "tiled_box_normal.png";
-    files.metallic_roughness = dir / "tiled_box_metallic_roughness.png";
-    files.occlusion = dir / "tiled_box_occlusion.png";
-    const fs::path path = dir / "big.gltf";
-    save_gltf(path, mesh, "big", &files);
-    ASSERT_TRUE(fs::exists(dir / "big.bin"));
-
-    const img::Image frame = render(LIT_SAMPLE_ID, "scaled", {"--model", path.string()}, kSize);
-    ASSERT_FALSE(frame.empty());
-    const ModelData data = load_gltf(path);
-    oracle::expect_agreement(frame,
-                             expect_model(frame, data, kLo * scale + offset, kHi * scale + offset),
-                             "scaled", artifact_dir(LIT_SAMPLE_ID), 2, kLitFraction);
     const img::Image original = render(LIT_SAMPLE_ID, "default", {}, kSize);
-    const img::DiffReport d = img::diff(frame, original, 2);
-    EXPECT_LT(d.over_tolerance, size_t(frame.width * frame.height) / 200) << d.describe();
+    for (const auto& [name, scale, offset] :
+         {std::tuple{"big", 100.0f, glm::vec3{50.0f, -20.0f, 7.0f}},
+          std::tuple{"tiny", 1e-6f, glm::vec3{5e-7f, -2e-7f, 7e-8f}}}) {
+        MeshData mesh = bundled().parts[0].mesh;
+        for (Vertex& v : mesh.vertices)
+            v.position = v.position * scale + offset;
+        const fs::path dir = artifact_dir(LIT_SAMPLE_ID) / "scaled";
+        fs::create_directories(dir);
+        for (const char* map : {"tiled_box_color.png", "tiled_box_normal.png",
+                                "tiled_box_metallic_roughness.png", "tiled_box_occlusion.png"})
+            fs::copy_file(asset("models") / map, dir / map, fs::copy_options::overwrite_existing);
+        MaterialFiles files;
+        files.factors = bundled().materials.at(0);
+        files.base_color = dir / "tiled_box_color.png";
+        files.normal = dir / "tiled_box_normal.png";
+        files.metallic_roughness = dir / "tiled_box_metallic_roughness.png";
+        files.occlusion = dir / "tiled_box_occlusion.png";
+        const fs::path path = dir / (std::string(name) + ".gltf");
+        save_gltf(path, mesh, name, &files);
+        ASSERT_TRUE(fs::exists(dir / (std::string(name) + ".bin")));
+
+        const img::Image frame = render(LIT_SAMPLE_ID, name, {"--model", path.string()}, kSize);
+        ASSERT_FALSE(frame.empty());
+        if (scale > 1.0f)
+            oracle::expect_agreement(
+                frame,
+                expect_model(frame, load_gltf(path), kLo * scale + offset, kHi * scale + offset),
+                name, artifact_dir(LIT_SAMPLE_ID), 2, kLitFraction);
+        const img::DiffReport d = img::diff(frame, original, 2);
+        EXPECT_LT(d.over_tolerance, size_t(frame.width * frame.height) / 200)
+            << name << ": " << d.describe();
+    }
 }
 
 // Factors other than 1, as models carry them, and occlusion packed with roughness and metallic
