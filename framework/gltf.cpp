@@ -477,7 +477,9 @@ ModelData load_gltf(const fs::path& path, bool images) {
         for (char& c : why)
             if (c == '\n')
                 c = ';';
-        throw Error("cannot read model " + what + ": " + (why.empty() ? "not glTF" : why));
+        if (why.empty() || why == "JSON string too short.") // "{}", say: no asset, no scene
+            why = "not glTF: too short to hold a glTF document";
+        throw Error("cannot read model " + what + ": " + why);
     }
 
     // glTF: a file that requires an extension the loader does not know must not be loaded as if

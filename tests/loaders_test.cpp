@@ -659,6 +659,12 @@ TEST(GltfLoader, BadFilesAreNamed) {
     EXPECT_TRUE(std::all_of(why.begin(), why.end(), [](char c) { return c >= 32 && c < 127; }))
         << why;
 
+    write_file(malformed, "{}");
+    EXPECT_NE(error_of([&] {
+                  load_gltf(malformed);
+              }).find("malformed.gltf: not glTF: too short to hold a glTF document"),
+              std::string::npos);
+
     const fs::path empty = scratch("empty.glb");
     write_file(empty, "");
     EXPECT_NE(error_of([&] { load_gltf(empty); }).find("empty"), std::string::npos);
