@@ -75,7 +75,7 @@ bool suitable(VkPhysicalDevice device) {
 VKAPI_ATTR VkBool32 VKAPI_CALL Context::on_message(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                                    VkDebugUtilsMessageTypeFlagsEXT,
                                                    const VkDebugUtilsMessengerCallbackDataEXT* data,
-                                                   void* held) {
+                                                   void*) {
     const char* level =
         severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT ? "error" : "warning";
     // The message ID leads the line, so a test can tell which check spoke (the test harness
@@ -83,8 +83,8 @@ VKAPI_ATTR VkBool32 VKAPI_CALL Context::on_message(VkDebugUtilsMessageSeverityFl
     const std::string line = std::string("validation ") + level + " [" +
                              (data->pMessageIdName ? data->pMessageIdName : "no id") +
                              "]: " + data->pMessage + "\n";
-    if (held) {
-        static_cast<std::vector<std::string>*>(held)->push_back(line);
+    if (held_) {
+        held_->push_back(line);
     } else {
         ++messages_;
         std::fputs(line.c_str(), stderr);
@@ -114,8 +114,9 @@ Context::Context(const ContextOptions& options) {
                                          .enabledValidationFeatureCount =
                                              options.best_practices ? 2u : 1u,
                                          .pEnabledValidationFeatures = enables};
-        // What is said while the instance is created is held: if creating it fails (no driver,
-        // say), the one-line error names the problem and the loader's account of it is left out.
+        // What is said while the instance is created is held: without a driver the one-line
+        // error names the problem, and the loader's account of it is left out. (Held through a
+        // member set only meanwhile: the layer keeps this messenger for vkDestroyInstance too.)
         std::vector<std::string> held;
         VkDebugUtilsMessengerCreateInfoEXT messenger_info{
             .sType = VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT,
@@ -125,8 +126,7 @@ Context::Context(const ContextOptions& options) {
             .messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
                            VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
                            VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT,
-            .pfnUserCallback = on_message,
-            .pUserData = &held};
+            .pfnUserCallback = on_message};
 
         VkApplicationInfo app{.sType = VK_STRUCTURE_TYPE_APPLICATION_INFO,
                               .pApplicationName = "lit",
@@ -139,19 +139,20 @@ Context::Context(const ContextOptions& options) {
                                            .enabledExtensionCount =
                                                static_cast<uint32_t>(extensions.size()),
                                            .ppEnabledExtensionNames = extensions.data()};
+        held_ = &held;
         VkResult created = vkCreateInstance(&instance_info, nullptr, &instance_);
+        held_ = nullptr;
         if (created == VK_ERROR_INCOMPATIBLE_DRIVER)
             throw Error(kNoVulkanDriver);
-        check(created, "vkCreateInstance");
         messages_ += int(held.size());
         for (const std::string& line : held)
             std::fputs(line.c_str(), stderr);
+        check(created, "vkCreateInstance");
 
         if (options.validation) {
             auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
                 vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
             messenger_info.pNext = nullptr;
-            messenger_info.pUserData = nullptr;
             check(create(instance_, &messenger_info, nullptr, &messenger_),
                   "vkCreateDebugUtilsMessengerEXT");
         }

@@ -72,6 +72,7 @@ private:
                                                      const VkDebugUtilsMessengerCallbackDataEXT*,
                                                      void*);
     static inline std::atomic<int> messages_{0};
+    static inline std::vector<std::string>* held_ = nullptr; // while the instance is created
 
     VkInstance instance_ = VK_NULL_HANDLE;
     VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;

@@ -26,6 +26,29 @@ TEST(Validation, MisuseIsCounted) {
     EXPECT_GT(lit::Context::validation_messages(), before);
 }
 
+// What the layer says as the instance is destroyed is counted too: a messenger left behind is
+// reported as a leak by vkDestroyInstance, through the messenger given to vkCreateInstance.
+TEST(Validation, ALeakReportedAtTheEndIsCounted) {
+    int before = 0;
+    {
+        lit::Context ctx({.validation = true});
+        before = lit::Context::validation_messages();
+        auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
+            vkGetInstanceProcAddr(ctx.instance(), "vkCreateDebugUtilsMessengerEXT"));
+        VkDebugUtilsMessengerCreateInfoEXT info{
+            .sType = VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT,
+            .messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT,
+            .messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT,
+            .pfnUserCallback = [](VkDebugUtilsMessageSeverityFlagBitsEXT,
+                                  VkDebugUtilsMessageTypeFlagsEXT,
+                                  const VkDebugUtilsMessengerCallbackDataEXT*,
+                                  void*) -> VkBool32 { return VK_FALSE; }};
+        VkDebugUtilsMessengerEXT leaked = VK_NULL_HANDLE;
+        ASSERT_EQ(create(ctx.instance(), &info, nullptr, &leaked), VK_SUCCESS);
+    }
+    EXPECT_GT(lit::Context::validation_messages(), before);
+}
+
 TEST(Validation, BestPracticesAreCountedWhenAsked) {
     lit::Context ctx({.validation = true, .best_practices = true});
     const int before = lit::Context::validation_messages();
