@@ -1490,10 +1490,13 @@ int run(int argc, char** argv, const SampleInfo& info, SampleFactory make) {
         return 3;
     }
     // What the run printed (where a frame went, a benchmark's line, --batch's replies) must
-    // have reached its reader: a full disk or a closed pipe is a failed run.
-    if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
-        std::fprintf(stderr, "%s: error: cannot write to standard output: %s\n", info.id,
-                     std::strerror(errno));
+    // have reached its reader: a full disk is a failed run, and so is a closed pipe (which ends
+    // a headless run with SIGPIPE; a window ignores SIGPIPE, see window.cpp).
+    const bool flushed = std::fflush(stdout) == 0;
+    if (!flushed || std::ferror(stdout)) {
+        // errno is the flush's; an earlier write's was overwritten since.
+        std::fprintf(stderr, "%s: error: cannot write to standard output%s%s\n", info.id,
+                     flushed ? "" : ": ", flushed ? "" : std::strerror(errno));
         return 1;
     }
     return 0;

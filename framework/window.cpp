@@ -66,7 +66,8 @@ Window::Window(const std::string& program, const std::string& title, VkExtent2D 
         XSetErrorHandler(end_at_x_error);
         XSetIOErrorHandler(end_at_x_connection_lost);
         // A connection the server closed would otherwise end the process with SIGPIPE at the
-        // next request, before Xlib sees that it broke.
+        // next request, before Xlib sees that it broke. (A closed standard output then fails
+        // the run at its end, as a full disk does: lit::run.)
         std::signal(SIGPIPE, SIG_IGN);
     }
 }

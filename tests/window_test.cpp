@@ -562,6 +562,18 @@ INSTANTIATE_TEST_SUITE_P(
                       std::pair{"windowkill", "the connection to the X server"}),
     [](const auto& info) { return std::string(info.param.first); });
 
+// A window's standard output that cannot be written (a full disk): the window runs its frames,
+// and the run then fails, saying so in one line. (SIGPIPE is ignored in a window, so this is
+// also what a closed pipe gives.)
+TEST(Streams, StandardOutputThatFailsFailsTheRun) {
+    REQUIRE_XVFB();
+    const RunResult r = run(
+        kSample, {"--validation", "--size", "160x120", "--frames", "3"},
+        {.unset = {"WAYLAND_DISPLAY"}, .wrapper = {"sh", "-c", "exec \"$@\" >/dev/full", "sh"}});
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_EQ(r.err, "01_unlit: error: cannot write to standard output\n");
+}
+
 // A key that steps a parameter and wraps around covers the parameter's whole range: 19's T
 // goes from 15 to 16, then back to 1.
 TEST(Keys, ToonBandsStepThroughTheWholeRange) {
