@@ -2,10 +2,10 @@
 //
 // Lecture slide: "Another Bump Mapping Example".
 // What to look at: a rounded box of tiles from a glTF 2.0 file, with the four maps of 16, 17
-//   and 18 at once: base colour (the diffuse material), a normal map (the bevels catch the
-//   light though the box's faces are flat), roughness as the specular map (the glaze shines,
-//   the grout does not) and occlusion as the ambient map (the grout stays darker in the
-//   ambient light, which the tiles around it shade). The equation is the lecture's; glTF
+//   and 18 at once: base colour (the ambient and diffuse material), a normal map (the bevels
+//   catch the light though the box's faces are flat), roughness as the specular map (the
+//   glaze shines, the grout does not) and occlusion as the ambient map (the grout stays darker
+//   in the ambient light, which the tiles around it shade). The equation is the lecture's; glTF
 //   only supplies the maps. N, S and O switch the normal, specular and occlusion maps off to
 //   compare; 2 and 3 switch the diffuse and specular terms off to see the ambient term and its
 //   occlusion alone.

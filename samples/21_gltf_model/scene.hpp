@@ -52,8 +52,8 @@ inline lit::PointLight light(glm::vec3 position) {
             .specular = glm::vec3(1.0f)};
 }
 
-// The maps scale these per texel: base colour the diffuse material (so it is white here),
-// occlusion the ambient material, 1 - roughness the specular material.
+// The maps scale these per texel: base colour the ambient and diffuse materials (so they are
+// white, or near it, here), occlusion the ambient material, 1 - roughness the specular material.
 inline lit::Material material() {
     return {.ambient = glm::vec3(0.9f),
             .diffuse = glm::vec3(1.0f),
