@@ -1,5 +1,6 @@
 # The sample registry: one line per sample, in course order. It drives the executables, their
-# ctest tests and the docs index. Numbers are stable once published.
+# ctest tests, the docs index and the README's table of samples. Numbers are stable once
+# published.
 #
 #          number  id                title                         lecture slide
 lit_sample(01      unlit             "Without Lighting or Color"   "Without Lighting or Color / So Ugly")
