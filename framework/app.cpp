@@ -230,6 +230,11 @@ const char* present_mode_name(VkPresentModeKHR mode) {
     }
 }
 
+// A sample's own output file (15's and 16's --output-normal-map), written as its run ends.
+bool is_output_option(const std::string& flag) {
+    return flag.starts_with("--output");
+}
+
 Options parse(int argc, char** argv, Params& params, VkExtent2D default_size) {
     Options o;
     o.size = default_size;
@@ -318,7 +323,7 @@ Options parse(int argc, char** argv, Params& params, VkExtent2D default_size) {
             throw UsageError("--benchmark renders for --duration without reading frames back: "
                              "it takes no --output, --frames, --screenshot-at or --script");
         for (const auto& [flag, value] : o.sample_options)
-            if (flag.starts_with("--output")) // a sample's own output, written as a run ends
+            if (is_output_option(flag))
                 throw UsageError("--benchmark writes nothing: it takes no " + flag);
     }
     if (o.batch && (o.benchmark || o.output || o.frames || o.screenshot_at || !o.script.empty() ||
@@ -343,7 +348,7 @@ void check_outputs_differ(const std::vector<std::pair<std::string, std::string>>
     };
     const fs::path target = resolved(frame);
     for (const auto& [flag, value] : sample_options)
-        if (flag.starts_with("--output") && !target.empty() && resolved(value) == target)
+        if (is_output_option(flag) && !target.empty() && resolved(value) == target)
             throw UsageError(flag + " " + value + " is the file the frame is written to");
 }
 

@@ -48,7 +48,9 @@ struct ModelData {
 };
 
 // Loads the default scene of a .gltf or .glb file. Throws Error naming the file and the problem
-// (missing, truncated, malformed JSON, a missing buffer, no triangles at all). Without `images`
+// (missing or unreadable, truncated, malformed JSON, another glTF version, a missing buffer, an
+// index past the end of its list, no triangles with an area, positions that are not finite
+// numbers). Without `images`
 // the images are neither decoded nor reported on (`images` stays empty): for a sample that
 // lights a model's geometry with a material of its own.
 ModelData load_gltf(const std::filesystem::path& path, bool images = true);

@@ -272,7 +272,7 @@ fs::path make_partial(const fs::path& path) {
         std::snprintf(suffix, sizeof suffix, ".%08x", unsigned(random()));
         const fs::path temp = path.parent_path() / (name + suffix + ".partial");
         const int fd =
-            open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+            open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666); // EXCL: not a link
         if (fd >= 0) {
             close(fd);
             return temp;
