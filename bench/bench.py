@@ -302,7 +302,11 @@ def main():
     # glmark2's frame unlit the same way: its data directory copied with the shader replaced.
     progress("glmark2 on the horse, unlit fragment shader")
     glmark2_unlit = work / "glmark2-unlit"
-    shutil.copytree(GLMARK2_DATA, glmark2_unlit)
+    glmark2_unlit.mkdir()
+    for entry in GLMARK2_DATA.iterdir():
+        if entry.name != "shaders":
+            (glmark2_unlit / entry.name).symlink_to(entry)
+    shutil.copytree(GLMARK2_DATA / "shaders", glmark2_unlit / "shaders")
     (glmark2_unlit / "shaders" / "light-advanced.frag").write_text(
         "varying vec3 Normal;\nvoid main(void) { gl_FragColor = vec4(0.8, 0.3, 0.1, 1.0); }\n")
     glmark2_floor_fps = statistics.median(
