@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <csignal>
 #include <cstdio>
+#include <string>
 #include <string_view>
 #include <unistd.h>
 
@@ -36,8 +37,10 @@ std::string g_program;
 int end_at_x_error(Display* display, XErrorEvent* event) {
     char text[160] = {};
     XGetErrorText(display, event->error_code, text, sizeof text);
-    end_for_x(std::string("the X server refused a request on the window (") + text +
-              "): another client may have destroyed it");
+    const bool gone = event->error_code == BadWindow || event->error_code == BadDrawable;
+    end_for_x(std::string("the X server refused a request") + (gone ? " on the window" : "") +
+              " (" + text + ", request " + std::to_string(event->request_code) + ")" +
+              (gone ? ": another client may have destroyed it" : ""));
 }
 
 int end_at_x_connection_lost(Display* display) {
