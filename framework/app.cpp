@@ -1058,7 +1058,8 @@ struct WindowInput {
             camera.zoom(std::pow(0.9f, float(dy)));
     }
 
-    // The framework's keys act once per press; a sample's held keys repeat.
+    // A key acts once per press; held down, only a sample's moving keys act again (a toggle
+    // that repeated would flicker and stop wherever the key was let go).
     void press(int key, bool repeat) {
         if (overlay.wants_keyboard())
             return;
@@ -1077,7 +1078,7 @@ struct WindowInput {
             }
         }
         for (const KeyBinding& binding : params.key_bindings())
-            if (binding.key == key)
+            if (binding.key == key && (!repeat || binding.repeats))
                 return params.press(binding);
     }
 };

@@ -39,9 +39,12 @@ void bind_light_keys(Params& params, glm::vec3& position, float step) {
         if (const auto* held = std::get_if<glm::vec3*>(&p.value); held && *held == &position)
             lo = p.min, hi = p.max;
     for (const Move& m : moves)
-        params.key(m.key, m.help, [&position, delta = m.delta * step, lo, hi] {
-            position = glm::clamp(position + delta, glm::vec3(lo), glm::vec3(hi));
-        });
+        params.key(
+            m.key, m.help,
+            [&position, delta = m.delta * step, lo, hi] {
+                position = glm::clamp(position + delta, glm::vec3(lo), glm::vec3(hi));
+            },
+            true); // held, the light keeps moving
 }
 
 void add_switch(Params& params, int key, const std::string& name, bool& on,

@@ -203,11 +203,11 @@ int from_label(std::string_view name) {
 
 } // namespace keys
 
-void Params::key(int key, std::string help, std::function<void()> action) {
+void Params::key(int key, std::string help, std::function<void()> action, bool repeats) {
     if (keys::reserved(key))
         throw std::logic_error("Params::key: '" + keys::label(key) +
                                "' is one of the framework's window keys (R, H, Esc, F1, F12)");
-    keys_.push_back({key, keys::label(key), std::move(help), std::move(action)});
+    keys_.push_back({key, keys::label(key), std::move(help), std::move(action), repeats});
 }
 
 const Param* Params::find(std::string_view name) const {

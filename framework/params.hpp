@@ -59,12 +59,13 @@ std::string label(int key);
 int from_label(std::string_view name);
 } // namespace keys
 
-// A window key and what it does; held keys repeat.
+// A window key and what it does.
 struct KeyBinding {
     int key;
     std::string label; // as --help shows it: "1", "Left", "PageUp"
     std::string help;
     std::function<void()> action;
+    bool repeats = false; // held down, it acts again and again (a move, not a toggle)
 };
 
 // A command-line option of one sample, taking a value: `--height-map PATH`.
@@ -84,8 +85,9 @@ public:
     void add_color(std::string name, glm::vec3& value, std::string help);
 
     // Binds a window key, e.g. key('1', "toggle the ambient term", [&] { ambient = !ambient; }).
-    // Throws std::logic_error for a key the framework reserves (keys::reserved).
-    void key(int key, std::string help, std::function<void()> action);
+    // A key held down acts once, unless it `repeats`. Throws std::logic_error for a key the
+    // framework reserves (keys::reserved).
+    void key(int key, std::string help, std::function<void()> action, bool repeats = false);
 
     // Declares a sample-specific option, e.g. option("--height-map", "PATH", path, "...").
     void option(std::string flag, std::string metavar, std::string& value, std::string help);

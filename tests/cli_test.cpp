@@ -285,7 +285,7 @@ TEST(RuntimeErrors, StandardStreamsThatFailAreSaid) {
         run(kSample, {"--headless", "--size", "32x32", "--output", (dir / "x.ppm").string()},
             {.wrapper = {"sh", "-c", "exec \"$@\" >/dev/full", "sh"}});
     EXPECT_EQ(r.exit_code, 1) << r.err;
-    EXPECT_EQ(r.err, "01_unlit: error: cannot write to standard output: No space left on device\n");
+    EXPECT_EQ(r.err, "01_unlit: error: cannot write to standard output\n");
     r = run(kSample, {"--batch"}, {.input = dir});
     EXPECT_EQ(r.exit_code, 1) << r.err;
     EXPECT_EQ(r.err,

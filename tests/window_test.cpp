@@ -574,6 +574,23 @@ TEST(Streams, StandardOutputThatFailsFailsTheRun) {
     EXPECT_EQ(r.err, "01_unlit: error: cannot write to standard output\n");
 }
 
+// Held down for longer than the X server waits before it repeats a key, a toggle acts once and a
+// key that moves the light moves it again and again.
+TEST(Keys, OnlyMovesRepeatWhenHeld) {
+    REQUIRE_XVFB();
+    if (!have_xdotool())
+        GTEST_SKIP() << "xdotool is not installed";
+    const RunResult r = run_window("06_diffuse", {"--size", "160x120"}, {}, "hold:2,Left");
+    expect_clean_exit(r);
+    size_t toggles = 0, moves = 0;
+    for (size_t at = 0; (at = r.out.find("\ndiffuse_term=", at)) != std::string::npos; ++at)
+        ++toggles;
+    for (size_t at = 0; (at = r.out.find("\nlight_position=", at)) != std::string::npos; ++at)
+        ++moves;
+    EXPECT_EQ(toggles, 1u) << r.out;
+    EXPECT_GT(moves, 3u) << r.out;
+}
+
 // A key that steps a parameter and wraps around covers the parameter's whole range: 19's T
 // goes from 15 to 16, then back to 1.
 TEST(Keys, ToonBandsStepThroughTheWholeRange) {

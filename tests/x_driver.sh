@@ -7,9 +7,10 @@
 # ACTION is key:NAME (an X key event to the window, e.g. key:Escape), signal:NAME (kill -NAME
 # the sample, e.g. signal:TERM), close:HELPER (HELPER sends WM_DELETE_WINDOW, which is what a
 # window manager's close button does), resize:W,H (the window resized from outside; a second
-# later F12, and a second after that Escape) or xdotool:COMMAND (xdotool COMMAND WINDOW, e.g.
-# xdotool:windowclose, another client destroying the window). The sample is killed after 60 s,
-# so a sample that ignores the action fails its test instead of hanging it.
+# later F12, and a second after that Escape), hold:KEY,KEY (each key held down for 1 s, long
+# enough for the X server to repeat it, then Escape) or xdotool:COMMAND (xdotool COMMAND WINDOW,
+# e.g. xdotool:windowclose, another client destroying the window). The sample is killed after
+# 60 s, so a sample that ignores the action fails its test instead of hanging it.
 set -u
 action=$1
 shift
@@ -36,6 +37,15 @@ resize:*)
     sleep 1
     xdotool key --window "$window" F12
     sleep 1
+    xdotool key --window "$window" Escape
+    ;;
+hold:*)
+    for key in $(echo "${action#hold:}" | tr , ' '); do
+        xdotool keydown --window "$window" "$key"
+        sleep 1
+        xdotool keyup --window "$window" "$key"
+    done
+    sleep 0.5
     xdotool key --window "$window" Escape
     ;;
 xdotool:*) xdotool "${action#xdotool:}" "$window" ;;
