@@ -1064,8 +1064,11 @@ struct WindowInput {
         if (overlay.wants_keyboard())
             return;
         if (!repeat) {
-            if (key == keys::Escape)
-                return window.request_close();
+            if (key == keys::Escape) {
+                if (!overlay.popup_open())
+                    window.request_close();
+                return;
+            }
             if (key == 'R') {
                 camera = initial;
                 return;

@@ -138,6 +138,11 @@ bool Overlay::wants_keyboard() const {
     return ImGui::GetIO().WantCaptureKeyboard;
 }
 
+bool Overlay::popup_open() const {
+    return visible_ &&
+           ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
+}
+
 Overlay::Requests Overlay::build(float frame_ms) {
     ImGui_ImplVulkan_NewFrame();
     ImGui_ImplGlfw_NewFrame();

@@ -42,6 +42,8 @@ public:
     // dragged or typed into: the camera and the window keys leave such input to the panel.
     bool wants_mouse(double x, double y) const;
     bool wants_keyboard() const;
+    // A popup of the panel is open (a colour picker): Esc is the popup's, to close it.
+    bool popup_open() const;
 
     // Builds this frame's panel. Parameter edits are applied here, before the frame is recorded,
     // so the frame already shows them.

@@ -591,6 +591,17 @@ TEST(Keys, OnlyMovesRepeatWhenHeld) {
     EXPECT_GT(moves, 3u) << r.out;
 }
 
+// Esc while the overlay's colour picker is open is the picker's (Dear ImGui closes it), not the
+// window's: the sample goes on. (01's colour swatch is at 216,84 of its panel.)
+TEST(Overlay, EscapeWithAPopupOpenDoesNotQuit) {
+    REQUIRE_XVFB();
+    if (!have_xdotool())
+        GTEST_SKIP() << "xdotool is not installed";
+    const RunResult r = run_window(kSample, {"--size", "400x300"}, {}, "escape-after-click:216,84");
+    expect_clean_exit(r);
+    EXPECT_NE(r.out.find("running after Escape"), std::string::npos) << r.out;
+}
+
 // A key that steps a parameter and wraps around covers the parameter's whole range: 19's T
 // goes from 15 to 16, then back to 1.
 TEST(Keys, ToonBandsStepThroughTheWholeRange) {

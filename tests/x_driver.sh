@@ -8,7 +8,8 @@
 # the sample, e.g. signal:TERM), close:HELPER (HELPER sends WM_DELETE_WINDOW, which is what a
 # window manager's close button does), resize:W,H (the window resized from outside; a second
 # later F12, and a second after that Escape), hold:KEY,KEY (each key held down for 1 s, long
-# enough for the X server to repeat it, then Escape) or xdotool:COMMAND (xdotool COMMAND WINDOW,
+# enough for the X server to repeat it, then Escape), escape-after-click:X,Y (a click there,
+# Escape, a second later "running after Escape" if the sample is, then SIGTERM) or xdotool:COMMAND (xdotool COMMAND WINDOW,
 # e.g. xdotool:windowclose, another client destroying the window). The sample is killed after
 # 60 s, so a sample that ignores the action fails its test instead of hanging it.
 set -u
@@ -47,6 +48,15 @@ hold:*)
     done
     sleep 0.5
     xdotool key --window "$window" Escape
+    ;;
+escape-after-click:*)
+    at=${action#escape-after-click:}
+    xdotool mousemove --window "$window" "${at%,*}" "${at#*,}" click 1
+    sleep 0.7
+    xdotool key --window "$window" Escape
+    sleep 1
+    kill -0 "$pid" 2>/dev/null && echo "running after Escape"
+    kill -TERM "$pid"
     ;;
 xdotool:*) xdotool "${action#xdotool:}" "$window" ;;
 *) echo "x_driver.sh: unknown action $action" >&2 ;;
