@@ -8,8 +8,9 @@
 # the sample, e.g. signal:TERM), close:HELPER (HELPER sends WM_DELETE_WINDOW, which is what a
 # window manager's close button does), resize:W,H (the window resized from outside; a second
 # later F12, and a second after that Escape), hold:KEY,KEY (each key held down for 1 s, long
-# enough for the X server to repeat it, then Escape), escape-after-click:X,Y (a click there,
-# Escape, a second later "running after Escape" if the sample is, then SIGTERM) or xdotool:COMMAND (xdotool COMMAND WINDOW,
+# enough for the X server to repeat it, then Escape), escape-after-click:X,Y (once the title
+# shows a frame time, a click there, Escape, and "running after Escape" if the sample still is
+# two seconds later, then SIGTERM) or xdotool:COMMAND (xdotool COMMAND WINDOW,
 # e.g. xdotool:windowclose, another client destroying the window). The sample is killed after
 # 60 s, so a sample that ignores the action fails its test instead of hanging it.
 set -u
@@ -51,12 +52,22 @@ hold:*)
     ;;
 escape-after-click:*)
     at=${action#escape-after-click:}
+    # The frame time in the title: frames are being drawn, the overlay's panel among them.
+    tries=0
+    until xdotool getwindowname "$window" 2>/dev/null | grep -q ' ms$' || [ $tries -ge 150 ]; do
+        sleep 0.2
+        tries=$((tries + 1))
+    done
     xdotool mousemove --window "$window" "${at%,*}" "${at#*,}" click 1
-    sleep 0.7
-    xdotool key --window "$window" Escape
     sleep 1
+    xdotool key --window "$window" Escape
+    tries=0
+    while kill -0 "$pid" 2>/dev/null && [ $tries -lt 10 ]; do
+        sleep 0.2
+        tries=$((tries + 1))
+    done
     kill -0 "$pid" 2>/dev/null && echo "running after Escape"
-    kill -TERM "$pid"
+    kill -TERM "$pid" 2>/dev/null
     ;;
 xdotool:*) xdotool "${action#xdotool:}" "$window" ;;
 *) echo "x_driver.sh: unknown action $action" >&2 ;;
