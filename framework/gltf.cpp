@@ -410,8 +410,11 @@ std::string_view glb_json(std::string_view glb) {
 
 ModelData load_gltf(const fs::path& path, bool images) {
     const std::string what = path.string();
+    const auto invalid = [&](const std::string& why) {
+        return Error("cannot read model " + what + ": " + why);
+    };
     if (const std::optional<std::string> why = why_unreadable(path))
-        throw Error("cannot read model " + what + ": " + *why);
+        throw invalid(*why);
 
     tinygltf::TinyGLTF gltf;
     if (images)
@@ -435,10 +438,9 @@ ModelData load_gltf(const fs::path& path, bool images) {
     const size_t first =
         bytes.find_first_not_of(" \t\r\n", bytes.starts_with("\xEF\xBB\xBF") ? 3 : 0);
     if (!binary && first != std::string::npos && bytes[first] != '{')
-        throw Error("cannot read model " + what + ": not glTF: neither JSON nor a binary .glb");
+        throw invalid("not glTF: neither JSON nor a binary .glb");
     if (json_depth(binary ? glb_json(bytes) : bytes) > kMaxJsonDepth)
-        throw Error("cannot read model " + what + ": its JSON nests deeper than " +
-                    std::to_string(kMaxJsonDepth) + " levels");
+        throw invalid("its JSON nests deeper than " + std::to_string(kMaxJsonDepth) + " levels");
     // Parsed from the bytes read above; the uris it names are found beside the file.
     const std::string base_dir = path.parent_path().string();
     const auto length = static_cast<unsigned>(bytes.size());
@@ -479,7 +481,7 @@ ModelData load_gltf(const fs::path& path, bool images) {
                 c = ';';
         if (why.empty() || why == "JSON string too short.") // "{}", say: no asset, no scene
             why = "not glTF: too short to hold a glTF document";
-        throw Error("cannot read model " + what + ": " + why);
+        throw invalid(why);
     }
 
     // glTF: a file that requires an extension the loader does not know must not be loaded as if
@@ -488,14 +490,10 @@ ModelData load_gltf(const fs::path& path, bool images) {
         std::string names;
         for (const std::string& e : model.extensionsRequired)
             names += (names.empty() ? "" : ", ") + e;
-        throw Error("cannot read model " + what + ": it requires glTF extensions this loader " +
-                    "does not support: " + names);
+        throw invalid("it requires glTF extensions this loader does not support: " + names);
     }
 
-    // Indices tinygltf reads without checking them against their lists.
-    const auto invalid = [&](const std::string& why) {
-        return Error("cannot read model " + what + ": " + why);
-    };
+    // Versions and indices tinygltf reads without checking them.
     uint32_t glb_version = 2;
     if (binary && bytes.size() >= 8)
         std::memcpy(&glb_version, bytes.data() + 4, 4); // little-endian, as is this machine
@@ -569,21 +567,17 @@ ModelData load_gltf(const fs::path& path, bool images) {
                     loader.primitive(p, glm::mat4(1.0f));
         }
     } catch (const std::out_of_range&) {
-        throw Error("cannot read model " + what + ": an index points past the end of a list");
+        throw invalid("an index points past the end of a list");
     } catch (const Error& e) {
-        throw Error("cannot read model " + what + ": " + e.what());
+        throw invalid(e.what());
     }
     if (out.parts.empty())
-        throw Error("cannot read model " + what + ": it has no triangles");
-    // Such a model would draw nothing, or nothing that can be framed.
+        throw invalid("it has no triangles");
+    // Such a model would draw nothing, or nothing that can be framed (and positions that are
+    // not finite numbers, which make an area of NaN, are refused with the bounds below).
     bool area = false;
     for (const ModelPart& part : out.parts) {
         const auto& v = part.mesh.vertices;
-        for (const Vertex& vertex : v)
-            if (!std::isfinite(vertex.position.x) || !std::isfinite(vertex.position.y) ||
-                !std::isfinite(vertex.position.z))
-                throw Error("cannot read model " + what +
-                            ": a position, once transformed, is not a finite number");
         for (size_t t = 0; t + 2 < part.mesh.indices.size() && !area; t += 3) {
             const glm::vec3 a = v[part.mesh.indices[t]].position;
             // Not its length, whose square underflows for a model of nanometres.
@@ -592,12 +586,15 @@ ModelData load_gltf(const fs::path& path, bool images) {
         }
     }
     if (!area)
-        throw Error("cannot read model " + what + ": none of its triangles has an area");
+        throw invalid("none of its triangles has an area");
 
     out.bounds_min = glm::vec3(std::numeric_limits<float>::max());
     out.bounds_max = glm::vec3(std::numeric_limits<float>::lowest());
     for (const ModelPart& part : out.parts)
         for (const Vertex& v : part.mesh.vertices) {
+            if (!std::isfinite(v.position.x) || !std::isfinite(v.position.y) ||
+                !std::isfinite(v.position.z))
+                throw invalid("a position, once transformed, is not a finite number");
             out.bounds_min = glm::min(out.bounds_min, v.position);
             out.bounds_max = glm::max(out.bounds_max, v.position);
         }
