@@ -1065,7 +1065,9 @@ struct WindowInput {
             return;
         if (!repeat) {
             if (key == keys::Escape) {
-                if (!overlay.popup_open())
+                if (overlay.popup_open())
+                    overlay.close_popups();
+                else
                     window.request_close();
                 return;
             }

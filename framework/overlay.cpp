@@ -2,11 +2,15 @@
 
 #include "descriptors.hpp"
 
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
 #include <algorithm>
+#include <bitset>
 #include <cstdio>
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_vulkan.h>
+#include <imgui_internal.h> // ClosePopupToLevel
 #include <sstream>
 
 namespace lit {
@@ -65,6 +69,58 @@ UniqueDescriptorPool make_pool(VkDevice device) {
     return {device, pool};
 }
 
+// Dear ImGui 1.86's GLFW backend records only whether each key is down, and Dear ImGui reads that
+// once a frame, typed characters before keys: a key pressed and released within one
+// glfwPollEvents (a quick tap, a slow frame) would never be seen, and "4, Backspace, 8" would
+// come out as "4". So the overlay takes its key and character events in order, a frame at a
+// time: at most one key press a frame, characters only before it, and a key's release only
+// after a frame has seen it down.
+struct KeyEvent {
+    GLFWwindow* window;
+    int key, scancode, action, mods; // action < 0: the character `key`
+};
+
+class KeyQueue {
+public:
+    void add(const KeyEvent& e) {
+        if (waiting_.empty() && can_go(e))
+            deliver(e);
+        else if (e.action != GLFW_REPEAT) // the backend ignores repeats; Dear ImGui repeats
+            waiting_.push_back(e);
+    }
+    // After a frame is built: that frame has seen what was delivered.
+    void frame_built() {
+        pressed_ = false;
+        down_.reset();
+        size_t n = 0;
+        while (n < waiting_.size() && can_go(waiting_[n]))
+            deliver(waiting_[n++]);
+        waiting_.erase(waiting_.begin(), waiting_.begin() + long(n));
+    }
+
+private:
+    bool can_go(const KeyEvent& e) const {
+        if (e.action == GLFW_PRESS || e.action < 0)
+            return !pressed_;
+        return !(e.key >= 0 && e.key <= GLFW_KEY_LAST && down_.test(size_t(e.key)));
+    }
+    void deliver(const KeyEvent& e) {
+        if (e.action < 0)
+            return ImGui_ImplGlfw_CharCallback(e.window, unsigned(e.key));
+        if (e.action == GLFW_PRESS) {
+            pressed_ = true;
+            if (e.key >= 0 && e.key <= GLFW_KEY_LAST)
+                down_.set(size_t(e.key));
+        }
+        ImGui_ImplGlfw_KeyCallback(e.window, e.key, e.scancode, e.action, e.mods);
+    }
+
+    std::vector<KeyEvent> waiting_;
+    bool pressed_ = false;                  // a key press went to this frame
+    std::bitset<GLFW_KEY_LAST + 1> down_{}; // keys pressed in this frame
+};
+KeyQueue g_keys;
+
 } // namespace
 
 Overlay::Overlay(const Context& ctx, GLFWwindow* window, VkFormat format, Params& params,
@@ -104,6 +160,7 @@ Overlay::Overlay(const Context& ctx, GLFWwindow* window, VkFormat format, Params
     };
     ctx.submit_now([](VkCommandBuffer cmd) { ImGui_ImplVulkan_CreateFontsTexture(cmd); });
     ImGui_ImplVulkan_DestroyFontUploadObjects();
+    before_edit_ = params_.values();
 }
 
 Overlay::~Overlay() = default;
@@ -153,13 +210,23 @@ Overlay::Requests Overlay::build(float frame_ms) {
         io.DisplayFramebufferScale = {float(extent_.width) / io.DisplaySize.x,
                                       float(extent_.height) / io.DisplaySize.y};
     ImGui::NewFrame();
+    if (std::exchange(close_popups_, false))
+        ImGui::ClosePopupToLevel(0, true);
     shown_.clear();
     set_line_shown_.clear();
     Requests requests;
     drawn_ = visible_;
     if (drawn_)
         panel(frame_ms, requests);
+    // A panel edit prints its NAME=VALUE lines as a key does, once it ends (the slider let go,
+    // the typed value entered), not at every step of a drag.
+    if (!ImGui::IsAnyItemActive()) {
+        if (std::exchange(edited_, false))
+            params_.report_changes(before_edit_);
+        before_edit_ = params_.values();
+    }
     ImGui::Render();
+    g_keys.frame_built();
     return requests;
 }
 
@@ -287,6 +354,7 @@ void Overlay::widget(const Param& p) {
         try {
             params_.set(p.name + "=" + edit);
             error_.clear();
+            edited_ = true;
         } catch (const UsageError& e) {
             error_ = e.what();
         }
@@ -347,11 +415,11 @@ void Overlay::scroll(GLFWwindow* window, double dx, double dy) {
 }
 
 void Overlay::key(GLFWwindow* window, int key, int scancode, int action, int mods) {
-    ImGui_ImplGlfw_KeyCallback(window, key, scancode, action, mods);
+    g_keys.add({window, key, scancode, action, mods});
 }
 
 void Overlay::character(GLFWwindow* window, unsigned int c) {
-    ImGui_ImplGlfw_CharCallback(window, c);
+    g_keys.add({window, int(c), 0, -1, 0});
 }
 
 void Overlay::focus(GLFWwindow* window, int focused) {

@@ -44,6 +44,9 @@ public:
     bool wants_keyboard() const;
     // A popup of the panel is open (a colour picker): Esc is the popup's, to close it.
     bool popup_open() const;
+    // Closes the panel's popups at the next build (Dear ImGui closes one on Esc only with
+    // keyboard navigation on, which would take the arrow keys from the light).
+    void close_popups() { close_popups_ = true; }
 
     // Builds this frame's panel. Parameter edits are applied here, before the frame is recorded,
     // so the frame already shows them.
@@ -109,6 +112,9 @@ private:
     float rect_[4] = {};    // x, y, width, height of the panel at the last build
     float display_[2] = {}; // the window's size then
     std::string error_;     // the last refused edit
+    bool close_popups_ = false;
+    bool edited_ = false;                  // a widget changed a parameter since before_edit_
+    std::vector<std::string> before_edit_; // the values when no widget was last active
     std::string set_line_shown_;
     // Declared last, so they run first: the Vulkan backend's objects go before the render pass
     // and descriptor pool they were made with.

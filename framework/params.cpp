@@ -59,11 +59,20 @@ void put(std::string& out, float v) {
 } // namespace
 
 void Params::press(const KeyBinding& key) const {
-    std::vector<std::string> before;
-    for (const Param& p : params_)
-        before.push_back(format(p));
+    const std::vector<std::string> before = values();
     key.action();
-    for (size_t i = 0; i < before.size(); ++i)
+    report_changes(before);
+}
+
+std::vector<std::string> Params::values() const {
+    std::vector<std::string> v;
+    for (const Param& p : params_)
+        v.push_back(format(p));
+    return v;
+}
+
+void Params::report_changes(const std::vector<std::string>& before) const {
+    for (size_t i = 0; i < before.size() && i < params_.size(); ++i)
         if (const std::string now = format(params_[i]); now != before[i])
             std::printf("%s=%s\n", params_[i].name.c_str(), now.c_str());
     std::fflush(stdout);

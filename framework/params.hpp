@@ -101,8 +101,13 @@ public:
     const Param* find(std::string_view name) const;
     const std::vector<KeyBinding>& key_bindings() const { return keys_; }
     // Runs a key's action, from the keyboard or the overlay's button, and prints each
-    // parameter it changed as a NAME=VALUE line, as --set takes it back.
+    // parameter it changed (report_changes).
     void press(const KeyBinding& key) const;
+    // Every parameter's value, as format() writes it.
+    std::vector<std::string> values() const;
+    // Prints each parameter whose value differs from `before` (values() taken earlier) as a
+    // NAME=VALUE line, as --set takes it back.
+    void report_changes(const std::vector<std::string>& before) const;
     const std::vector<SampleOption>& options() const { return options_; }
     std::string describe() const;         // the --help section on parameters
     std::string describe_keys() const;    // and on the sample's keys

@@ -591,15 +591,30 @@ TEST(Keys, OnlyMovesRepeatWhenHeld) {
     EXPECT_GT(moves, 3u) << r.out;
 }
 
-// Esc while the overlay's colour picker is open is the picker's (Dear ImGui closes it), not the
-// window's: the sample goes on. (01's colour swatch is at 216,84 of its panel.)
-TEST(Overlay, EscapeWithAPopupOpenDoesNotQuit) {
+// Esc while the overlay's colour picker is open is the picker's, which it closes; the next Esc
+// is the window's and quits. (01's colour swatch is at 216,84 of its panel.)
+TEST(Overlay, EscapeWithAPopupOpenClosesThePopup) {
     REQUIRE_XVFB();
     if (!have_xdotool())
         GTEST_SKIP() << "xdotool is not installed";
     const RunResult r = run_window(kSample, {"--size", "400x300"}, {}, "escape-after-click:216,84");
     expect_clean_exit(r);
     EXPECT_NE(r.out.find("running after Escape"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("running after a second Escape"), std::string::npos) << r.out;
+}
+
+// Keys tapped faster than frames are drawn all reach a typed-in field, in order: "4",
+// Backspace, "8" leaves 8, and Enter ends the edit, which prints the value as a key's does.
+// (09's shininess slider is at 120,159 of its panel.)
+TEST(Overlay, QuickTapsInATypedInFieldAllCount) {
+    REQUIRE_XVFB();
+    if (!have_xdotool())
+        GTEST_SKIP() << "xdotool is not installed";
+    const RunResult r = run_window("09_specular", {"--size", "480x360"}, {},
+                                   "type-at:120,159,4 BackSpace 8 Return");
+    expect_clean_exit(r);
+    EXPECT_NE(r.out.find("\nshininess=8\n"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("running after Escape"), std::string::npos) << r.out;
 }
 
 // A key that steps a parameter and wraps around covers the parameter's whole range: 19's T

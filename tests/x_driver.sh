@@ -9,8 +9,11 @@
 # window manager's close button does), resize:W,H (the window resized from outside; a second
 # later F12, and a second after that Escape), hold:KEY,KEY (each key held down for 1 s, long
 # enough for the X server to repeat it, then Escape), escape-after-click:X,Y (once the title
-# shows a frame time, a click there, Escape, and "running after Escape" if the sample still is
-# two seconds later, then SIGTERM) or xdotool:COMMAND (xdotool COMMAND WINDOW,
+# shows a frame time, a click there, then Escape, and "running after Escape" if the sample still
+# is two seconds later, then Escape again, and "running after a second Escape" likewise),
+# type-at:X,Y,KEYS (once the title shows a frame time, a Ctrl+click there, which opens a slider
+# for typing, then the space-separated xdotool KEYS tapped back to back, a second later Escape,
+# and "running after Escape" as above) or xdotool:COMMAND (xdotool COMMAND WINDOW,
 # e.g. xdotool:windowclose, another client destroying the window). The sample is killed after
 # 60 s, so a sample that ignores the action fails its test instead of hanging it.
 set -u
@@ -27,6 +30,25 @@ pid=$!
         waited=$((waited + 1))
     done
 ) >/dev/null 2>&1 &
+# The frame time in the title: frames are being drawn, the overlay's panel among them (which
+# shows the frame time too, so its layout is final).
+wait_for_frame_time() {
+    tries=0
+    until xdotool getwindowname "$window" 2>/dev/null | grep -q ' ms$' || [ $tries -ge 150 ]; do
+        sleep 0.2
+        tries=$((tries + 1))
+    done
+}
+# Escape, then "running after WHEN" if the sample has not exited two seconds later.
+escape() {
+    xdotool key --window "$window" Escape
+    tries=0
+    while kill -0 "$pid" 2>/dev/null && [ $tries -lt 10 ]; do
+        sleep 0.2
+        tries=$((tries + 1))
+    done
+    kill -0 "$pid" 2>/dev/null && echo "running after $1"
+}
 window=$(timeout 60 xdotool search --sync --pid "$pid" 2>/dev/null | head -n 1)
 echo "window title: $(xdotool getwindowname "$window" 2>/dev/null)"
 case $action in
@@ -52,24 +74,32 @@ hold:*)
     ;;
 escape-after-click:*)
     at=${action#escape-after-click:}
-    # The frame time in the title: frames are being drawn, the overlay's panel among them.
-    tries=0
-    until xdotool getwindowname "$window" 2>/dev/null | grep -q ' ms$' || [ $tries -ge 150 ]; do
-        sleep 0.2
-        tries=$((tries + 1))
-    done
+    wait_for_frame_time
     xdotool mousemove --window "$window" "${at%,*}" "${at#*,}" click 1
     sleep 1
-    xdotool key --window "$window" Escape
-    tries=0
-    while kill -0 "$pid" 2>/dev/null && [ $tries -lt 10 ]; do
-        sleep 0.2
-        tries=$((tries + 1))
-    done
-    kill -0 "$pid" 2>/dev/null && echo "running after Escape"
+    escape Escape && escape "a second Escape"
+    kill -TERM "$pid" 2>/dev/null
+    ;;
+type-at:*)
+    at=${action#type-at:}
+    keys=${at#*,*,}
+    at=${at%,"$keys"}
+    wait_for_frame_time
+    xdotool mousemove --window "$window" "${at%,*}" "${at#*,}" keydown ctrl click 1 keyup ctrl
+    sleep 0.5
+    # shellcheck disable=SC2086 # one argument per key
+    xdotool key --delay 0 --window "$window" $keys
+    sleep 1
+    escape Escape
     kill -TERM "$pid" 2>/dev/null
     ;;
 xdotool:*) xdotool "${action#xdotool:}" "$window" ;;
 *) echo "x_driver.sh: unknown action $action" >&2 ;;
 esac
 wait "$pid"
+status=$?
+# xdotool sends a key to the window under the pointer through XTEST, as a real key: a sample
+# that quits on the press leaves the release undelivered and the key down, and the X server
+# would go on repeating it into the next test's window.
+xdotool keyup Escape 2>/dev/null
+exit $status
