@@ -1,4 +1,5 @@
-// The orbit camera every sample uses: it circles `target` at `distance`, looking at it.
+// The orbit camera every sample uses: it circles the point it looks at, `target` moved by the
+// window's panning, at `distance`.
 #pragma once
 
 #include <glm/glm.hpp>
@@ -6,17 +7,20 @@
 namespace lit {
 
 struct OrbitCamera {
-    glm::vec3 target{0.0f};
-    float yaw = 0.0f;   // radians around +Y; 0 looks down -Z from +Z
-    float pitch = 0.0f; // radians above the target's horizontal plane
+    glm::vec3 target{0.0f}; // the centre of what the sample shows
+    glm::vec3 panned{0.0f}; // how far pan() has moved the point looked at from the target
+    float yaw = 0.0f;       // radians around +Y; 0 looks down -Z from +Z
+    float pitch = 0.0f;     // radians above the target's horizontal plane
     float distance = 4.0f;
     float fov_y = 0.7854f; // 45 degrees
     float near_plane = 0.1f;
     float far_plane = 100.0f;
-    // How far zoom() goes. The samples' objects lie within about a unit of the target: any
-    // closer and the eye would be inside them, where they vanish.
+    // How close the eye comes to the target, and how far zoom() goes from the point looked at.
+    // The samples' objects lie within about a unit of the target: any closer and the eye would
+    // be inside them, where they vanish.
     float min_distance = 1.5f, max_distance = 50.0f;
 
+    glm::vec3 looked_at() const { return target + panned; }
     glm::vec3 eye() const;
     glm::mat4 view() const;
     // Vulkan depth range [0, 1]; the framework's flipped viewport keeps OpenGL's y-up NDC.
@@ -25,6 +29,9 @@ struct OrbitCamera {
     void orbit(float d_yaw, float d_pitch);
     void zoom(float factor);
     void pan(float dx, float dy); // in units of the distance to the target
+
+private:
+    void keep_out();
 };
 
 } // namespace lit

@@ -1,9 +1,12 @@
-// The parameter registry that --set, --help and the window's overlay share.
+// What the window's input drives: the parameter registry that --set, --help and the window's
+// overlay share, and the orbit camera.
+#include "camera.hpp"
 #include "lighting.hpp"
 #include "params.hpp"
 #include "vk.hpp"
 
 #include <gtest/gtest.h>
+#include <random>
 #include <sstream>
 #include <vector>
 
@@ -105,4 +108,27 @@ TEST(Params, LightKeysStayInTheParametersRange) {
             k.action();
     EXPECT_EQ(position, glm::vec3(20.0f, -20.0f, 0.0f));
     params.set("light_position=" + Params::format(*params.find("light_position")));
+}
+
+// However the camera is panned, orbited and zoomed, the eye stays min_distance or more from the
+// target, outside the object: panning moves the point looked at, and an orbit or a zoom around
+// that point would otherwise pass through the object. Each trial pans by up to a unit and a
+// half, so the point looked at stays near the object, then orbits and zooms all the way in.
+TEST(Camera, NoPanOrbitOrZoomTakesTheEyeInsideTheObject) {
+    std::mt19937 random(7);
+    std::uniform_real_distribution<float> step(-1.0f, 1.0f);
+    for (int trial = 0; trial < 500; ++trial) {
+        OrbitCamera camera{.target = {0.3f, -0.2f, 0.1f}, .distance = 4.0f};
+        for (int i = 0; i < 8; ++i) {
+            if (i == 0)
+                camera.pan(0.4f * step(random), 0.4f * step(random));
+            else if (i % 2)
+                camera.orbit(1.5f * step(random), 0.8f * step(random));
+            else
+                camera.zoom(0.25f);
+            const float from_target = glm::length(camera.eye() - camera.target);
+            ASSERT_GE(from_target, camera.min_distance * 0.9999f)
+                << "trial " << trial << ", step " << i;
+        }
+    }
 }
