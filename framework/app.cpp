@@ -166,15 +166,21 @@ Exit status: 0 success (also when the window is closed, Esc is pressed, or on SI
 SIGTERM or SIGHUP), 1 runtime failure, 2 bad command line, 3 validation messages.
 )";
 
-const char* kWindowKeys = R"(Window controls:
-  left drag           orbit the camera around its target
+const char* kCameraKeys = R"(  left drag           orbit the camera around its target
   right or shift drag pan
   scroll              zoom
   R                   reset the camera
-  H or F1             hide or show the parameter overlay
+)";
+const char* kWindowKeys = R"(  H or F1             hide or show the parameter overlay
   F12                 save the frame as shown, overlay included, to ./<sample>-<k>.png
   Esc                 quit
 )";
+
+// The --help section on the window's own controls.
+std::string window_controls(const Sample& sample) {
+    return std::string("Window controls:\n") + (sample.moves_camera ? kCameraKeys : "") +
+           kWindowKeys;
+}
 
 template <typename T>
 T parse_number(const std::string& option, const std::string& text) {
@@ -1008,6 +1014,7 @@ struct WindowInput {
     OrbitCamera& camera;
     const OrbitCamera initial; // what R resets to
     const Params& params;      // the sample's, with its keys
+    const bool moves_camera;   // Sample::moves_camera
     bool screenshot = false;   // F12: save the next frame
     double last_x = 0, last_y = 0;
     bool rotating = false, panning = false;
@@ -1017,6 +1024,8 @@ struct WindowInput {
     void button(int which, bool down, int mods, double x, double y) {
         last_x = x;
         last_y = y;
+        if (!moves_camera)
+            return;
         if (!down) {
             if (which == drag_button) {
                 rotating = panning = false;
@@ -1054,7 +1063,7 @@ struct WindowInput {
 
     // With the pointer at x, y.
     void scroll(double dy, double x, double y) {
-        if (!overlay.wants_mouse(x, y))
+        if (moves_camera && !overlay.wants_mouse(x, y))
             camera.zoom(std::pow(0.9f, float(dy)));
     }
 
@@ -1071,7 +1080,7 @@ struct WindowInput {
                     window.request_close();
                 return;
             }
-            if (key == 'R') {
+            if (key == 'R' && moves_camera) {
                 camera = initial;
                 return;
             }
@@ -1223,10 +1232,12 @@ void show_window(const Options& o, const SampleInfo& info, SampleFactory make, W
     set_up(sample, renderer);
 
     Overlay overlay(ctx, window.handle(), swapchain.format(), instance.params,
-                    std::string(info.id).substr(0, 2) + " " + info.title, !o.no_ui);
-    WindowInput input{window, overlay, sample.camera, sample.camera, instance.params};
+                    std::string(info.id).substr(0, 2) + " " + info.title, !o.no_ui,
+                    sample.moves_camera);
+    WindowInput input{window,        overlay,         sample.camera,
+                      sample.camera, instance.params, sample.moves_camera};
     install_input(window.handle(), input);
-    std::printf("%s%s", kWindowKeys, instance.params.describe_keys().c_str());
+    std::printf("%s%s", window_controls(sample).c_str(), instance.params.describe_keys().c_str());
     std::fflush(stdout);
 
     Image depth;
@@ -1476,8 +1487,9 @@ int run(int argc, char** argv, const SampleInfo& info, SampleFactory make) {
     if (options.help) {
         std::printf("%s - %s\nFrom the lecture slide: %s\n\nUsage: %s [options]\n%s\n%s%s\n%s",
                     info.id, info.title, info.slide, info.id,
-                    (kUsage + std::string("\n") + params.describe_options()).c_str(), kWindowKeys,
-                    params.describe_keys().c_str(), params.describe().c_str());
+                    (kUsage + std::string("\n") + params.describe_options()).c_str(),
+                    window_controls(*probe).c_str(), params.describe_keys().c_str(),
+                    params.describe().c_str());
         if (std::fflush(stdout) != 0 || std::ferror(stdout)) { // a full disk, a closed pipe
             std::fprintf(stderr, "%s: error: cannot write the help: %s\n", info.id,
                          std::strerror(errno));

@@ -93,6 +93,9 @@ public:
     OrbitCamera camera;                        // as set by the constructor: what R resets to
     glm::vec3 background{0.08f, 0.08f, 0.10f}; // the target's clear colour
     VkExtent2D size{800, 600};                 // frame size unless --size says otherwise
+    // False where the frame shows flat pictures rather than a scene (15): the window then has
+    // no orbit, pan, zoom or R, and neither --help nor the overlay offers them.
+    bool moves_camera = true;
 };
 
 // The sample is made twice: once to read its parameters for the command line, and once inside

@@ -124,8 +124,8 @@ KeyQueue g_keys;
 } // namespace
 
 Overlay::Overlay(const Context& ctx, GLFWwindow* window, VkFormat format, Params& params,
-                 std::string title, bool visible)
-    : ctx_(ctx), params_(params), title_(std::move(title)), visible_(visible),
+                 std::string title, bool visible, bool camera)
+    : ctx_(ctx), params_(params), title_(std::move(title)), visible_(visible), camera_(camera),
       render_pass_(make_render_pass(ctx.device(), format)), pool_(make_pool(ctx.device())) {
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
@@ -265,8 +265,10 @@ void Overlay::panel(float frame_ms, Requests& requests) {
             }
         }
         ImGui::Separator();
-        requests.reset_camera = ImGui::Button("Reset camera (R)");
-        ImGui::SameLine();
+        if (camera_) {
+            requests.reset_camera = ImGui::Button("Reset camera (R)");
+            ImGui::SameLine();
+        }
         requests.screenshot = ImGui::Button("Save PNG (F12)");
 
         // The way back to the command line: these options reproduce the current parameters,

@@ -27,8 +27,9 @@ public:
         bool screenshot = false;
     };
 
+    // `camera`: the panel offers to reset the camera.
     Overlay(const Context& ctx, GLFWwindow* window, VkFormat format, Params& params,
-            std::string title, bool visible);
+            std::string title, bool visible, bool camera);
     ~Overlay();
     Overlay(const Overlay&) = delete;
     Overlay& operator=(const Overlay&) = delete;
@@ -102,6 +103,7 @@ private:
     Params& params_;
     std::string title_;
     bool visible_;
+    bool camera_;
     bool drawn_ = false; // visible at the last build
     UniqueRenderPass render_pass_;
     UniqueDescriptorPool pool_;

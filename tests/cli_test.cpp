@@ -58,7 +58,8 @@ TEST(CommandLine, HelpListsOptionsAndParameters) {
         EXPECT_NE(r.out.find(option), std::string::npos) << option;
     for (const char* mode : {"fifo", "fifo-relaxed", "mailbox", "immediate"})
         EXPECT_NE(r.out.find(mode), std::string::npos) << mode;
-    for (const char* control : {"H or F1", "F12", "Esc", "SIGTERM"})
+    for (const char* control :
+         {"orbit the camera", "reset the camera", "H or F1", "F12", "Esc", "SIGTERM"})
         EXPECT_NE(r.out.find(control), std::string::npos) << control;
     EXPECT_NE(r.out.find("Without Lighting or Color"), std::string::npos) << "title";
     for (const char* param : {"color", "background", "spin"})

@@ -19,7 +19,10 @@
 
 class BumpToNormal : public lit::Sample {
 public:
-    BumpToNormal() { size = {1024, 512}; }
+    BumpToNormal() {
+        size = {1024, 512};
+        moves_camera = false; // two images side by side, drawn without a camera
+    }
 
     void declare(lit::Params& params) override {
         params.add("strength", strength_, 0.0f, 64.0f,

@@ -134,6 +134,17 @@ TEST(BumpToNormal, ThePanelsShowTheHeightAndTheNormalMap) {
     EXPECT_EQ(wrong, 0u) << "pixels unlike their texel";
 }
 
+// Two flat images have no camera to orbit, pan, zoom or reset: --help, which the window prints
+// too, offers the window's other controls alone.
+TEST(BumpToNormal, HelpOffersNoCameraControls) {
+    const RunResult r = run(LIT_SAMPLE_ID, {"--help"});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    const std::string controls = r.out.substr(r.out.find("Window controls:"));
+    EXPECT_NE(controls.find("H or F1"), std::string::npos) << controls;
+    for (const char* camera : {"left drag", "shift drag", "scroll", "reset the camera"})
+        EXPECT_EQ(controls.find(camera), std::string::npos) << camera << " in\n" << controls;
+}
+
 TEST(BumpToNormal, BadPathsAreNamed) {
     const fs::path missing = artifact_dir(LIT_SAMPLE_ID) / "no-such-height.png";
     RunResult r = run(LIT_SAMPLE_ID, {"--headless", "--height-map", missing.string(), "--output",
