@@ -357,6 +357,7 @@ void Overlay::widget(const Param& p) {
             params_.set(p.name + "=" + edit);
             error_.clear();
             edited_ = true;
+            shown_.back().value = Params::format(p); // as the next frame's widget shows it
         } catch (const UsageError& e) {
             error_ = e.what();
         }

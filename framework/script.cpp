@@ -38,6 +38,15 @@ bool parse_point(std::string_view text, double& x, double& y) {
     return true;
 }
 
+bool ends_window(const ScriptStep& s) {
+    return s.kind == ScriptStep::Kind::Close ||
+           (s.kind == ScriptStep::Kind::Key && s.key == keys::Escape);
+}
+
+bool is_screenshot(const ScriptStep& s) {
+    return s.kind == ScriptStep::Kind::Key && s.key == keys::F12;
+}
+
 } // namespace
 
 std::vector<ScriptStep> parse_script(const std::string& text) {
@@ -118,15 +127,17 @@ std::vector<ScriptStep> parse_script(const std::string& text) {
             throw bad("unknown step (frames, size, hide, show, key, drag, scroll, ui, ui-state, "
                       "close)");
         }
+        if (!steps.empty() && ends_window(steps.back()))
+            throw bad("the window is closed by the step before ('" + steps.back().text +
+                      "'): nothing can follow it");
         // A hidden window presents no frames, gets no new swapchain and draws no overlay, so
         // these would wait until the step's time runs out.
         if (hidden && (s.kind == ScriptStep::Kind::Frames || s.kind == ScriptStep::Kind::Size ||
-                       s.kind == ScriptStep::Kind::Ui))
+                       s.kind == ScriptStep::Kind::Ui || is_screenshot(s)))
             throw bad("the window is hidden by an earlier 'hide'; 'show' it first");
         if (s.kind == ScriptStep::Kind::Hide || s.kind == ScriptStep::Kind::Show)
             hidden = s.kind == ScriptStep::Kind::Hide;
-        if (s.kind == ScriptStep::Kind::Close ||
-            (s.kind == ScriptStep::Kind::Key && s.key == keys::Escape))
+        if (ends_window(s))
             hidden = false;
         steps.push_back(std::move(s));
     }
@@ -150,6 +161,10 @@ void Script::advance(ScriptHost& host) {
             if (std::chrono::steady_clock::now() > deadline_)
                 throw Error("--script step '" + step.text + "' did not finish within 30 s");
             return;
+        }
+        if (step.kind == ScriptStep::Kind::UiState) {
+            std::fputs(host.ui_state().c_str(), stdout);
+            std::fflush(stdout);
         }
         ++next_;
         started_ = false;
@@ -184,9 +199,7 @@ bool Script::start(ScriptHost& host, const ScriptStep& step) {
             throw Error("--script step '" + step.text + "': the overlay is hidden");
         host.ui_inject(step.assignment);
         break;
-    case Kind::UiState:
-        std::fputs(host.ui_state().c_str(), stdout);
-        std::fflush(stdout);
+    case Kind::UiState: // printed once finished
         break;
     case Kind::Close:
         host.close();
@@ -210,6 +223,10 @@ bool Script::finished(ScriptHost& host, const ScriptStep& step) const {
         return host.drawable();
     case Kind::Ui:
         return !host.ui_injecting();
+    case Kind::Key: // F12 saves the next frame: the steps after it are not in it
+        return !is_screenshot(step) || host.frames_presented() > start_frames_;
+    case Kind::UiState: // the overlay has been built: the first frame has been presented
+        return host.frames_presented() > 0;
     default:
         return true;
     }

@@ -7,14 +7,17 @@
 //   size WxH        resize the window; wait until the swapchain has been rebuilt at WxH
 //   hide, show      unmap / map the window (what minimising and restoring do on X11); wait
 //                   until the frame loop has skipped a turn for it / can draw again
-//   key NAME        press a window key (R, H, F1, F12, Escape, or a sample's key)
+//   key NAME        press a window key (R, H, F1, F12, Escape, or a sample's key); F12 waits
+//                   until the frame it saves has been presented
 //   drag B X,Y X,Y  drag with button B (left, right or shift-left) between two window points
 //   scroll N        scroll by N steps (positive zooms in)
 //   ui NAME=VALUE   edit a parameter through its overlay widget; wait until applied
-//   ui-state        print what the overlay showed in the latest frame (Overlay::state)
+//   ui-state        print what the overlay showed in the latest frame (Overlay::state); waits
+//                   for the first frame
 //   close           close the window, as the window manager's close button does
 //
-// Steps are separated by ';'. A waiting step that has not finished after 30 s fails the run.
+// Steps are separated by ';'; none may follow close or key Escape. A waiting step that has not
+// finished after 30 s fails the run.
 #pragma once
 
 #include "vk.hpp"

@@ -105,7 +105,12 @@ TEST(CommandLine, BadOptionsAreUsageErrors) {
     expect_usage_error({"--script", "hide; size 64x48; show"},
                        "'size 64x48': the window is hidden");
     expect_usage_error({"--script", "hide; ui color=1,0,0; show"}, "the window is hidden");
+    expect_usage_error({"--script", "hide; key F12; show"}, "'key F12': the window is hidden");
     expect_usage_error({"--script", "frames 1; hide"}, "ends with the window hidden");
+    expect_usage_error({"--script", "close; frames 1"},
+                       "'frames 1': the window is closed by the step before ('close')");
+    expect_usage_error({"--script", "key Escape; key R"},
+                       "'key R': the window is closed by the step before ('key Escape')");
     // ... which Escape, like close, ends: this one is valid, and fails only for want of a display.
     EXPECT_EQ(run(kSample, {"--script", "frames 1; hide; key Escape"}, {.unset = {"DISPLAY"}})
                   .err.find("ends with the window hidden"),

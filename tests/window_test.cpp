@@ -236,11 +236,12 @@ TEST(WindowResize, ResizedHiddenAndShownItEndsWithACorrectFrameAtTheFinalSize) {
     expect_headless_frame(output, id, "window-resized-reference", {"--time", "0.5"}, "240x120");
 }
 
-// --set values show in the overlay's widgets, each of the kind its parameter asks for.
+// --set values show in the overlay's widgets, each of the kind its parameter asks for (ui-state
+// as the first step waits for the first frame, which builds the panel).
 TEST(Overlay, ShowsTheParametersSetOnTheCommandLine) {
     REQUIRE_XVFB();
-    const RunResult r = run_window(kSample, {"--set", "color=1,0,0.5", "--set", "spin=-2",
-                                             "--script", "frames 2; ui-state; close"});
+    const RunResult r = run_window(
+        kSample, {"--set", "color=1,0,0.5", "--set", "spin=-2", "--script", "ui-state; close"});
     expect_clean_exit(r);
     const auto lines = ui_lines(r.out);
     EXPECT_TRUE(has_line(lines, "ui param color colour-picker 1,0,0.5")) << r.out;
@@ -249,14 +250,15 @@ TEST(Overlay, ShowsTheParametersSetOnTheCommandLine) {
 }
 
 // An edit through the overlay (the widget's path, injected by the script) changes the frame:
-// hidden again with H, the window shows the headless frame of --set with the same value.
+// hidden again with H, the window shows the headless frame of --set with the same value. Right
+// after the edits, ui-state shows the edited values.
 TEST(Overlay, AnEditThroughTheOverlayChangesTheFrame) {
     REQUIRE_XVFB();
     const fs::path output = artifact_dir(kSample) / "window-ui-edit.png";
     fs::remove(output);
     const RunResult r = run_window(
         kSample, {"--size", "160x120", "--time", "0.5", "--output", output.string(), "--script",
-                  "frames 1; ui color=0,1,0; ui spin=1.25; frames 1; ui-state; key H; "
+                  "frames 1; ui color=0,1,0; ui spin=1.25; ui-state; key H; "
                   "frames 2; close"});
     expect_clean_exit(r);
     const auto lines = ui_lines(r.out);
@@ -347,6 +349,22 @@ TEST(Screenshot, F12SavesThePresentedFrameInTheWorkingDirectory) {
         expect_frame(dir / name, headless);
     }
     EXPECT_FALSE(fs::exists(dir / "01_unlit-3.png"));
+}
+
+// F12 in a script waits for the frame it saves, so the steps after it are not in that frame, and
+// the script can end right after it: here the diffuse term goes off between two screenshots.
+TEST(Screenshot, F12InAScriptSavesTheFrameBeforeTheStepsAfterIt) {
+    REQUIRE_XVFB();
+    const std::string id = "06_diffuse";
+    const fs::path dir = fresh_dir("f12-then-key");
+    const RunResult r = run_window(id,
+                                   {"--no-ui", "--size", "160x120", "--time", "0", "--script",
+                                    "frames 1; key F12; key 2; key F12; close"},
+                                   dir);
+    expect_clean_exit(r);
+    expect_headless_frame(dir / (id + "-1.png"), id, "f12-then-key-on", {"--time", "0"}, "160x120");
+    expect_headless_frame(dir / (id + "-2.png"), id, "f12-then-key-off",
+                          {"--time", "0", "--set", "diffuse_term=off"}, "160x120");
 }
 
 // A screenshot that cannot be written (here, in /proc) is a warning: the session goes on, and the

@@ -98,8 +98,9 @@ xdotool:*) xdotool "${action#xdotool:}" "$window" ;;
 esac
 wait "$pid"
 status=$?
-# xdotool sends a key to the window under the pointer through XTEST, as a real key: a sample
-# that quits on the press leaves the release undelivered and the key down, and the X server
-# would go on repeating it into the next test's window.
-xdotool keyup Escape 2>/dev/null
+# What a run leaves on the X server reaches the next test's window: xdotool sends a key to the
+# window under the pointer through XTEST, as a real key, so a sample that quits on the press
+# leaves the key down, and the server would go on repeating it; and a window mapped under the
+# pointer's last click has its overlay hovered (which then takes the scroll wheel).
+xdotool keyup Escape mousemove 1023 767 2>/dev/null
 exit $status
