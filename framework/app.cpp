@@ -672,10 +672,13 @@ private:
 // that last used the slot, so with frames in flight it is the time the device takes per frame,
 // not the (shorter) time to record one. The warm-up is no longer than the duration: a shorter
 // run is one for its first frame or its summary line (start-up, tests), not its frame times.
+// The duration is of counted intervals, so time a window spends hidden does not shorten it.
 class Benchmark {
 public:
     using Clock = std::chrono::steady_clock;
-    explicit Benchmark(double duration) : duration_(duration) {}
+    explicit Benchmark(double duration)
+        : duration_(duration), warm_up_(std::chrono::duration_cast<Clock::duration>(
+                                   std::chrono::duration<double>(std::min(0.5, duration)))) {}
 
     // The first frame has finished on the device; `began` is when its recording began.
     void first_frame(Clock::time_point began) {
@@ -685,8 +688,28 @@ public:
         const bool clock = clock_gettime(CLOCK_BOOTTIME, &at) == 0;
         first_frame_at_ = double(at.tv_sec) + double(at.tv_nsec) * 1e-9;
         startup_ms_ = clock ? ms_since_process_start(first_frame_at_) : -1;
-        warm_until_ = now + std::chrono::duration_cast<Clock::duration>(
-                                std::chrono::duration<double>(std::min(0.5, duration_)));
+        warm_until_ = now + warm_up_;
+    }
+
+    // The interval in progress is not one frame's: the window was hidden, or its swapchain
+    // rebuilt, since the last frame began. It ends uncounted at the next frame.
+    void pause() { paused_ = true; }
+
+    // Frames are drawn at `size` from now on. At a size other than the measured frames', the
+    // measurement starts over, warm-up and all, so every frame the summary counts is of the size
+    // it names; true when frames at another size were dropped.
+    bool resize(VkExtent2D size) {
+        const bool changed =
+            size_.width && (size.width != size_.width || size.height != size_.height);
+        size_ = size;
+        if (!changed)
+            return false;
+        const bool dropped = measuring_ && !intervals_.empty();
+        intervals_.clear();
+        measured_ms_ = 0;
+        measuring_ = false;
+        warm_until_ = Clock::now() + warm_up_;
+        return dropped;
     }
 
     // A later frame may begin: false once the measured time is over.
@@ -694,17 +717,19 @@ public:
         const auto now = Clock::now();
         if (now < warm_until_)
             return true;
-        if (!measuring_) {
+        if (!measuring_ || paused_) {
             measuring_ = true;
-            since_ = last_ = now;
+            paused_ = false;
+            last_ = now;
             return true;
         }
         intervals_.push_back(ms(now - last_));
+        measured_ms_ += intervals_.back();
         last_ = now;
-        return ms(now - since_) < duration_ * 1000.0;
+        return measured_ms_ < duration_ * 1000.0;
     }
 
-    void print(const SampleInfo& info, VkExtent2D size) const {
+    void print(const SampleInfo& info) const {
         std::vector<double> sorted = intervals_;
         std::sort(sorted.begin(), sorted.end());
         double total = 0;
@@ -717,7 +742,7 @@ public:
         };
         std::printf("benchmark: sample=%s size=%ux%u frames=%zu fps=%.1f median_ms=%.3f "
                     "p95_ms=%.3f startup_ms=%.1f first_frame_ms=%.1f first_frame_at=%.6f\n",
-                    info.id, size.width, size.height, sorted.size(),
+                    info.id, size_.width, size_.height, sorted.size(),
                     total > 0 ? 1000.0 * double(sorted.size()) / total : 0.0, at(0.5), at(0.95),
                     startup_ms_, first_ms_, first_frame_at_);
         std::fflush(stdout);
@@ -753,10 +778,13 @@ private:
     }
 
     double duration_;
+    Clock::duration warm_up_;
     double first_ms_ = 0, startup_ms_ = 0, first_frame_at_ = 0;
-    Clock::time_point warm_until_, since_, last_;
-    bool measuring_ = false;
+    Clock::time_point warm_until_, last_;
+    bool measuring_ = false, paused_ = false;
+    VkExtent2D size_{};
     std::vector<double> intervals_;
+    double measured_ms_ = 0; // the sum of intervals_
 };
 
 struct Instance {
@@ -965,6 +993,7 @@ void run_headless(const Options& o, const SampleInfo& info, SampleFactory make) 
         loop.submit(first, VK_NULL_HANDLE, VK_NULL_HANDLE);
         loop.wait(first);
         bench.first_frame(began);
+        bench.resize(o.size);
         Stats stats;
         while (!g_stop) {
             FrameSlot& slot = loop.begin_slot();
@@ -974,7 +1003,7 @@ void run_headless(const Options& o, const SampleInfo& info, SampleFactory make) 
             loop.submit(slot, VK_NULL_HANDLE, VK_NULL_HANDLE);
         }
         check(vkDeviceWaitIdle(ctx.device()), "vkDeviceWaitIdle");
-        bench.print(info, o.size);
+        bench.print(info);
         if (o.stats)
             stats.print(loop.frames());
         return;
@@ -1293,6 +1322,11 @@ void show_window(const Options& o, const SampleInfo& info, SampleFactory make, W
         script.advance(host);
         if (window.should_close())
             break;
+        // Not ready: the window was hidden (each undrawable turn below clears `ready`), resized,
+        // or its swapchain went out of date. The time since the last frame, the rebuild's too, is
+        // not a frame's.
+        if (bench && !ready)
+            bench->pause();
         // Minimised or hidden: nothing to draw into, or nothing anyone would see.
         if (!window.drawable() || (!ready && !(ready = rebuild()))) {
             ready = false;
@@ -1306,6 +1340,11 @@ void show_window(const Options& o, const SampleInfo& info, SampleFactory make, W
         if (loop.frames() == 0)
             first_began = Benchmark::Clock::now();
         FrameSlot& slot = loop.begin_slot();
+        if (bench && bench->resize(swapchain.extent()))
+            std::fprintf(stderr,
+                         "%s: warning: the window was resized to %ux%u: the benchmark starts over "
+                         "at that size\n",
+                         info.id, swapchain.extent().width, swapchain.extent().height);
         if (bench && loop.frames() > 0 && !bench->next())
             break;
         uint32_t image = 0;
@@ -1408,7 +1447,7 @@ void show_window(const Options& o, const SampleInfo& info, SampleFactory make, W
                          script.current().c_str());
     }
     if (bench && loop.frames() > 0)
-        bench->print(info, swapchain.extent());
+        bench->print(info);
     if (loop.frames() > 0)
         sample.finish(ctx);
 

@@ -530,6 +530,61 @@ TEST(Benchmark, InAWindowPrintsTheSummaryAndExits) {
     EXPECT_GT(frames, 0u) << r.out;
 }
 
+// The numbers of a window --benchmark's summary line, which is to name `size`.
+struct BenchmarkSummary {
+    unsigned frames = 0;
+    double fps = 0, median_ms = 0;
+};
+std::optional<BenchmarkSummary> benchmark_summary(const RunResult& r, const std::string& size) {
+    const std::string start = "benchmark: sample=" + kSample + " size=" + size;
+    const size_t at = r.out.find(start + " frames=");
+    BenchmarkSummary s;
+    if (at == std::string::npos ||
+        std::sscanf(r.out.c_str() + at + start.size(), " frames=%u fps=%lf median_ms=%lf",
+                    &s.frames, &s.fps, &s.median_ms) != 3)
+        return std::nullopt;
+    return s;
+}
+
+// Time the window spends hidden is no frame's. Counted, the 3 s hidden here would be one
+// interval among a second or so of ~1 ms ones, and the frame rate (frames over their total time)
+// a third of 1 / median or less; uncounted, the two differ only by the spread of frame times.
+TEST(Benchmark, InAWindowCountsNoHiddenTime) {
+    REQUIRE_XVFB();
+    if (!have_xdotool())
+        GTEST_SKIP() << "xdotool is not installed";
+    const RunResult r = run_window(kSample,
+                                   {"--no-ui", "--present-mode", "immediate", "--size", "160x120",
+                                    "--benchmark", "--duration", "3"},
+                                   {}, "hide:3");
+    expect_clean_exit(r);
+    const std::optional<BenchmarkSummary> s = benchmark_summary(r, "160x120");
+    ASSERT_TRUE(s) << r.out;
+    ASSERT_GT(s->frames, 0u) << r.out;
+    EXPECT_GT(s->fps * s->median_ms / 1000.0, 0.5) << "fps far below 1 / median: " << r.out;
+}
+
+// A window resized mid-run starts the measurement over at its new size, saying so: one summary
+// of frames of two sizes would measure neither, and it names one size.
+TEST(Benchmark, InAWindowStartsOverAtAResize) {
+    REQUIRE_XVFB();
+    if (!have_xdotool())
+        GTEST_SKIP() << "xdotool is not installed";
+    const RunResult r = run_window(kSample,
+                                   {"--no-ui", "--present-mode", "immediate", "--size", "160x120",
+                                    "--benchmark", "--duration", "30"},
+                                   {}, "resize-drawn:200,150");
+    expect_clean_exit(r);
+    EXPECT_NE(r.err.find(kSample +
+                         ": warning: the window was resized to 200x150: the benchmark starts "
+                         "over at that size"),
+              std::string::npos)
+        << r.err;
+    const std::optional<BenchmarkSummary> s = benchmark_summary(r, "200x150");
+    ASSERT_TRUE(s) << r.out;
+    EXPECT_GT(s->frames, 0u) << r.out;
+}
+
 // The ways out of a running window, each from outside the process: status 0, no validation
 // message, whatever the window was doing.
 class Exit : public ::testing::TestWithParam<std::string> {};

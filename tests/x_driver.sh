@@ -13,9 +13,12 @@
 # is two seconds later, then Escape again, and "running after a second Escape" likewise),
 # type-at:X,Y,KEYS (once the title shows a frame time, a Ctrl+click there, which opens a slider
 # for typing, then the space-separated xdotool KEYS tapped back to back, a second later Escape,
-# and "running after Escape" as above) or xdotool:COMMAND (xdotool COMMAND WINDOW,
-# e.g. xdotool:windowclose, another client destroying the window). The sample is killed after
-# 60 s, so a sample that ignores the action fails its test instead of hanging it.
+# and "running after Escape" as above), hide:SECONDS (once the title shows a frame time, a second
+# later the window unmapped, as another client may, for SECONDS, then mapped again; the sample is
+# to exit by itself), resize-drawn:W,H (once the title shows a frame time, a second later the
+# window resized from outside, and two seconds after that Escape) or xdotool:COMMAND (xdotool
+# COMMAND WINDOW, e.g. xdotool:windowclose, another client destroying the window). The sample is
+# killed after 60 s, so a sample that ignores the action fails its test instead of hanging it.
 set -u
 action=$1
 shift
@@ -92,6 +95,21 @@ type-at:*)
     sleep 1
     escape Escape
     kill -TERM "$pid" 2>/dev/null
+    ;;
+hide:*)
+    wait_for_frame_time
+    sleep 1
+    xdotool windowunmap "$window"
+    sleep "${action#hide:}"
+    xdotool windowmap "$window" 2>/dev/null
+    ;;
+resize-drawn:*)
+    size=${action#resize-drawn:}
+    wait_for_frame_time
+    sleep 1
+    xdotool windowsize "$window" "${size%,*}" "${size#*,}"
+    sleep 2
+    xdotool key --window "$window" Escape
     ;;
 xdotool:*) xdotool "${action#xdotool:}" "$window" ;;
 *) echo "x_driver.sh: unknown action $action" >&2 ;;
