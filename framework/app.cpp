@@ -147,7 +147,8 @@ const char* kUsage = R"(Options:
                       of warm-up (at most the duration), headless or in a window, then print
                       one line:
                       benchmark: sample=ID size=WxH frames=N fps=F median_ms=M p95_ms=P
-                      startup_ms=S first_frame_ms=J first_frame_at=T; startup_ms is from
+                      max_ms=X startup_ms=S first_frame_ms=J first_frame_at=T (frame times
+                      median, 95th percentile and longest); startup_ms is from
                       process start (as the kernel records it, to 1/100 s) to the first
                       frame finished, first_frame_ms is that frame alone (where lavapipe
                       compiles shaders), first_frame_at when it finished (CLOCK_BOOTTIME,
@@ -741,10 +742,11 @@ public:
                        : sorted[std::min(sorted.size() - 1, size_t(q * double(sorted.size())))];
         };
         std::printf("benchmark: sample=%s size=%ux%u frames=%zu fps=%.1f median_ms=%.3f "
-                    "p95_ms=%.3f startup_ms=%.1f first_frame_ms=%.1f first_frame_at=%.6f\n",
+                    "p95_ms=%.3f max_ms=%.3f startup_ms=%.1f first_frame_ms=%.1f "
+                    "first_frame_at=%.6f\n",
                     info.id, size_.width, size_.height, sorted.size(),
                     total > 0 ? 1000.0 * double(sorted.size()) / total : 0.0, at(0.5), at(0.95),
-                    startup_ms_, first_ms_, first_frame_at_);
+                    at(1.0), startup_ms_, first_ms_, first_frame_at_);
         std::fflush(stdout);
     }
 
@@ -1260,9 +1262,10 @@ void show_window(const Options& o, const SampleInfo& info, SampleFactory make, W
     Sample& sample = *instance.sample;
     set_up(sample, renderer);
 
-    Overlay overlay(ctx, window.handle(), swapchain.format(), instance.params,
-                    std::string(info.id).substr(0, 2) + " " + info.title, !o.no_ui,
-                    sample.moves_camera);
+    Overlay overlay(
+        ctx, window.handle(), swapchain.format(), instance.params,
+        std::string(info.id).substr(0, 2) + " " + info.title,
+        {.visible = !o.no_ui, .folded = sample.fold_panel, .camera = sample.moves_camera});
     WindowInput input{window,        overlay,         sample.camera,
                       sample.camera, instance.params, sample.moves_camera};
     install_input(window.handle(), input);

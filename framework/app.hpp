@@ -96,6 +96,9 @@ public:
     // False where the frame shows flat pictures rather than a scene (15): the window then has
     // no orbit, pan, zoom or R, and neither --help nor the overlay offers them.
     bool moves_camera = true;
+    // The window's parameter panel starts folded to its title bar: where the frame compares
+    // columns side by side, it would cover most of the first.
+    bool fold_panel = false;
 };
 
 // The sample is made twice: once to read its parameters for the command line, and once inside

@@ -124,8 +124,9 @@ KeyQueue g_keys;
 } // namespace
 
 Overlay::Overlay(const Context& ctx, GLFWwindow* window, VkFormat format, Params& params,
-                 std::string title, bool visible, bool camera)
-    : ctx_(ctx), params_(params), title_(std::move(title)), visible_(visible), camera_(camera),
+                 std::string title, Start start)
+    : ctx_(ctx), params_(params), title_(std::move(title)), visible_(start.visible),
+      folded_(start.folded), camera_(start.camera),
       render_pass_(make_render_pass(ctx.device(), format)), pool_(make_pool(ctx.device())) {
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
@@ -239,6 +240,14 @@ void Overlay::panel(float frame_ms, Requests& requests) {
     if ((display.x != display_[0] || display.y != display_[1]) && (rect_[0] < 0 || rect_[1] < 0))
         ImGui::SetNextWindowPos({std::max(rect_[0], 10.0f), std::max(rect_[1], 10.0f)});
     display_[0] = display.x, display_[1] = display.y;
+    // No taller than the window below the panel's top (less a margin the size of the one
+    // above): a longer panel scrolls rather than running past the window's bottom edge.
+    ImGui::SetNextWindowSizeConstraints(
+        {0, 0}, {display.x, std::max(display.y - std::max(rect_[1], 0.0f) - 10.0f, 50.0f)});
+    if (std::exchange(folded_, false))
+        ImGui::SetNextWindowCollapsed(true);
+    else if (!injected_.empty())
+        ImGui::SetNextWindowCollapsed(false);
     ImGui::SetNextWindowBgAlpha(0.85f);
     const bool open = ImGui::Begin(title_.c_str(), nullptr, ImGuiWindowFlags_AlwaysAutoResize);
     const ImVec2 pos = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
@@ -252,8 +261,8 @@ void Overlay::panel(float frame_ms, Requests& requests) {
             for (const Param& p : params_.all())
                 widget(p);
         }
-        if (!params_.key_bindings().empty()) {
-            ImGui::Separator();
+        // The keys are in the terminal too: folded away, they leave the scene more room.
+        if (!params_.key_bindings().empty() && ImGui::CollapsingHeader("Keys")) {
             int id = 0;
             for (const KeyBinding& k : params_.key_bindings()) {
                 ImGui::PushID(id++);

@@ -27,9 +27,13 @@ public:
         bool screenshot = false;
     };
 
-    // `camera`: the panel offers to reset the camera.
+    struct Start {
+        bool visible = true; // the panel is shown (H or F1 toggles it)
+        bool folded = false; // folded to its title bar (a click on the arrow unfolds it)
+        bool camera = true;  // it offers to reset the camera
+    };
     Overlay(const Context& ctx, GLFWwindow* window, VkFormat format, Params& params,
-            std::string title, bool visible, bool camera);
+            std::string title, Start start);
     ~Overlay();
     Overlay(const Overlay&) = delete;
     Overlay& operator=(const Overlay&) = delete;
@@ -66,7 +70,8 @@ public:
     static void cursor_enter(GLFWwindow* window, int entered);
 
     // The test hook (--script `ui NAME=VALUE`): at the next build, the parameter's widget
-    // reports `value` as if the user had just entered it, and the edit takes the widget's path.
+    // reports `value` as if the user had just entered it, and the edit takes the widget's path
+    // (a folded panel unfolds for it).
     void inject(const std::string& assignment);
     bool injecting() const { return !injected_.empty(); }
     // What the panel showed at the last build, one line each: "ui window X Y W H" (or
@@ -103,6 +108,7 @@ private:
     Params& params_;
     std::string title_;
     bool visible_;
+    bool folded_; // at start, until the first build
     bool camera_;
     bool drawn_ = false; // visible at the last build
     UniqueRenderPass render_pass_;

@@ -173,6 +173,7 @@ TEST(CommandLine, HeadlessBenchmarkPrintsOneConsistentSummary) {
     EXPECT_NEAR(frames / fps, duration, 0.02 + 2 * p95 / 1000) << r.out;
     EXPECT_GT(median, 0);
     EXPECT_LE(median, p95);
+    EXPECT_LE(p95, std::stod(f["max_ms"])) << r.out;
     EXPECT_GT(first, 0);
     EXPECT_LT(first, startup);
     // Process start comes before `began` only by the fork; the kernel's clock counts in 10 ms.

@@ -523,7 +523,7 @@ TEST(Benchmark, InAWindowPrintsTheSummaryAndExits) {
     double fps = 0, median = 0, p95 = 0, startup = 0, first = 0;
     EXPECT_EQ(std::sscanf(r.out.c_str() + at,
                           "benchmark: sample=01_unlit size=160x120 frames=%u fps=%lf median_ms=%lf "
-                          "p95_ms=%lf startup_ms=%lf first_frame_ms=%lf\n",
+                          "p95_ms=%lf max_ms=%*f startup_ms=%lf first_frame_ms=%lf\n",
                           &frames, &fps, &median, &p95, &startup, &first),
               6)
         << r.out;
@@ -533,35 +533,35 @@ TEST(Benchmark, InAWindowPrintsTheSummaryAndExits) {
 // The numbers of a window --benchmark's summary line, which is to name `size`.
 struct BenchmarkSummary {
     unsigned frames = 0;
-    double fps = 0, median_ms = 0;
+    double max_ms = 0;
 };
 std::optional<BenchmarkSummary> benchmark_summary(const RunResult& r, const std::string& size) {
     const std::string start = "benchmark: sample=" + kSample + " size=" + size;
     const size_t at = r.out.find(start + " frames=");
     BenchmarkSummary s;
     if (at == std::string::npos ||
-        std::sscanf(r.out.c_str() + at + start.size(), " frames=%u fps=%lf median_ms=%lf",
-                    &s.frames, &s.fps, &s.median_ms) != 3)
+        std::sscanf(r.out.c_str() + at + start.size(),
+                    " frames=%u fps=%*f median_ms=%*f p95_ms=%*f max_ms=%lf", &s.frames,
+                    &s.max_ms) != 2)
         return std::nullopt;
     return s;
 }
 
-// Time the window spends hidden is no frame's. Counted, the 3 s hidden here would be one
-// interval among a second or so of ~1 ms ones, and the frame rate (frames over their total time)
-// a third of 1 / median or less; uncounted, the two differ only by the spread of frame times.
+// Time the window spends hidden is no frame's: counted, the 3 s hidden here would be the
+// longest frame time.
 TEST(Benchmark, InAWindowCountsNoHiddenTime) {
     REQUIRE_XVFB();
     if (!have_xdotool())
         GTEST_SKIP() << "xdotool is not installed";
     const RunResult r = run_window(kSample,
                                    {"--no-ui", "--present-mode", "immediate", "--size", "160x120",
-                                    "--benchmark", "--duration", "3"},
+                                    "--benchmark", "--duration", "2"},
                                    {}, "hide:3");
     expect_clean_exit(r);
     const std::optional<BenchmarkSummary> s = benchmark_summary(r, "160x120");
     ASSERT_TRUE(s) << r.out;
     ASSERT_GT(s->frames, 0u) << r.out;
-    EXPECT_GT(s->fps * s->median_ms / 1000.0, 0.5) << "fps far below 1 / median: " << r.out;
+    EXPECT_LT(s->max_ms, 1500.0) << "the hidden time counted as a frame's: " << r.out;
 }
 
 // A window resized mid-run starts the measurement over at its new size, saying so: one summary
@@ -691,21 +691,19 @@ TEST(Overlay, QuickTapsInATypedInFieldAllCount) {
 }
 
 // A key that steps a parameter and wraps around covers the parameter's whole range: 19's T
-// goes from 15 to 16, then back to 1.
+// goes from 15 to 16, then back to 1 (each press prints the value it set).
 TEST(Keys, ToonBandsStepThroughTheWholeRange) {
     REQUIRE_XVFB();
     const RunResult r =
-        run_window("19_programmable_lighting",
-                   {"--set", "bands=15", "--script",
-                    "frames 1; key T; frames 1; ui-state; key T; frames 1; ui-state; close"});
+        run_window("19_programmable_lighting", {"--no-ui", "--set", "bands=15", "--script",
+                                                "frames 1; key T; frames 1; key T; close"});
     expect_clean_exit(r);
     std::vector<std::string> bands;
-    for (const std::string& line : ui_lines(r.out))
-        if (line.rfind("ui param bands ", 0) == 0)
+    std::istringstream lines(r.out);
+    for (std::string line; std::getline(lines, line);)
+        if (line.rfind("bands=", 0) == 0)
             bands.push_back(line);
-    EXPECT_EQ(bands, (std::vector<std::string>{"ui param bands int-slider 16",
-                                               "ui param bands int-slider 1"}))
-        << r.out;
+    EXPECT_EQ(bands, (std::vector<std::string>{"bands=16", "bands=1"})) << r.out;
 }
 
 // Zoomed in as far as the wheel goes, the eye stays outside the object, which then fills the
@@ -796,6 +794,41 @@ TEST(Overlay, ComesBackIntoViewAfterTheWindowWasTiny) {
     ASSERT_TRUE(rect) << r.out;
     EXPECT_GE(rect->x, 0.0f) << r.out;
     EXPECT_GE(rect->y, 0.0f) << r.out;
+}
+
+// A panel taller than the window scrolls inside it, ending above the window's bottom edge by the
+// margin it keeps at the top (10's parameters alone are over 400 pixels tall).
+TEST(Overlay, EndsAboveTheWindowsBottomEdge) {
+    REQUIRE_XVFB();
+    const RunResult r = run_window("10_full_lighting",
+                                   {"--size", "640x300", "--script", "frames 3; ui-state; close"});
+    expect_clean_exit(r);
+    const std::optional<PanelRect> rect = panel_rect(r.out);
+    ASSERT_TRUE(rect) << r.out;
+    EXPECT_GT(rect->h, 200.0f) << r.out;
+    EXPECT_LE(rect->y + rect->h, 300.0f - rect->y) << r.out;
+}
+
+// Where the frame compares columns (13's five spheres), the panel starts folded to its title
+// bar, off the first column, and shows no widgets; a `ui` edit unfolds it, as a click on its
+// arrow does.
+TEST(Overlay, StartsFoldedOverColumns) {
+    REQUIRE_XVFB();
+    const RunResult r =
+        run_window("13_more_polygons",
+                   {"--script", "frames 2; ui-state; ui shininess=64; frames 3; ui-state; close"});
+    expect_clean_exit(r);
+    const std::vector<std::string> lines = ui_lines(r.out);
+    const auto second = std::find_if(lines.begin() + 1, lines.end(), [](const std::string& l) {
+        return l.rfind("ui window ", 0) == 0;
+    });
+    ASSERT_NE(second, lines.end()) << r.out;
+    const std::vector<std::string> folded(lines.begin(), second), unfolded(second, lines.end());
+    const std::optional<PanelRect> title = panel_rect(r.out);
+    ASSERT_TRUE(title) << r.out;
+    EXPECT_LT(title->h, 30.0f) << "a title bar alone: " << r.out;
+    EXPECT_FALSE(has_line(folded, "ui param shininess slider 32")) << r.out;
+    EXPECT_TRUE(has_line(unfolded, "ui param shininess slider 64")) << r.out;
 }
 
 // A sample's key says what it changed, one NAME=VALUE line each, which --set takes back.

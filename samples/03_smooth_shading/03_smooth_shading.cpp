@@ -15,6 +15,7 @@ public:
     SmoothShading() {
         camera = smooth::camera();
         size = smooth::kSize;
+        fold_panel = true; // columns side by side
     }
 
     void declare(lit::Params& params) override {

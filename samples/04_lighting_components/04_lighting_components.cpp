@@ -17,6 +17,7 @@ public:
     LightingComponents() {
         camera = lighting::camera();
         size = components::kSize;
+        fold_panel = true; // columns side by side
     }
 
     void declare(lit::Params& params) override {

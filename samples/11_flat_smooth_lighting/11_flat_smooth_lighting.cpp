@@ -21,6 +21,7 @@ public:
     FlatSmoothLighting() {
         camera = flat_smooth::camera();
         size = flat_smooth::kSize;
+        fold_panel = true; // columns side by side
     }
 
     void declare(lit::Params& params) override {

@@ -21,6 +21,7 @@ public:
     MorePolygons() {
         camera = lighting::camera();
         size = more_polygons::kSize;
+        fold_panel = true; // columns side by side
     }
 
     void declare(lit::Params& params) override {

@@ -21,7 +21,9 @@ class BumpToNormal : public lit::Sample {
 public:
     BumpToNormal() {
         size = {1024, 512};
-        moves_camera = false; // two images side by side, drawn without a camera
+        // Two images side by side, drawn without a camera.
+        moves_camera = false;
+        fold_panel = true;
     }
 
     void declare(lit::Params& params) override {

@@ -26,6 +26,7 @@ public:
     NormalMapping() {
         camera = maps::camera();
         size = {1000, 500};
+        fold_panel = true; // columns side by side
     }
 
     void declare(lit::Params& params) override {

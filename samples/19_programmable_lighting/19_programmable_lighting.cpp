@@ -19,6 +19,7 @@ public:
     ProgrammableLighting() {
         camera = programmable::camera();
         size = programmable::kSize;
+        fold_panel = true; // columns side by side
     }
 
     void declare(lit::Params& params) override {
