@@ -194,6 +194,8 @@ T parse_number(const std::string& option, const std::string& text) {
 template <typename T>
 T parse_seconds(const std::string& option, const std::string& text) {
     const std::optional<T> s = finite_number<T>(text);
+    if (!s && finite_number<long double>(text))
+        throw UsageError(option + " " + text + ": out of range");
     if (!s)
         throw UsageError(option + " " + text + ": not a valid number of seconds");
     return *s;
@@ -306,7 +308,11 @@ Options parse(int argc, char** argv, Params& params, VkExtent2D default_size) {
                 throw UsageError("--screenshot-at " + text + ": frames count from 1");
             o.screenshot_at = uint64_t(n);
         } else if (arg == "--script") {
-            for (ScriptStep& step : parse_script(value())) {
+            const std::string text = value();
+            std::vector<ScriptStep> steps = parse_script(text);
+            if (steps.empty())
+                throw UsageError("--script '" + text + "': no steps");
+            for (ScriptStep& step : steps) {
                 // Checked against the parameters now, so a bad value fails before any window.
                 if (step.kind == ScriptStep::Kind::Ui) {
                     try {

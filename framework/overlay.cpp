@@ -345,6 +345,8 @@ void Overlay::widget(const Param& p) {
         v = *std::get<glm::vec3*>(p.value);
         copy.value = &v;
         changed = ImGui::ColorEdit3(label, &v.x, ImGuiColorEditFlags_Float);
+        // A typed component out of range is clamped, as the sliders clamp theirs.
+        v = glm::clamp(v, p.min, p.max);
         break;
     }
     if (!p.help.empty() && ImGui::IsItemHovered())

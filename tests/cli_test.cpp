@@ -78,8 +78,10 @@ TEST(CommandLine, BadOptionsAreUsageErrors) {
     expect_usage_error({"--frames", "0"}, "--frames");
     expect_usage_error({"--frames", "many"}, "many");
     expect_usage_error({"--time", "soon"}, "soon");
+    expect_usage_error({"--time", "1e39"}, "--time 1e39: out of range"); // no float holds it
+    expect_usage_error({"--script", " ; "}, "--script ' ; ': no steps");
     // Numbers as --set takes them: no sign "+", spaces or hexadecimal.
-    for (const char* odd : {"+1", " 1", "0x1", "1e39"}) // 1e39: no float holds it
+    for (const char* odd : {"+1", " 1", "0x1"})
         expect_usage_error({"--time", odd}, std::string("--time ") + odd + ": not a valid number");
     expect_usage_error({"--output"}, "--output");
     expect_usage_error({"--set", "nope=1"}, "nope");

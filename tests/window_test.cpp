@@ -690,6 +690,18 @@ TEST(Overlay, QuickTapsInATypedInFieldAllCount) {
     EXPECT_EQ(r.out.find("running after Escape"), std::string::npos) << r.out;
 }
 
+// A colour component typed out of range is clamped, as a slider's value is: 2 typed into the red
+// field makes red 1. (01's red field is at 40,84 of its panel.)
+TEST(Overlay, ATypedColourOutOfRangeIsClamped) {
+    REQUIRE_XVFB();
+    if (!have_xdotool())
+        GTEST_SKIP() << "xdotool is not installed";
+    const RunResult r = run_window(kSample, {"--size", "400x300", "--set", "color=0.5,0.5,0.5"}, {},
+                                   "type-at:40,84,2 Return");
+    expect_clean_exit(r);
+    EXPECT_NE(r.out.find("\ncolor=1,0.5,0.5\n"), std::string::npos) << r.out;
+}
+
 // A key that steps a parameter and wraps around covers the parameter's whole range: 19's T
 // goes from 15 to 16, then back to 1 (each press prints the value it set).
 TEST(Keys, ToonBandsStepThroughTheWholeRange) {
