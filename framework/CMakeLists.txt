@@ -38,6 +38,7 @@ add_library(lit_framework STATIC
     descriptors.cpp
     gltf.cpp
     image_io.cpp
+    key_queue.cpp
     lighting.cpp
     mesh.cpp
     normal_map.cpp

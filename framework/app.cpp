@@ -1105,9 +1105,10 @@ struct WindowInput {
     }
 
     // A key acts once per press; held down, only a sample's moving keys act again (a toggle
-    // that repeated would flicker and stop wherever the key was let go).
-    void press(int key, bool repeat) {
-        if (overlay.wants_keyboard())
+    // that repeated would flicker and stop wherever the key was let go). With Ctrl, Alt or
+    // Super held it is some other shortcut, none of the window's.
+    void press(int key, bool repeat, int mods = 0) {
+        if (overlay.wants_keyboard() || (mods & (GLFW_MOD_CONTROL | GLFW_MOD_ALT | GLFW_MOD_SUPER)))
             return;
         if (!repeat) {
             if (key == keys::Escape) {
@@ -1155,10 +1156,9 @@ void install_input(GLFWwindow* window, WindowInput& input) {
         glfwGetCursorPos(w, &x, &y);
         input_of(w).scroll(dy, x, y);
     });
-    glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int scancode, int action, int mods) {
-        Overlay::key(w, key, scancode, action, mods);
-        if (action != GLFW_RELEASE)
-            input_of(w).press(key, action == GLFW_REPEAT);
+    glfwSetKeyCallback(window, Overlay::key);
+    Overlay::listen_to_keys([](GLFWwindow* w, int key, bool repeat, int mods) {
+        input_of(w).press(key, repeat, mods);
     });
     glfwSetCharCallback(window, Overlay::character);
     glfwSetWindowFocusCallback(window, Overlay::focus);

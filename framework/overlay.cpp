@@ -1,11 +1,11 @@
 #include "overlay.hpp"
 
 #include "descriptors.hpp"
+#include "key_queue.hpp"
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <algorithm>
-#include <bitset>
 #include <cstdio>
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
@@ -69,57 +69,21 @@ UniqueDescriptorPool make_pool(VkDevice device) {
     return {device, pool};
 }
 
-// Dear ImGui 1.86's GLFW backend records only whether each key is down, and Dear ImGui reads that
-// once a frame, typed characters before keys: a key pressed and released within one
-// glfwPollEvents (a quick tap, a slow frame) would never be seen, and "4, Backspace, 8" would
-// come out as "4". So the overlay takes its key and character events in order, a frame at a
-// time: at most one key press a frame, characters only before it, and a key's release only
-// after a frame has seen it down.
-struct KeyEvent {
-    GLFWwindow* window;
-    int key, scancode, action, mods; // action < 0: the character `key`
-};
+static_assert(KeyEvent::Release == GLFW_RELEASE && KeyEvent::Press == GLFW_PRESS &&
+              KeyEvent::Repeat == GLFW_REPEAT && GLFW_KEY_LAST < 512);
 
-class KeyQueue {
-public:
-    void add(const KeyEvent& e) {
-        if (waiting_.empty() && can_go(e))
-            deliver(e);
-        else if (e.action != GLFW_REPEAT) // the backend ignores repeats; Dear ImGui repeats
-            waiting_.push_back(e);
-    }
-    // After a frame is built: that frame has seen what was delivered.
-    void frame_built() {
-        pressed_ = false;
-        down_.reset();
-        size_t n = 0;
-        while (n < waiting_.size() && can_go(waiting_[n]))
-            deliver(waiting_[n++]);
-        waiting_.erase(waiting_.begin(), waiting_.begin() + long(n));
-    }
-
-private:
-    bool can_go(const KeyEvent& e) const {
-        if (e.action == GLFW_PRESS || e.action < 0)
-            return !pressed_;
-        return !(e.key >= 0 && e.key <= GLFW_KEY_LAST && down_.test(size_t(e.key)));
-    }
-    void deliver(const KeyEvent& e) {
-        if (e.action < 0)
-            return ImGui_ImplGlfw_CharCallback(e.window, unsigned(e.key));
-        if (e.action == GLFW_PRESS) {
-            pressed_ = true;
-            if (e.key >= 0 && e.key <= GLFW_KEY_LAST)
-                down_.set(size_t(e.key));
-        }
-        ImGui_ImplGlfw_KeyCallback(e.window, e.key, e.scancode, e.action, e.mods);
-    }
-
-    std::vector<KeyEvent> waiting_;
-    bool pressed_ = false;                  // a key press went to this frame
-    std::bitset<GLFW_KEY_LAST + 1> down_{}; // keys pressed in this frame
-};
-KeyQueue g_keys;
+// The window's own keys come out of the overlay's queue too, and go on once the frame that saw
+// them is built, unless the panel took them: a Tab moves the typing to the next field, which
+// becomes active in a later frame than the Tab's, and the key typed next is that field's.
+Overlay::KeyListener g_listener = nullptr;
+std::vector<KeyEvent> g_seen; // presses and repeats the next frame sees
+KeyQueue g_keys([](const KeyEvent& e) {
+    if (e.action == KeyEvent::Character)
+        return ImGui_ImplGlfw_CharCallback(e.window, unsigned(e.key));
+    ImGui_ImplGlfw_KeyCallback(e.window, e.key, e.scancode, e.action, e.mods);
+    if (e.action != KeyEvent::Release)
+        g_seen.push_back(e);
+});
 
 } // namespace
 
@@ -221,14 +185,21 @@ Overlay::Requests Overlay::build(float frame_ms) {
         panel(frame_ms, requests);
     // A panel edit prints its NAME=VALUE lines as a key does, once it ends (the slider let go,
     // the typed value entered), not at every step of a drag.
-    if (!ImGui::IsAnyItemActive()) {
-        if (std::exchange(edited_, false))
-            params_.report_changes(before_edit_);
-        before_edit_ = params_.values();
-    }
+    if (!ImGui::IsAnyItemActive())
+        report_edits();
     ImGui::Render();
+    const bool panel_took = ImGui::GetIO().WantCaptureKeyboard || ImGui::IsAnyItemActive();
+    for (const KeyEvent& e : std::exchange(g_seen, {}))
+        if (g_listener && !panel_took)
+            g_listener(e.window, e.key, e.action == KeyEvent::Repeat, e.mods);
     g_keys.frame_built();
     return requests;
+}
+
+void Overlay::report_edits() {
+    if (std::exchange(edited_, false))
+        params_.report_changes(before_edit_);
+    before_edit_ = params_.values();
 }
 
 void Overlay::panel(float frame_ms, Requests& requests) {
@@ -266,8 +237,11 @@ void Overlay::panel(float frame_ms, Requests& requests) {
             int id = 0;
             for (const KeyBinding& k : params_.key_bindings()) {
                 ImGui::PushID(id++);
-                if (ImGui::Button(k.label.c_str()))
+                if (ImGui::Button(k.label.c_str())) {
+                    report_edits(); // a value typed in, the click ended its edit
                     params_.press(k);
+                    before_edit_ = params_.values();
+                }
                 ImGui::PopID();
                 ImGui::SameLine();
                 ImGui::TextUnformatted(k.help.c_str());
@@ -349,7 +323,9 @@ void Overlay::widget(const Param& p) {
         v = glm::clamp(v, p.min, p.max);
         break;
     }
-    if (!p.help.empty() && ImGui::IsItemHovered())
+    // After a moment's hover, as a tooltip is (at once, it covered the next row as the pointer
+    // went by).
+    if (!p.help.empty() && ImGui::IsItemHovered() && GImGui->HoveredIdTimer > 0.5f)
         ImGui::SetTooltip("%s", p.help.c_str());
     shown_.push_back({p.name, kind, shown});
 
@@ -428,12 +404,16 @@ void Overlay::scroll(GLFWwindow* window, double dx, double dy) {
     ImGui_ImplGlfw_ScrollCallback(window, dx, dy);
 }
 
+void Overlay::listen_to_keys(KeyListener listener) {
+    g_listener = listener;
+}
+
 void Overlay::key(GLFWwindow* window, int key, int scancode, int action, int mods) {
     g_keys.add({window, key, scancode, action, mods});
 }
 
 void Overlay::character(GLFWwindow* window, unsigned int c) {
-    g_keys.add({window, int(c), 0, -1, 0});
+    g_keys.add({window, int(c), 0, KeyEvent::Character, 0});
 }
 
 void Overlay::focus(GLFWwindow* window, int focused) {

@@ -61,7 +61,10 @@ public:
     // nothing when the panel was hidden at build().
     void record(VkCommandBuffer cmd, uint32_t image) const;
 
-    // Input, forwarded from the window's GLFW callbacks.
+    // Input, forwarded from the window's GLFW callbacks. Key presses and repeats go on to the
+    // listener after the frame that saw them is built, unless the panel took them.
+    using KeyListener = void (*)(GLFWwindow* window, int key, bool repeat, int mods);
+    static void listen_to_keys(KeyListener listener);
     static void mouse_button(GLFWwindow* window, int button, int action, int mods);
     static void scroll(GLFWwindow* window, double dx, double dy);
     static void key(GLFWwindow* window, int key, int scancode, int action, int mods);
@@ -101,6 +104,8 @@ private:
     };
 
     void panel(float frame_ms, Requests& requests);
+    // Prints the NAME=VALUE lines of the panel's edits since the last call.
+    void report_edits();
     void widget(const Param& p);
     std::string set_line() const; // "--set a=1 --set b=on" for the values off their defaults
 

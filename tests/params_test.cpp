@@ -1,6 +1,7 @@
 // What the window's input drives: the parameter registry that --set, --help and the window's
-// overlay share, and the orbit camera.
+// overlay share, the orbit camera, and the overlay's key queue.
 #include "camera.hpp"
+#include "key_queue.hpp"
 #include "lighting.hpp"
 #include "params.hpp"
 #include "vk.hpp"
@@ -131,4 +132,70 @@ TEST(Camera, NoPanOrbitOrZoomTakesTheEyeInsideTheObject) {
                 << "trial " << trial << ", step " << i;
         }
     }
+}
+
+// Events that GLFW gives in bursts (a poll's worth) come out a frame at a time: all of them, in
+// order; each frame's ending at its first key press, so the keys and modifiers down in a frame
+// are those down at its press; and no key changing twice in a frame, so a tap is seen down, then
+// up. The bursts: taps of four keys, some held over others (a modifier), with the characters
+// that follow their presses.
+TEST(KeyQueue, HandsOnEventsAFrameAtATimeInOrder) {
+    std::mt19937 random(3);
+    for (int trial = 0; trial < 300; ++trial) {
+        std::vector<KeyEvent> in;
+        bool down[4] = {};
+        for (int i = 0; i < 24; ++i) {
+            const int key = int(random() % 4);
+            in.push_back({.key = key, .action = down[key] ? KeyEvent::Release : KeyEvent::Press});
+            if (!down[key] && random() % 2)
+                in.push_back({.key = 'a' + key, .action = KeyEvent::Character});
+            down[key] = !down[key];
+        }
+        std::vector<std::vector<KeyEvent>> frames(1);
+        KeyQueue queue([&](const KeyEvent& e) { frames.back().push_back(e); });
+        for (size_t i = 0; i < in.size(); ++i) {
+            queue.add(in[i]);
+            if (random() % 4 == 0) { // a frame is built between two polls
+                frames.emplace_back();
+                queue.frame_built();
+            }
+        }
+        for (int i = 0; i < 100; ++i) {
+            frames.emplace_back();
+            queue.frame_built();
+        }
+        std::vector<KeyEvent> out;
+        for (const std::vector<KeyEvent>& frame : frames) {
+            for (size_t i = 0; i < frame.size(); ++i) {
+                const KeyEvent& e = frame[i];
+                if (e.action == KeyEvent::Press) {
+                    ASSERT_EQ(i + 1, frame.size()) << "trial " << trial << ": a press mid-frame";
+                }
+                for (size_t j = 0; j < i; ++j)
+                    ASSERT_FALSE(e.action != KeyEvent::Character &&
+                                 frame[j].action != KeyEvent::Character && frame[j].key == e.key)
+                        << "trial " << trial << ": key " << e.key << " changed twice in a frame";
+            }
+            out.insert(out.end(), frame.begin(), frame.end());
+        }
+        ASSERT_EQ(out.size(), in.size()) << "trial " << trial;
+        for (size_t i = 0; i < in.size(); ++i)
+            ASSERT_TRUE(out[i].key == in[i].key && out[i].action == in[i].action)
+                << "trial " << trial << ": event " << i << " out of order";
+    }
+}
+
+// A repeat (a key held down) goes at once when nothing waits; behind waiting events it is
+// dropped, as the key repeats again anyway.
+TEST(KeyQueue, RepeatsGoAtOnceOrNotAtAll) {
+    std::vector<KeyEvent> out;
+    KeyQueue queue([&](const KeyEvent& e) { out.push_back(e); });
+    queue.add({.key = 1, .action = KeyEvent::Press});
+    queue.add({.key = 1, .action = KeyEvent::Repeat});
+    queue.add({.key = 2, .action = KeyEvent::Press}); // waits for the next frame
+    queue.add({.key = 1, .action = KeyEvent::Repeat});
+    queue.frame_built();
+    ASSERT_EQ(out.size(), 3u);
+    EXPECT_EQ(out[1].action, KeyEvent::Repeat);
+    EXPECT_EQ(out[2].key, 2);
 }

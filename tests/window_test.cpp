@@ -676,18 +676,53 @@ TEST(Overlay, EscapeWithAPopupOpenClosesThePopup) {
     EXPECT_EQ(r.out.find("running after a second Escape"), std::string::npos) << r.out;
 }
 
-// Keys tapped faster than frames are drawn all reach a typed-in field, in order: "4",
-// Backspace, "8" leaves 8, and Enter ends the edit, which prints the value as a key's does.
-// (09's shininess slider is at 120,159 of its panel.)
+// Keys tapped as fast typing taps them, faster than frames are drawn, all reach a typed-in
+// field, in order, with the modifiers held at the time: "1 2 3", Backspace twice, End, Ctrl+A,
+// "4 5", Left twice and Delete leave 5, and Enter ends the edit, which prints the value as a key's
+// does. (09's shininess slider is at 120,159 of its panel.)
 TEST(Overlay, QuickTapsInATypedInFieldAllCount) {
     REQUIRE_XVFB();
     if (!have_xdotool())
         GTEST_SKIP() << "xdotool is not installed";
-    const RunResult r = run_window("09_specular", {"--size", "480x360"}, {},
-                                   "type-at:120,159,4 BackSpace 8 Return");
+    const RunResult r = run_window(
+        "09_specular", {"--size", "480x360"}, {},
+        "play:ctrl-click 120,159;keys 1 2 3 BackSpace BackSpace End ctrl+a 4 5 Left Left Delete "
+        "Return");
     expect_clean_exit(r);
-    EXPECT_NE(r.out.find("\nshininess=8\n"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("\nshininess=5\n"), std::string::npos) << r.out;
     EXPECT_EQ(r.out.find("running after Escape"), std::string::npos) << r.out;
+}
+
+// Tab moves the typing to the next field, and the keys after it go there, none to the window:
+// in 10, a 1 typed into the green or the blue field would otherwise toggle the ambient term in
+// the frame between two fields. Ctrl+A over the scene is no window key either (A would toggle the
+// attenuation). (10's red field of light_ambient is at 47,107.)
+TEST(Overlay, KeysAfterATabGoToTheNextField) {
+    REQUIRE_XVFB();
+    if (!have_xdotool())
+        GTEST_SKIP() << "xdotool is not installed";
+    const RunResult r =
+        run_window("10_full_lighting", {}, {},
+                   "play:ctrl-click 47,107;keys ctrl+a 0 period 4 Tab 1 Tab 1 Return;keys ctrl+a");
+    expect_clean_exit(r);
+    EXPECT_NE(r.out.find("\nlight_ambient=0.4,1,1\n"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("ambient_term="), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("attenuation="), std::string::npos) << r.out;
+}
+
+// A value typed in, then a click on one of the panel's key buttons: the click ends the edit,
+// whose value is printed, then the key's. (In 10 at 800x600, Keys unfolds at 40,453; the x field
+// of light_position is at 50,84, and the Right button at 38,498.)
+TEST(Overlay, AKeyButtonAfterATypedValuePrintsBoth) {
+    REQUIRE_XVFB();
+    if (!have_xdotool())
+        GTEST_SKIP() << "xdotool is not installed";
+    const RunResult r = run_window("10_full_lighting", {}, {},
+                                   "play:click 40,453;ctrl-click 50,84;keys ctrl+a 5;click 38,498");
+    expect_clean_exit(r);
+    EXPECT_NE(r.out.find("\nlight_position=5,1.6,1.4\nlight_position=5.25,1.6,1.4\n"),
+              std::string::npos)
+        << r.out;
 }
 
 // A colour component typed out of range is clamped, as a slider's value is: 2 typed into the red
@@ -697,7 +732,7 @@ TEST(Overlay, ATypedColourOutOfRangeIsClamped) {
     if (!have_xdotool())
         GTEST_SKIP() << "xdotool is not installed";
     const RunResult r = run_window(kSample, {"--size", "400x300", "--set", "color=0.5,0.5,0.5"}, {},
-                                   "type-at:40,84,2 Return");
+                                   "play:ctrl-click 40,84;keys 2 Return");
     expect_clean_exit(r);
     EXPECT_NE(r.out.find("\ncolor=1,0.5,0.5\n"), std::string::npos) << r.out;
 }

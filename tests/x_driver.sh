@@ -11,14 +11,15 @@
 # enough for the X server to repeat it, then Escape), escape-after-click:X,Y (once the title
 # shows a frame time, a click there, then Escape, and "running after Escape" if the sample still
 # is two seconds later, then Escape again, and "running after a second Escape" likewise),
-# type-at:X,Y,KEYS (once the title shows a frame time, a Ctrl+click there, which opens a slider
-# for typing, then the space-separated xdotool KEYS tapped back to back, a second later Escape,
-# and "running after Escape" as above), hide:SECONDS (once the title shows a frame time, a second
-# later the window unmapped, as another client may, for SECONDS, then mapped again; the sample is
-# to exit by itself), resize-drawn:W,H (once the title shows a frame time, a second later the
-# window resized from outside, and two seconds after that Escape) or xdotool:COMMAND (xdotool
-# COMMAND WINDOW, e.g. xdotool:windowclose, another client destroying the window). The sample is
-# killed after 60 s, so a sample that ignores the action fails its test instead of hanging it.
+# play:STEPS (once the title shows a frame time, the steps, separated by ';': click X,Y,
+# ctrl-click X,Y (which opens a slider for typing), keys KEY... (xdotool's key names, tapped as
+# fast typing does, 12 ms apart); a second later Escape, and "running after Escape" as above),
+# hide:SECONDS (once the title shows a frame time, a second later the window unmapped, as
+# another client may, for SECONDS, then mapped again; the sample is to exit by itself),
+# resize-drawn:W,H (once the title shows a frame time, a second later the window resized from
+# outside, and two seconds after that Escape) or xdotool:COMMAND (xdotool COMMAND WINDOW, e.g.
+# xdotool:windowclose, another client destroying the window). The sample is killed after 60 s,
+# so a sample that ignores the action fails its test instead of hanging it.
 set -u
 action=$1
 shift
@@ -83,15 +84,23 @@ escape-after-click:*)
     escape Escape && escape "a second Escape"
     kill -TERM "$pid" 2>/dev/null
     ;;
-type-at:*)
-    at=${action#type-at:}
-    keys=${at#*,*,}
-    at=${at%,"$keys"}
+play:*)
     wait_for_frame_time
-    xdotool mousemove --window "$window" "${at%,*}" "${at#*,}" keydown ctrl click 1 keyup ctrl
-    sleep 0.5
-    # shellcheck disable=SC2086 # one argument per key
-    xdotool key --delay 0 --window "$window" $keys
+    echo "${action#play:}" | tr ';' '\n' | while read -r verb args; do
+        case $verb in
+        click) xdotool mousemove --window "$window" "${args%,*}" "${args#*,}" click 1 ;;
+        ctrl-click)
+            xdotool mousemove --window "$window" "${args%,*}" "${args#*,}" \
+                keydown ctrl click 1 keyup ctrl
+            ;;
+        keys)
+            # shellcheck disable=SC2086 # one argument per key
+            xdotool key --window "$window" $args
+            ;;
+        *) echo "x_driver.sh: unknown play step '$verb'" >&2 ;;
+        esac
+        sleep 0.3
+    done
     sleep 1
     escape Escape
     kill -TERM "$pid" 2>/dev/null
