@@ -12,8 +12,14 @@
 
 namespace shadows {
 
+// The eye keeps min_distance from the target: far enough to stay out of the cube and the
+// sphere, which lie up to about 2 units from it.
 inline lit::OrbitCamera camera() {
-    return {.target = {0.0f, 0.4f, 0.0f}, .yaw = 0.35f, .pitch = 0.55f, .distance = 8.5f};
+    return {.target = {0.0f, 0.4f, 0.0f},
+            .yaw = 0.35f,
+            .pitch = 0.55f,
+            .distance = 8.5f,
+            .min_distance = 2.2f};
 }
 
 inline constexpr float kFloorHalf = 3.0f;

@@ -166,6 +166,19 @@ std::vector<std::string> bias(int pcf, float constant, float slope) {
 
 } // namespace
 
+// However a learner orbits, pans and zooms, the eye stays min_distance from the target (the
+// camera's own test): that sphere holds the cube and the sphere, with the near plane to spare.
+TEST(ShadowMapping, TheCamerasKeepOutSphereHoldsTheObjects) {
+    const OrbitCamera camera = shadows::camera();
+    const std::vector<shadows::Object> objects = shadows::objects();
+    for (size_t i = 1; i < objects.size(); ++i) // not the floor, which the eye can go under
+        for (const Vertex& v : objects[i].mesh.vertices) {
+            const glm::vec3 p = glm::vec3(objects[i].model * glm::vec4(v.position, 1.0f));
+            EXPECT_LE(glm::length(p - camera.target) + camera.near_plane, camera.min_distance)
+                << "object " << i;
+        }
+}
+
 TEST(ShadowMapping, DefaultFrameAndHelp) {
     check("default", {}, shadows::light());
     expect_parameters(LIT_SAMPLE_ID,
