@@ -38,7 +38,8 @@ public:
         lit::add_switch(params, 'N', "normal_map", use_normal_,
                         "light with the normal map (off: the geometric normal)");
         lit::add_switch(params, 'S', "specular_map", use_specular_,
-                        "scale the specular term by 1 - roughness per texel (off: the factor)");
+                        "scale the specular term by 1 - roughness per texel (off: by 1 - the "
+                        "roughness factor alone, which on the bundled box is 1: no highlight)");
         lit::add_switch(params, 'O', "occlusion_map", use_occlusion_,
                         "scale the ambient term by the occlusion map (off: no occlusion)");
         lit::add_switch(params, '1', "ambient_term", terms_.ambient, "the ambient term on or off");
