@@ -897,8 +897,17 @@ void serve_batch(const Options& o, const SampleInfo& info, Context& ctx, Instanc
         initial_values.push_back(p.name + "=" + Params::format(p));
     std::optional<Offscreen> offscreen;
     bool rendered = false;
+    // A reason quotes what was wrong, which can be a line of any length: its start says enough.
     auto reply_error = [](const std::string& reason) {
-        std::printf("error: %s\n", reason.c_str());
+        constexpr size_t kLongest = 400;
+        size_t cut = std::min(reason.size(), kLongest);
+        while (cut > 0 && cut < reason.size() && (reason[cut] & 0xC0) == 0x80)
+            --cut; // not inside a UTF-8 sequence
+        if (cut < reason.size())
+            std::printf("error: %s... (%zu more bytes)\n", reason.substr(0, cut).c_str(),
+                        reason.size() - cut);
+        else
+            std::printf("error: %s\n", reason.c_str());
         std::fflush(stdout);
     };
 

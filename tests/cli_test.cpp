@@ -382,19 +382,21 @@ TEST(Batch, EachRequestIsTheFrameOfItsOwnCommandLine) {
 TEST(Batch, BadRequestIsAnsweredAndTheNextOneRenders) {
     const fs::path dir = fresh_dir("batch-bad");
     const std::string good = (dir / "good.ppm").string();
-    const RunResult r = run_batch(dir, {{"--output", (dir / "a.ppm").string(), "--set", "bogus=1"},
-                                        {"--size", "64x48"},
-                                        {"--output", (dir / "b.ppm").string(), "--stats"},
-                                        {"--output", "/nonexistent-dir/c.ppm"},
-                                        {"--output", (dir / std::string("d\0.ppm", 6)).string()},
-                                        // Windows line ends, the blank line too
-                                        {"--output\r", good + "\r", "--size\r", "64x48\r", "\r"}});
+    const RunResult r = run_batch(
+        dir, {{"--output", (dir / "a.ppm").string(), "--set", "bogus=1"},
+              {"--size", "64x48"},
+              {"--output", (dir / "b.ppm").string(), "--stats"},
+              {"--output", "/nonexistent-dir/c.ppm"},
+              {"--output", (dir / std::string("d\0.ppm", 6)).string()},
+              {"--output", (dir / "e.ppm").string(), "--set", "color=" + std::string(100000, '9')},
+              // Windows line ends, the blank line too
+              {"--output\r", good + "\r", "--size\r", "64x48\r", "\r"}});
     EXPECT_EQ(r.exit_code, 0) << r.command << "\n" << r.err;
     std::istringstream replies(r.out);
     std::vector<std::string> lines;
     for (std::string line; std::getline(replies, line);)
         lines.push_back(line);
-    ASSERT_EQ(lines.size(), 6u) << r.out;
+    ASSERT_EQ(lines.size(), 7u) << r.out.substr(0, 2000);
     EXPECT_EQ(lines[0].rfind("error: ", 0), 0u) << lines[0];
     EXPECT_NE(lines[0].find("bogus"), std::string::npos) << lines[0];
     for (int i : {1, 2})
@@ -402,9 +404,14 @@ TEST(Batch, BadRequestIsAnsweredAndTheNextOneRenders) {
             << lines[size_t(i)];
     EXPECT_NE(lines[3].find("/nonexistent-dir"), std::string::npos) << lines[3];
     EXPECT_EQ(lines[4], "error: a request line holds a NUL byte");
-    EXPECT_EQ(lines[5], "done " + good + " validation_messages=0");
+    // A reason quoting a 100 kB value is cut short, saying so.
+    EXPECT_EQ(lines[5].rfind("error: --set color=999", 0), 0u) << lines[5].substr(0, 100);
+    EXPECT_LT(lines[5].size(), 500u);
+    EXPECT_NE(lines[5].find(" more bytes)"), std::string::npos) << lines[5].substr(0, 500);
+    EXPECT_EQ(lines[6], "done " + good + " validation_messages=0");
     EXPECT_TRUE(fs::exists(good));
-    EXPECT_FALSE(fs::exists(dir / "a.ppm") || fs::exists(dir / "b.ppm") || fs::exists(dir / "d"));
+    EXPECT_FALSE(fs::exists(dir / "a.ppm") || fs::exists(dir / "b.ppm") || fs::exists(dir / "d") ||
+                 fs::exists(dir / "e.ppm"));
 }
 
 TEST(Batch, TakesNoOptionsOfAWholeRun) {
