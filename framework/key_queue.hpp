@@ -1,4 +1,4 @@
-// The overlay's keyboard, a frame at a time.
+// The overlay's keyboard and mouse buttons, a frame at a time.
 //
 // Dear ImGui 1.86's GLFW backend records only whether each key is down, and Dear ImGui reads that
 // once a frame, typed characters before keys: a key pressed and released within one
@@ -6,7 +6,8 @@
 // come out as "4". So key and character events go on in order, a frame at a time: a frame's
 // events end with its first key press (the keys and modifiers down then are the ones it sees),
 // and each key changes once a frame at most (a release once a frame has seen the key down, a
-// press again once one has seen it up).
+// press again once one has seen it up). Mouse buttons queue with the keys, as keys of their own:
+// a click after typing ends the typed edit only once the typing has gone in.
 #pragma once
 
 #include <bitset>
@@ -20,6 +21,8 @@ namespace lit {
 struct KeyEvent {
     // GLFW's actions, and one of ours: a typed character, `key` its code point.
     enum Action { Release = 0, Press = 1, Repeat = 2, Character = -1 };
+    // Mouse button b is key kButton0 + b (GLFW's key codes end at 348).
+    static constexpr int kButton0 = 400, kButtons = 8;
     GLFWwindow* window = nullptr;
     int key = 0, scancode = 0, action = Press, mods = 0;
 };

@@ -70,16 +70,26 @@ UniqueDescriptorPool make_pool(VkDevice device) {
 }
 
 static_assert(KeyEvent::Release == GLFW_RELEASE && KeyEvent::Press == GLFW_PRESS &&
-              KeyEvent::Repeat == GLFW_REPEAT && GLFW_KEY_LAST < 512);
+              KeyEvent::Repeat == GLFW_REPEAT && GLFW_KEY_LAST < KeyEvent::kButton0 &&
+              KeyEvent::kButton0 + KeyEvent::kButtons <= 512 &&
+              GLFW_MOUSE_BUTTON_LAST < KeyEvent::kButtons &&
+              ImGuiMouseButton_COUNT <= KeyEvent::kButtons);
 
 // The window's own keys come out of the overlay's queue too, and go on once the frame that saw
 // them is built, unless the panel took them: a Tab moves the typing to the next field, which
 // becomes active in a later frame than the Tab's, and the key typed next is that field's.
 Overlay::KeyListener g_listener = nullptr;
 std::vector<KeyEvent> g_seen; // presses and repeats the next frame sees
+// The mouse buttons as the queue has delivered them: Dear ImGui reads them once a frame, in
+// place of the backend's, which are the buttons' state now.
+bool g_buttons[KeyEvent::kButtons] = {};
 KeyQueue g_keys([](const KeyEvent& e) {
     if (e.action == KeyEvent::Character)
         return ImGui_ImplGlfw_CharCallback(e.window, unsigned(e.key));
+    if (e.key >= KeyEvent::kButton0) {
+        g_buttons[e.key - KeyEvent::kButton0] = e.action == KeyEvent::Press;
+        return;
+    }
     ImGui_ImplGlfw_KeyCallback(e.window, e.key, e.scancode, e.action, e.mods);
     if (e.action != KeyEvent::Release)
         g_seen.push_back(e);
@@ -168,6 +178,8 @@ bool Overlay::popup_open() const {
 Overlay::Requests Overlay::build(float frame_ms) {
     ImGui_ImplVulkan_NewFrame();
     ImGui_ImplGlfw_NewFrame();
+    for (int b = 0; b < ImGuiMouseButton_COUNT; ++b)
+        ImGui::GetIO().MouseDown[b] = g_buttons[b];
     // Draw to the swapchain's size exactly: during a resize the window (which the GLFW backend
     // reads) can already be larger than the images this frame draws into.
     ImGuiIO& io = ImGui::GetIO();
@@ -175,7 +187,7 @@ Overlay::Requests Overlay::build(float frame_ms) {
         io.DisplayFramebufferScale = {float(extent_.width) / io.DisplaySize.x,
                                       float(extent_.height) / io.DisplaySize.y};
     ImGui::NewFrame();
-    if (std::exchange(close_popups_, false))
+    if (std::exchange(close_popups_, false) && !GImGui->OpenPopupStack.empty())
         ImGui::ClosePopupToLevel(0, true);
     shown_.clear();
     set_line_shown_.clear();
@@ -188,10 +200,20 @@ Overlay::Requests Overlay::build(float frame_ms) {
     if (!ImGui::IsAnyItemActive())
         report_edits();
     ImGui::Render();
-    const bool panel_took = ImGui::GetIO().WantCaptureKeyboard || ImGui::IsAnyItemActive();
+    // An active widget took the frame's keys unless the mouse made it active (a click on a
+    // slider as a key went down); the keyboard can, in the frame after a Tab.
+    const bool panel_took =
+        ImGui::GetIO().WantCaptureKeyboard ||
+        (ImGui::IsAnyItemActive() && GImGui->ActiveIdSource != ImGuiInputSource_Mouse);
+    const std::vector<std::string> before_keys = params_.values();
     for (const KeyEvent& e : std::exchange(g_seen, {}))
         if (g_listener && !panel_took)
             g_listener(e.window, e.key, e.action == KeyEvent::Repeat, e.mods);
+    // What the keys changed they have printed: an edit under way does not print it again.
+    const std::vector<std::string> after_keys = params_.values();
+    for (size_t i = 0; i < after_keys.size() && i < before_edit_.size(); ++i)
+        if (after_keys[i] != before_keys[i])
+            before_edit_[i] = after_keys[i];
     g_keys.frame_built();
     return requests;
 }
@@ -397,7 +419,8 @@ std::string Overlay::set_line() const {
 }
 
 void Overlay::mouse_button(GLFWwindow* window, int button, int action, int mods) {
-    ImGui_ImplGlfw_MouseButtonCallback(window, button, action, mods);
+    if (button >= 0 && button < KeyEvent::kButtons)
+        g_keys.add({window, KeyEvent::kButton0 + button, 0, action, mods});
 }
 
 void Overlay::scroll(GLFWwindow* window, double dx, double dy) {

@@ -693,6 +693,20 @@ TEST(Overlay, QuickTapsInATypedInFieldAllCount) {
     EXPECT_EQ(r.out.find("running after Escape"), std::string::npos) << r.out;
 }
 
+// A click right after typing (here on the scene) ends the edit once the typing has gone in: the
+// value typed is the one printed, and its digits are the field's, not the window's keys (3
+// toggles 09's specular term).
+TEST(Overlay, AClickRightAfterTypingEndsTheEditWithWhatWasTyped) {
+    REQUIRE_XVFB();
+    if (!have_xdotool())
+        GTEST_SKIP() << "xdotool is not installed";
+    const RunResult r = run_window("09_specular", {"--size", "480x360"}, {},
+                                   "play:ctrl-click 120,159;keys-click 420,300 ctrl+a 1 3 5");
+    expect_clean_exit(r);
+    EXPECT_NE(r.out.find("\nshininess=135\n"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("specular_term="), std::string::npos) << r.out;
+}
+
 // Tab moves the typing to the next field, and the keys after it go there, none to the window:
 // in 10, a 1 typed into the green or the blue field would otherwise toggle the ambient term in
 // the frame between two fields. Ctrl+A over the scene is no window key either (A would toggle the

@@ -13,7 +13,8 @@
 # is two seconds later, then Escape again, and "running after a second Escape" likewise),
 # play:STEPS (once the title shows a frame time, the steps, separated by ';': click X,Y,
 # ctrl-click X,Y (which opens a slider for typing), keys KEY... (xdotool's key names, tapped as
-# fast typing does, 12 ms apart); a second later Escape, and "running after Escape" as above),
+# fast typing does, 12 ms apart), keys-click X,Y KEY... (the keys back to back, then at once a click); a
+# second later Escape, and "running after Escape" as above),
 # hide:SECONDS (once the title shows a frame time, a second later the window unmapped, as
 # another client may, for SECONDS, then mapped again; the sample is to exit by itself),
 # resize-drawn:W,H (once the title shows a frame time, a second later the window resized from
@@ -96,6 +97,12 @@ play:*)
         keys)
             # shellcheck disable=SC2086 # one argument per key
             xdotool key --window "$window" $args
+            ;;
+        keys-click)
+            at=${args%% *}
+            # shellcheck disable=SC2086
+            xdotool key --delay 0 --window "$window" ${args#* }
+            xdotool mousemove --window "$window" "${at%,*}" "${at#*,}" click 1
             ;;
         *) echo "x_driver.sh: unknown play step '$verb'" >&2 ;;
         esac
