@@ -152,8 +152,9 @@ const char* kUsage = R"(Options:
                       process start (as the kernel records it, to 1/100 s) to the first
                       frame finished, first_frame_ms is that frame alone (where lavapipe
                       compiles shaders), first_frame_at when it finished (CLOCK_BOOTTIME,
-                      seconds: a launcher's own clock measures start-up to the microsecond)
-  --duration SECONDS  how long --benchmark measures (default 5; 0.1..3600)
+                      seconds: a launcher's own clock measures start-up to the microsecond);
+                      in a window, time hidden is not counted, and a resize starts over
+  --duration SECONDS  how long --benchmark measures, in drawn frames (default 5; 0.1..3600)
   --batch             render headless frames on request, for tests and tools that render many
                       variants with one device: requests come on standard input, one option
                       or value per line, a blank line ending each; a request takes --output
@@ -167,14 +168,14 @@ Exit status: 0 success (also when the window is closed, Esc is pressed, or on SI
 SIGTERM or SIGHUP), 1 runtime failure, 2 bad command line, 3 validation messages.
 )";
 
-const char* kCameraKeys = R"(  left drag           orbit the camera around its target
+const char* kCameraKeys = R"(  left drag           orbit the camera around the point it looks at
   right or shift drag pan
   scroll              zoom
   R                   reset the camera
 )";
 const char* kWindowKeys = R"(  H or F1             hide or show the parameter overlay
   F12                 save the frame as shown, overlay included, to ./<sample>-<k>.png
-  Esc                 quit
+  Esc                 quit (with a colour picker open: close it)
 )";
 
 // The --help section on the window's own controls.

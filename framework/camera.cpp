@@ -5,9 +5,31 @@
 
 namespace lit {
 
+// From the point looked at towards the eye.
+glm::vec3 OrbitCamera::direction() const {
+    return {std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw)};
+}
+
+// Panned, the camera looks past the target, and the eye at `distance` could be inside what the
+// sample shows. The eye is looked_at() + d * direction(); where that is within min_distance of
+// the target, it stands where the ray meets that sphere instead, on the nearer side. `distance`
+// itself is left as the user made it, so an orbit that swings past the object and back, or a
+// zoom out and in, returns the eye to where it was.
+float OrbitCamera::eye_distance() const {
+    // |panned + d direction|^2 = min_distance^2: d^2 + 2 b d + c = 0.
+    const float b = glm::dot(panned, direction()),
+                c = glm::dot(panned, panned) - min_distance * min_distance;
+    const float disc = b * b - c;
+    if (disc <= 0)
+        return distance; // the ray misses the sphere
+    const float enters = -b - std::sqrt(disc), leaves = -b + std::sqrt(disc);
+    if (distance <= enters || distance >= leaves)
+        return distance;
+    return enters > 0 && distance - enters < leaves - distance ? enters : leaves;
+}
+
 glm::vec3 OrbitCamera::eye() const {
-    return looked_at() + distance * glm::vec3(std::cos(pitch) * std::sin(yaw), std::sin(pitch),
-                                              std::cos(pitch) * std::cos(yaw));
+    return looked_at() + eye_distance() * direction();
 }
 
 glm::mat4 OrbitCamera::view() const {
@@ -22,36 +44,17 @@ void OrbitCamera::orbit(float d_yaw, float d_pitch) {
     yaw += d_yaw;
     // Stop short of the poles, where lookAt's up vector would be parallel to the view.
     pitch = std::clamp(pitch + d_pitch, -1.55f, 1.55f);
-    keep_out();
 }
 
 void OrbitCamera::zoom(float factor) {
     distance = std::clamp(distance * factor, min_distance, max_distance);
-    keep_out();
 }
 
 void OrbitCamera::pan(float dx, float dy) {
-    glm::vec3 forward = glm::normalize(looked_at() - eye());
-    glm::vec3 right = glm::normalize(glm::cross(forward, {0, 1, 0}));
-    glm::vec3 up = glm::cross(right, forward);
-    panned += distance * (dx * right + dy * up);
-    keep_out();
-}
-
-// Panned, the camera looks past the target, and an orbit or a zoom can take the eye into what
-// the sample shows. The eye is looked_at() + d * back; where that is within min_distance of the
-// target, d grows to where the ray leaves that sphere.
-void OrbitCamera::keep_out() {
-    const glm::vec3 back = (eye() - looked_at()) / distance;
-    // |panned + d back|^2 = min_distance^2: d^2 + 2 b d + c = 0.
-    const float b = glm::dot(panned, back),
-                c = glm::dot(panned, panned) - min_distance * min_distance;
-    const float disc = b * b - c;
-    if (disc <= 0)
-        return; // the ray misses the sphere
-    const float leaves = -b + std::sqrt(disc), enters = -b - std::sqrt(disc);
-    if (distance > enters && distance < leaves)
-        distance = leaves;
+    const glm::vec3 forward = -direction();
+    const glm::vec3 right = glm::normalize(glm::cross(forward, {0, 1, 0}));
+    const glm::vec3 up = glm::cross(right, forward);
+    panned += eye_distance() * (dx * right + dy * up);
 }
 
 } // namespace lit

@@ -28,10 +28,11 @@ struct OrbitCamera {
 
     void orbit(float d_yaw, float d_pitch);
     void zoom(float factor);
-    void pan(float dx, float dy); // in units of the distance to the target
+    void pan(float dx, float dy); // in units of the eye's distance to the point looked at
 
 private:
-    void keep_out();
+    glm::vec3 direction() const;
+    float eye_distance() const;
 };
 
 } // namespace lit

@@ -113,8 +113,9 @@ TEST(Params, LightKeysStayInTheParametersRange) {
 
 // However the camera is panned, orbited and zoomed, the eye stays min_distance or more from the
 // target, outside the object: panning moves the point looked at, and an orbit or a zoom around
-// that point would otherwise pass through the object. Each trial pans by up to a unit and a
-// half, so the point looked at stays near the object, then orbits and zooms all the way in.
+// that point would otherwise pass through the object. Each trial pans by up to 1.6 units
+// along each of two axes, so the point looked at stays near the object, then orbits and
+// zooms all the way in.
 TEST(Camera, NoPanOrbitOrZoomTakesTheEyeInsideTheObject) {
     std::mt19937 random(7);
     std::uniform_real_distribution<float> step(-1.0f, 1.0f);
@@ -131,6 +132,27 @@ TEST(Camera, NoPanOrbitOrZoomTakesTheEyeInsideTheObject) {
             ASSERT_GE(from_target, camera.min_distance * 0.9999f)
                 << "trial " << trial << ", step " << i;
         }
+    }
+}
+
+// Kept out of the object, the eye comes back: an orbit that swings it past the object and back,
+// or a zoom out and in again, returns it to where it was (the distance asked for is kept, not
+// the one the object pushed it to).
+TEST(Camera, AnOrbitOrAZoomUndoneReturnsTheEye) {
+    std::mt19937 random(11);
+    std::uniform_real_distribution<float> step(-1.0f, 1.0f);
+    for (int trial = 0; trial < 300; ++trial) {
+        OrbitCamera camera{.target = {0.3f, -0.2f, 0.1f}, .distance = 4.0f};
+        camera.pan(0.4f * step(random), 0.4f * step(random));
+        camera.zoom(0.01f); // all the way in
+        const glm::vec3 before = camera.eye();
+        const float yaw = 3.0f * step(random), pitch = 0.6f * step(random);
+        camera.orbit(yaw, pitch);
+        camera.orbit(-yaw, -pitch);
+        ASSERT_LT(glm::length(camera.eye() - before), 1e-4f) << "trial " << trial << ": orbit";
+        camera.zoom(1.25f);
+        camera.zoom(0.8f);
+        ASSERT_LT(glm::length(camera.eye() - before), 1e-4f) << "trial " << trial << ": zoom";
     }
 }
 

@@ -561,6 +561,8 @@ TEST(Benchmark, InAWindowCountsNoHiddenTime) {
     const std::optional<BenchmarkSummary> s = benchmark_summary(r, "160x120");
     ASSERT_TRUE(s) << r.out;
     ASSERT_GT(s->frames, 0u) << r.out;
+    ASSERT_NE(r.out.find("mapped again while running"), std::string::npos)
+        << "the run ended before the window was shown again: " << r.out;
     EXPECT_LT(s->max_ms, 1500.0) << "the hidden time counted as a frame's: " << r.out;
 }
 
@@ -888,7 +890,8 @@ TEST(Overlay, StartsFoldedOverColumns) {
     const std::optional<PanelRect> title = panel_rect(r.out);
     ASSERT_TRUE(title) << r.out;
     EXPECT_LT(title->h, 30.0f) << "a title bar alone: " << r.out;
-    EXPECT_FALSE(has_line(folded, "ui param shininess slider 32")) << r.out;
+    for (const std::string& line : folded)
+        EXPECT_NE(line.rfind("ui param ", 0), 0u) << "no widget shows while folded: " << r.out;
     EXPECT_TRUE(has_line(unfolded, "ui param shininess slider 64")) << r.out;
 }
 

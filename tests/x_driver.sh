@@ -16,7 +16,8 @@
 # fast typing does, 12 ms apart), keys-click X,Y KEY... (the keys back to back, then at once a click); a
 # second later Escape, and "running after Escape" as above),
 # hide:SECONDS (once the title shows a frame time, a second later the window unmapped, as
-# another client may, for SECONDS, then mapped again; the sample is to exit by itself),
+# another client may, for SECONDS, then mapped again, and "mapped again while running" if the
+# sample still runs; it is to exit by itself),
 # resize-drawn:W,H (once the title shows a frame time, a second later the window resized from
 # outside, and two seconds after that Escape) or xdotool:COMMAND (xdotool COMMAND WINDOW, e.g.
 # xdotool:windowclose, another client destroying the window). The sample is killed after 60 s,
@@ -118,6 +119,7 @@ hide:*)
     xdotool windowunmap "$window"
     sleep "${action#hide:}"
     xdotool windowmap "$window" 2>/dev/null
+    kill -0 "$pid" 2>/dev/null && echo "mapped again while running"
     ;;
 resize-drawn:*)
     size=${action#resize-drawn:}

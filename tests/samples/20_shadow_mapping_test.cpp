@@ -167,7 +167,8 @@ std::vector<std::string> bias(int pcf, float constant, float slope) {
 } // namespace
 
 // However a learner orbits, pans and zooms, the eye stays min_distance from the target (the
-// camera's own test): that sphere holds the cube and the sphere, with the near plane to spare.
+// camera's own test): that sphere holds the cube and the sphere, and the eye stays the near
+// plane's distance from them.
 TEST(ShadowMapping, TheCamerasKeepOutSphereHoldsTheObjects) {
     const OrbitCamera camera = shadows::camera();
     const std::vector<shadows::Object> objects = shadows::objects();
