@@ -251,8 +251,11 @@ void Overlay::panel(float frame_ms, Requests& requests) {
         ImGui::TextDisabled("H or F1 hides this panel");
         if (!params_.all().empty()) {
             ImGui::Separator();
+            any_hovered_ = false;
             for (const Param& p : params_.all())
                 widget(p);
+            if (!any_hovered_)
+                hovered_.clear();
         }
         // The keys are in the terminal too: folded away, they leave the scene more room.
         if (!params_.key_bindings().empty() && ImGui::CollapsingHeader("Keys")) {
@@ -345,10 +348,20 @@ void Overlay::widget(const Param& p) {
         v = glm::clamp(v, p.min, p.max);
         break;
     }
-    // After a moment's hover, as a tooltip is (at once, it covered the next row as the pointer
-    // went by).
-    if (!p.help.empty() && ImGui::IsItemHovered() && GImGui->HoveredIdTimer > 0.5f)
-        ImGui::SetTooltip("%s", p.help.c_str());
+    // After half a second's hover over the widget or its label (at once, it covered the next
+    // row as the pointer went by), wrapped to the panel's width.
+    if (!p.help.empty() && ImGui::IsItemHovered()) {
+        if (hovered_ != p.name)
+            hovered_ = p.name, hovered_since_ = ImGui::GetTime();
+        any_hovered_ = true;
+        if (ImGui::GetTime() - hovered_since_ > 0.5) {
+            ImGui::BeginTooltip();
+            ImGui::PushTextWrapPos(ImGui::GetFontSize() * 24);
+            ImGui::TextUnformatted(p.help.c_str());
+            ImGui::PopTextWrapPos();
+            ImGui::EndTooltip();
+        }
+    }
     shown_.push_back({p.name, kind, shown});
 
     // One path for every edit, the mouse's and a test's injected one: the value as text,

@@ -126,6 +126,9 @@ private:
     float display_[2] = {}; // the window's size then
     std::string error_;     // the last refused edit
     bool close_popups_ = false;
+    std::string hovered_; // the parameter whose widget the pointer is over, since hovered_since_
+    double hovered_since_ = 0;
+    bool any_hovered_ = false;
     bool edited_ = false;                  // a widget changed a parameter since before_edit_
     std::vector<std::string> before_edit_; // the values when no widget was last active
     std::string set_line_shown_;
