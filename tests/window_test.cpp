@@ -195,6 +195,11 @@ bool has_line(const std::vector<std::string>& lines, const std::string& line) {
 #define REQUIRE_XVFB()                                                                             \
     if (!XServer::running())                                                                       \
     GTEST_SKIP() << "no X server: Xvfb is not installed or did not start"
+// For the tests that act on the window from outside (x_driver.sh) with xdotool.
+#define REQUIRE_XVFB_AND_XDOTOOL()                                                                 \
+    REQUIRE_XVFB();                                                                                \
+    if (!have_xdotool())                                                                           \
+    GTEST_SKIP() << "xdotool is not installed"
 
 class Window : public ::testing::TestWithParam<std::string> {};
 
@@ -550,9 +555,7 @@ std::optional<BenchmarkSummary> benchmark_summary(const RunResult& r, const std:
 // Time the window spends hidden is no frame's: counted, the 3 s hidden here would be the
 // longest frame time.
 TEST(Benchmark, InAWindowCountsNoHiddenTime) {
-    REQUIRE_XVFB();
-    if (!have_xdotool())
-        GTEST_SKIP() << "xdotool is not installed";
+    REQUIRE_XVFB_AND_XDOTOOL();
     const RunResult r = run_window(kSample,
                                    {"--no-ui", "--present-mode", "immediate", "--size", "160x120",
                                     "--benchmark", "--duration", "2"},
@@ -569,9 +572,7 @@ TEST(Benchmark, InAWindowCountsNoHiddenTime) {
 // A window resized mid-run starts the measurement over at its new size, saying so: one summary
 // of frames of two sizes would measure neither, and it names one size.
 TEST(Benchmark, InAWindowStartsOverAtAResize) {
-    REQUIRE_XVFB();
-    if (!have_xdotool())
-        GTEST_SKIP() << "xdotool is not installed";
+    REQUIRE_XVFB_AND_XDOTOOL();
     const RunResult r = run_window(kSample,
                                    {"--no-ui", "--present-mode", "immediate", "--size", "160x120",
                                     "--benchmark", "--duration", "30"},
@@ -592,9 +593,7 @@ TEST(Benchmark, InAWindowStartsOverAtAResize) {
 class Exit : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Exit, IsCleanWithStatusZero) {
-    REQUIRE_XVFB();
-    if (!have_xdotool())
-        GTEST_SKIP() << "xdotool is not installed";
+    REQUIRE_XVFB_AND_XDOTOOL();
     std::string action = GetParam();
     if (action == "close")
         action += std::string(":") + LIT_XCLOSE;
@@ -620,9 +619,7 @@ INSTANTIATE_TEST_SUITE_P(Window, Exit,
 class Lost : public ::testing::TestWithParam<std::pair<const char*, const char*>> {};
 
 TEST_P(Lost, IsOneLineAndStatusOne) {
-    REQUIRE_XVFB();
-    if (!have_xdotool())
-        GTEST_SKIP() << "xdotool is not installed";
+    REQUIRE_XVFB_AND_XDOTOOL();
     const auto [command, problem] = GetParam();
     const RunResult r =
         run_window(kSample, {"--size", "160x120"}, {}, std::string("xdotool:") + command);
@@ -652,9 +649,7 @@ TEST(Streams, StandardOutputThatFailsFailsTheRun) {
 // Held down for longer than the X server waits before it repeats a key, a toggle acts once and a
 // key that moves the light moves it again and again.
 TEST(Keys, OnlyMovesRepeatWhenHeld) {
-    REQUIRE_XVFB();
-    if (!have_xdotool())
-        GTEST_SKIP() << "xdotool is not installed";
+    REQUIRE_XVFB_AND_XDOTOOL();
     const RunResult r = run_window("06_diffuse", {"--size", "160x120"}, {}, "hold:2,Left");
     expect_clean_exit(r);
     size_t toggles = 0, moves = 0;
@@ -669,9 +664,7 @@ TEST(Keys, OnlyMovesRepeatWhenHeld) {
 // Esc while the overlay's colour picker is open is the picker's, which it closes; the next Esc
 // is the window's and quits. (01's colour swatch is at 216,84 of its panel.)
 TEST(Overlay, EscapeWithAPopupOpenClosesThePopup) {
-    REQUIRE_XVFB();
-    if (!have_xdotool())
-        GTEST_SKIP() << "xdotool is not installed";
+    REQUIRE_XVFB_AND_XDOTOOL();
     const RunResult r = run_window(kSample, {"--size", "400x300"}, {}, "escape-after-click:216,84");
     expect_clean_exit(r);
     EXPECT_NE(r.out.find("running after Escape"), std::string::npos) << r.out;
@@ -683,9 +676,7 @@ TEST(Overlay, EscapeWithAPopupOpenClosesThePopup) {
 // "4 5", Left twice and Delete leave 5, and Enter ends the edit, which prints the value as a key's
 // does. (09's shininess slider is at 120,159 of its panel.)
 TEST(Overlay, QuickTapsInATypedInFieldAllCount) {
-    REQUIRE_XVFB();
-    if (!have_xdotool())
-        GTEST_SKIP() << "xdotool is not installed";
+    REQUIRE_XVFB_AND_XDOTOOL();
     const RunResult r = run_window(
         "09_specular", {"--size", "480x360"}, {},
         "play:ctrl-click 120,159;keys 1 2 3 BackSpace BackSpace End ctrl+a 4 5 Left Left Delete "
@@ -699,9 +690,7 @@ TEST(Overlay, QuickTapsInATypedInFieldAllCount) {
 // value typed is the one printed, and its digits are the field's, not the window's keys (3
 // toggles 09's specular term).
 TEST(Overlay, AClickRightAfterTypingEndsTheEditWithWhatWasTyped) {
-    REQUIRE_XVFB();
-    if (!have_xdotool())
-        GTEST_SKIP() << "xdotool is not installed";
+    REQUIRE_XVFB_AND_XDOTOOL();
     const RunResult r = run_window("09_specular", {"--size", "480x360"}, {},
                                    "play:ctrl-click 120,159;keys-click 420,300 ctrl+a 1 3 5");
     expect_clean_exit(r);
@@ -714,9 +703,7 @@ TEST(Overlay, AClickRightAfterTypingEndsTheEditWithWhatWasTyped) {
 // the frame between two fields. Ctrl+A over the scene is no window key either (A would toggle the
 // attenuation). (10's red field of light_ambient is at 47,107.)
 TEST(Overlay, KeysAfterATabGoToTheNextField) {
-    REQUIRE_XVFB();
-    if (!have_xdotool())
-        GTEST_SKIP() << "xdotool is not installed";
+    REQUIRE_XVFB_AND_XDOTOOL();
     const RunResult r =
         run_window("10_full_lighting", {}, {},
                    "play:ctrl-click 47,107;keys ctrl+a 0 period 4 Tab 1 Tab 1 Return;keys ctrl+a");
@@ -730,9 +717,7 @@ TEST(Overlay, KeysAfterATabGoToTheNextField) {
 // whose value is printed, then the key's. (In 10 at 800x600, Keys unfolds at 40,453; the x field
 // of light_position is at 50,84, and the Right button at 38,498.)
 TEST(Overlay, AKeyButtonAfterATypedValuePrintsBoth) {
-    REQUIRE_XVFB();
-    if (!have_xdotool())
-        GTEST_SKIP() << "xdotool is not installed";
+    REQUIRE_XVFB_AND_XDOTOOL();
     const RunResult r = run_window("10_full_lighting", {}, {},
                                    "play:click 40,453;ctrl-click 50,84;keys ctrl+a 5;click 38,498");
     expect_clean_exit(r);
@@ -744,9 +729,7 @@ TEST(Overlay, AKeyButtonAfterATypedValuePrintsBoth) {
 // A colour component typed out of range is clamped, as a slider's value is: 2 typed into the red
 // field makes red 1. (01's red field is at 40,84 of its panel.)
 TEST(Overlay, ATypedColourOutOfRangeIsClamped) {
-    REQUIRE_XVFB();
-    if (!have_xdotool())
-        GTEST_SKIP() << "xdotool is not installed";
+    REQUIRE_XVFB_AND_XDOTOOL();
     const RunResult r = run_window(kSample, {"--size", "400x300", "--set", "color=0.5,0.5,0.5"}, {},
                                    "play:ctrl-click 40,84;keys 2 Return");
     expect_clean_exit(r);
@@ -797,9 +780,7 @@ TEST(Camera, ZoomingInStopsOutsideTheObject) {
 // tests' driver) cannot have a swapchain: it is made smaller, with a warning, and the run goes
 // on at the largest size (F12 after the resize saves a frame that wide).
 TEST(WindowResize, LargerThanTheDevicesLargestImageIsMadeSmaller) {
-    REQUIRE_XVFB();
-    if (!have_xdotool())
-        GTEST_SKIP() << "xdotool is not installed";
+    REQUIRE_XVFB_AND_XDOTOOL();
     const fs::path dir = fresh_dir("too-large");
     const RunResult r =
         run_window("09_specular", {"--no-ui", "--size", "160x120"}, dir, "resize:16385,120");
