@@ -153,7 +153,8 @@ const char* kUsage = R"(Options:
                       frame finished, first_frame_ms is that frame alone (where lavapipe
                       compiles shaders), first_frame_at when it finished (CLOCK_BOOTTIME,
                       seconds: a launcher's own clock measures start-up to the microsecond);
-                      in a window, time hidden is not counted, and a resize starts over
+                      in a window, time hidden is not counted (it waits to be shown
+                      again, saying so), and a resize starts over
   --duration SECONDS  how long --benchmark measures, in drawn frames (default 5; 0.1..3600)
   --batch             render headless frames on request, for tests and tools that render many
                       variants with one device: requests come on standard input, one option
@@ -1291,6 +1292,7 @@ void show_window(const Options& o, const SampleInfo& info, SampleFactory make, W
     Image depth;
     bool ready = false; // the swapchain, depth buffer and overlay targets match the window
     bool said_too_large = false;
+    bool said_hidden = false; // this hiding, during a benchmark
     auto rebuild = [&]() {
         check(vkDeviceWaitIdle(ctx.device()), "vkDeviceWaitIdle");
         const VkExtent2D size = window.framebuffer_size();
@@ -1348,6 +1350,13 @@ void show_window(const Options& o, const SampleInfo& info, SampleFactory make, W
             bench->pause();
         // Minimised or hidden: nothing to draw into, or nothing anyone would see.
         if (!window.drawable() || (!ready && !(ready = rebuild()))) {
+            // A benchmark waits for the window to come back, however long: a user watching it
+            // hidden is told why it does not end.
+            if (bench && !window.drawable() && !std::exchange(said_hidden, true))
+                std::fprintf(stderr,
+                             "%s: warning: the window is hidden: the benchmark waits until it "
+                             "is shown again\n",
+                             info.id);
             ready = false;
             ++host.undrawable;
             timer.pause();
@@ -1355,6 +1364,7 @@ void show_window(const Options& o, const SampleInfo& info, SampleFactory make, W
             continue;
         }
 
+        said_hidden = false;
         const uint32_t slot_index = uint32_t(loop.frames() % kFramesInFlight);
         if (loop.frames() == 0)
             first_began = Benchmark::Clock::now();

@@ -172,10 +172,15 @@ TEST(CommandLine, HeadlessBenchmarkPrintsOneConsistentSummary) {
     const double median = std::stod(f["median_ms"]), p95 = std::stod(f["p95_ms"]);
     const double startup = std::stod(f["startup_ms"]), first = std::stod(f["first_frame_ms"]);
     ASSERT_GT(frames, 0);
-    EXPECT_NEAR(frames / fps, duration, 0.02 + 2 * p95 / 1000) << r.out;
+    // The frames counted last until the duration is reached, so past it by at most the last
+    // frame's time (fps is printed to 0.1).
+    const double measured = frames / fps, max = std::stod(f["max_ms"]);
+    const double rounding = measured * 0.05 / fps;
+    EXPECT_GE(measured, duration - rounding) << r.out;
+    EXPECT_LE(measured, duration + max / 1000 + rounding) << r.out;
     EXPECT_GT(median, 0);
     EXPECT_LE(median, p95);
-    EXPECT_LE(p95, std::stod(f["max_ms"])) << r.out;
+    EXPECT_LE(p95, max) << r.out;
     EXPECT_GT(first, 0);
     EXPECT_LT(first, startup);
     // Process start comes before `began` only by the fork; the kernel's clock counts in 10 ms.

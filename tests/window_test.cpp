@@ -517,28 +517,10 @@ TEST(RuntimeErrors, NoVulkanDriverIsNamedInAWindowToo) {
 
 // --benchmark in a window: frames back to back for the duration, then the same summary line as
 // headless, with validation clean.
-TEST(Benchmark, InAWindowPrintsTheSummaryAndExits) {
-    REQUIRE_XVFB();
-    const RunResult r = run_window(kSample, {"--no-ui", "--present-mode", "immediate", "--size",
-                                             "160x120", "--benchmark", "--duration", "0.3"});
-    expect_clean_exit(r);
-    const size_t at = r.out.find("benchmark: ");
-    ASSERT_NE(at, std::string::npos) << r.out;
-    unsigned frames = 0;
-    double fps = 0, median = 0, p95 = 0, startup = 0, first = 0;
-    EXPECT_EQ(std::sscanf(r.out.c_str() + at,
-                          "benchmark: sample=01_unlit size=160x120 frames=%u fps=%lf median_ms=%lf "
-                          "p95_ms=%lf max_ms=%*f startup_ms=%lf first_frame_ms=%lf\n",
-                          &frames, &fps, &median, &p95, &startup, &first),
-              6)
-        << r.out;
-    EXPECT_GT(frames, 0u) << r.out;
-}
-
 // The numbers of a window --benchmark's summary line, which is to name `size`.
 struct BenchmarkSummary {
     unsigned frames = 0;
-    double max_ms = 0;
+    double fps = 0, median_ms = 0, p95_ms = 0, max_ms = 0, startup_ms = 0, first_frame_ms = 0;
 };
 std::optional<BenchmarkSummary> benchmark_summary(const RunResult& r, const std::string& size) {
     const std::string start = "benchmark: sample=" + kSample + " size=" + size;
@@ -546,10 +528,24 @@ std::optional<BenchmarkSummary> benchmark_summary(const RunResult& r, const std:
     BenchmarkSummary s;
     if (at == std::string::npos ||
         std::sscanf(r.out.c_str() + at + start.size(),
-                    " frames=%u fps=%*f median_ms=%*f p95_ms=%*f max_ms=%lf", &s.frames,
-                    &s.max_ms) != 2)
+                    " frames=%u fps=%lf median_ms=%lf p95_ms=%lf max_ms=%lf startup_ms=%lf "
+                    "first_frame_ms=%lf\n",
+                    &s.frames, &s.fps, &s.median_ms, &s.p95_ms, &s.max_ms, &s.startup_ms,
+                    &s.first_frame_ms) != 7)
         return std::nullopt;
     return s;
+}
+
+// --benchmark in a window: frames back to back for the duration, then the same summary line as
+// headless, with validation clean.
+TEST(Benchmark, InAWindowPrintsTheSummaryAndExits) {
+    REQUIRE_XVFB();
+    const RunResult r = run_window(kSample, {"--no-ui", "--present-mode", "immediate", "--size",
+                                             "160x120", "--benchmark", "--duration", "0.3"});
+    expect_clean_exit(r);
+    const std::optional<BenchmarkSummary> s = benchmark_summary(r, "160x120");
+    ASSERT_TRUE(s) << r.out;
+    EXPECT_GT(s->frames, 0u) << r.out;
 }
 
 // Time the window spends hidden is no frame's: counted, the 3 s hidden here would be the
@@ -567,6 +563,10 @@ TEST(Benchmark, InAWindowCountsNoHiddenTime) {
     ASSERT_NE(r.out.find("mapped again while running"), std::string::npos)
         << "the run ended before the window was shown again: " << r.out;
     EXPECT_LT(s->max_ms, 1500.0) << "the hidden time counted as a frame's: " << r.out;
+    EXPECT_NE(r.err.find(kSample + ": warning: the window is hidden: the benchmark waits until it "
+                                   "is shown again"),
+              std::string::npos)
+        << r.err;
 }
 
 // A window resized mid-run starts the measurement over at its new size, saying so: one summary
