@@ -122,8 +122,9 @@ const char* kUsage = R"(Options:
   --time SECONDS      fixed animation time, so a frame is reproducible (headless default 0)
   --set NAME=VALUE    set a parameter (repeatable; see Parameters below); the window's
                       overlay shows it, and lists the --set options for what it changed
-  --present-mode MODE how a window presents: fifo (the default, vsync), fifo-relaxed,
-                      mailbox or immediate; fifo when the window cannot do MODE
+  --present-mode MODE how a window presents: fifo (the default, vsync; it draws only
+                      when the frame may change), fifo-relaxed, mailbox or immediate
+                      (frames back to back); fifo when the window cannot do MODE
   --no-ui             start the window with the parameter overlay hidden (H or F1 shows it)
   --screenshot-at N   save frame N (counted from 1) as shown: to --output when given, else
                       ./<sample>-<k>.png in a window (as F12 does) or ./<sample>.png headless,
@@ -1064,6 +1065,7 @@ struct WindowInput {
     const Params& params;      // the sample's, with its keys
     const bool moves_camera;   // Sample::moves_camera
     bool screenshot = false;   // F12: save the next frame
+    uint64_t events = 0;       // GLFW's input and window events so far
     double last_x = 0, last_y = 0;
     bool rotating = false, panning = false;
     int drag_button = -1;
@@ -1154,53 +1156,82 @@ WindowInput& input_of(GLFWwindow* window) {
 void install_input(GLFWwindow* window, WindowInput& input) {
     glfwSetWindowUserPointer(window, &input);
     glfwSetMouseButtonCallback(window, [](GLFWwindow* w, int button, int action, int mods) {
+        ++input_of(w).events;
         Overlay::mouse_button(w, button, action, mods);
         double x = 0, y = 0;
         glfwGetCursorPos(w, &x, &y);
         input_of(w).button(button, action == GLFW_PRESS, mods, x, y);
     });
-    glfwSetCursorPosCallback(window,
-                             [](GLFWwindow* w, double x, double y) { input_of(w).move(x, y); });
+    glfwSetCursorPosCallback(window, [](GLFWwindow* w, double x, double y) {
+        ++input_of(w).events;
+        input_of(w).move(x, y);
+    });
     glfwSetScrollCallback(window, [](GLFWwindow* w, double dx, double dy) {
+        ++input_of(w).events;
         Overlay::scroll(w, dx, dy);
         double x = 0, y = 0;
         glfwGetCursorPos(w, &x, &y);
         input_of(w).scroll(dy, x, y);
     });
-    glfwSetKeyCallback(window, Overlay::key);
+    glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int scancode, int action, int mods) {
+        ++input_of(w).events;
+        Overlay::key(w, key, scancode, action, mods);
+    });
     Overlay::listen_to_keys([](GLFWwindow* w, int key, bool repeat, int mods) {
         input_of(w).press(key, repeat, mods);
     });
-    glfwSetCharCallback(window, Overlay::character);
-    glfwSetWindowFocusCallback(window, Overlay::focus);
-    glfwSetCursorEnterCallback(window, Overlay::cursor_enter);
+    glfwSetCharCallback(window, [](GLFWwindow* w, unsigned int c) {
+        ++input_of(w).events;
+        Overlay::character(w, c);
+    });
+    glfwSetWindowFocusCallback(window, [](GLFWwindow* w, int focused) {
+        ++input_of(w).events;
+        Overlay::focus(w, focused);
+    });
+    glfwSetCursorEnterCallback(window, [](GLFWwindow* w, int entered) {
+        ++input_of(w).events;
+        Overlay::cursor_enter(w, entered);
+    });
+    // Uncovered, or resized: what was shown may be gone.
+    glfwSetWindowRefreshCallback(window, [](GLFWwindow* w) { ++input_of(w).events; });
+    glfwSetFramebufferSizeCallback(window, [](GLFWwindow* w, int, int) { ++input_of(w).events; });
 }
 
-// Milliseconds per frame, averaged over about half a second, for the title and the overlay.
+// Milliseconds per frame, for the title and the overlay: the mean interval between consecutive
+// frames drawn, over about half a second of them, or over fewer when drawing stops sooner.
 class FrameTimer {
 public:
-    // Counts a presented frame; true when the average has just been updated.
+    using Clock = std::chrono::steady_clock;
+    // Counts a drawn frame; true when the mean has just been updated.
     bool frame() {
-        ++frames_;
-        const auto now = std::chrono::steady_clock::now();
-        const double elapsed = std::chrono::duration<double>(now - since_).count();
-        if (elapsed < 0.5)
-            return false;
-        ms_ = float(1000.0 * elapsed / double(frames_));
-        since_ = now;
-        frames_ = 0;
-        return true;
+        const Clock::time_point now = Clock::now();
+        if (drawing_) {
+            sum_ += now - last_;
+            ++intervals_;
+        }
+        drawing_ = true;
+        last_ = now;
+        return sum_ >= std::chrono::milliseconds(500) && update();
     }
-    // Time without frames (a minimised window) is not frame time.
-    void pause() {
-        since_ = std::chrono::steady_clock::now();
-        frames_ = 0;
+    // Frames stop for a while (a window with nothing to draw, minimised or hidden): that time is
+    // no frame's. True when the frames before made a new mean.
+    bool pause() {
+        drawing_ = false;
+        return intervals_ > 0 && update();
     }
     float ms() const { return ms_; }
 
 private:
-    std::chrono::steady_clock::time_point since_ = std::chrono::steady_clock::now();
-    uint64_t frames_ = 0;
+    bool update() {
+        ms_ = float(std::chrono::duration<double, std::milli>(sum_).count() / double(intervals_));
+        sum_ = {};
+        intervals_ = 0;
+        return true;
+    }
+    bool drawing_ = false;
+    Clock::time_point last_;
+    Clock::duration sum_{};
+    uint64_t intervals_ = 0;
     float ms_ = 0;
 };
 
@@ -1291,6 +1322,10 @@ void show_window(const Options& o, const SampleInfo& info, SampleFactory make, W
 
     Image depth;
     bool ready = false; // the swapchain, depth buffer and overlay targets match the window
+    // Frames still to draw after the last event, for Dear ImGui to settle (a new window or popup
+    // appears a frame after it is asked for, an auto-sized one takes another to size).
+    constexpr int kSettleFrames = 4;
+    int owed = kSettleFrames;
     bool said_too_large = false;
     bool said_hidden = false; // this hiding, during a benchmark
     auto rebuild = [&]() {
@@ -1320,6 +1355,7 @@ void show_window(const Options& o, const SampleInfo& info, SampleFactory make, W
         for (uint32_t i = 0; i < swapchain.image_count(); ++i)
             views.push_back(swapchain.view(i));
         overlay.set_targets(views, swapchain.extent());
+        owed = kSettleFrames;
         return true;
     };
 
@@ -1338,8 +1374,16 @@ void show_window(const Options& o, const SampleInfo& info, SampleFactory make, W
     if (o.benchmark)
         bench.emplace(o.duration.value_or(kDefaultDuration));
     Benchmark::Clock::time_point first_began;
+    uint64_t events_seen = 0;
+    auto show_frame_time = [&] {
+        char text[32];
+        std::snprintf(text, sizeof text, " - %.1f ms", timer.ms());
+        window.set_title(title + text);
+    };
     while (!window.should_close() && !g_stop && (!o.frames || loop.frames() < *o.frames)) {
         glfwPollEvents();
+        if (!script.done())
+            owed = kSettleFrames; // for the frames after its last step too
         script.advance(host);
         if (window.should_close())
             break;
@@ -1359,8 +1403,26 @@ void show_window(const Options& o, const SampleInfo& info, SampleFactory make, W
                              info.id);
             ready = false;
             ++host.undrawable;
-            timer.pause();
+            if (timer.pause())
+                show_frame_time();
             glfwWaitEventsTimeout(0.05);
+            continue;
+        }
+        // A vsynced window draws when its frame may change: on input or the window's events,
+        // while the panel or a script needs frames, or the sample animates. Otherwise it waits,
+        // costing nothing (for a tenth of a second at most: a signal does not end the wait).
+        // Another present mode draws back to back, as a benchmark does, so its frame time is the
+        // sample's.
+        if (std::exchange(events_seen, input.events) != input.events)
+            owed = kSettleFrames;
+        const bool drawing = swapchain.present_mode() != VK_PRESENT_MODE_FIFO_KHR || bench ||
+                             o.frames || (wanted && !wrote_wanted) ||
+                             (sample.animated() && !o.time) || overlay.needs_frames() ||
+                             input.screenshot || owed > 0;
+        if (!drawing) {
+            if (timer.pause())
+                show_frame_time();
+            glfwWaitEventsTimeout(0.1);
             continue;
         }
 
@@ -1461,11 +1523,9 @@ void show_window(const Options& o, const SampleInfo& info, SampleFactory make, W
                          info.id);
         }
 
-        if (timer.frame()) {
-            char text[32];
-            std::snprintf(text, sizeof text, " - %.1f ms", timer.ms());
-            window.set_title(title + text);
-        }
+        owed = std::max(owed - 1, 0);
+        if (timer.frame())
+            show_frame_time();
     }
     check(vkDeviceWaitIdle(ctx.device()), "vkDeviceWaitIdle");
     if (o.frames && loop.frames() >= *o.frames && !script.done()) {

@@ -89,6 +89,9 @@ public:
     // Called once after the last frame, with the device idle: for results the sample writes
     // out itself (a computed texture, say).
     virtual void finish(const Context&) {}
+    // True while frames change by themselves, with time (a spinning model): a window then draws
+    // continuously; otherwise it draws when something may have changed.
+    virtual bool animated() const { return false; }
 
     OrbitCamera camera;                        // as set by the constructor: what R resets to
     glm::vec3 background{0.08f, 0.08f, 0.10f}; // the target's clear colour

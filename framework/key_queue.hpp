@@ -38,6 +38,8 @@ public:
     // A frame has been built: it has seen what was delivered before; delivers what may go to
     // the next one.
     void frame_built();
+    // Events wait for frames still to be built.
+    bool waiting() const { return !waiting_.empty(); }
 
 private:
     bool can_go(const KeyEvent& e) const;

@@ -193,11 +193,13 @@ Overlay::Requests Overlay::build(float frame_ms) {
     set_line_shown_.clear();
     Requests requests;
     drawn_ = visible_;
+    tooltip_pending_ = false;
     if (drawn_)
         panel(frame_ms, requests);
     // A panel edit prints its NAME=VALUE lines as a key does, once it ends (the slider let go,
     // the typed value entered), not at every step of a drag.
-    if (!ImGui::IsAnyItemActive())
+    active_ = ImGui::IsAnyItemActive();
+    if (!active_)
         report_edits();
     ImGui::Render();
     // An active widget took the frame's keys unless the mouse made it active (a click on a
@@ -216,6 +218,11 @@ Overlay::Requests Overlay::build(float frame_ms) {
             before_edit_[i] = after_keys[i];
     g_keys.frame_built();
     return requests;
+}
+
+bool Overlay::needs_frames() const {
+    return g_keys.waiting() || !g_seen.empty() || active_ || tooltip_pending_ ||
+           !injected_.empty() || close_popups_;
 }
 
 void Overlay::report_edits() {
@@ -354,7 +361,8 @@ void Overlay::widget(const Param& p) {
         if (hovered_ != p.name)
             hovered_ = p.name, hovered_since_ = ImGui::GetTime();
         any_hovered_ = true;
-        if (ImGui::GetTime() - hovered_since_ > 0.5) {
+        tooltip_pending_ = ImGui::GetTime() - hovered_since_ <= 0.5;
+        if (!tooltip_pending_) {
             ImGui::BeginTooltip();
             ImGui::PushTextWrapPos(ImGui::GetFontSize() * 24);
             ImGui::TextUnformatted(p.help.c_str());

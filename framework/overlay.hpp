@@ -56,6 +56,10 @@ public:
     // Builds this frame's panel. Parameter edits are applied here, before the frame is recorded,
     // so the frame already shows them.
     Requests build(float frame_ms);
+    // The panel needs frames whatever the input: events wait for them, a widget is being
+    // dragged or typed into (its caret blinks), a tooltip is yet to show, an edit is to be
+    // injected or a popup closed.
+    bool needs_frames() const;
     // Records the panel onto swapchain image `image`, which the main pass has left in
     // COLOR_ATTACHMENT_OPTIMAL; leaves it there, written at COLOR_ATTACHMENT_OUTPUT. Records
     // nothing when the panel was hidden at build().
@@ -129,6 +133,8 @@ private:
     std::string hovered_; // the parameter whose widget the pointer is over, since hovered_since_
     double hovered_since_ = 0;
     bool any_hovered_ = false;
+    bool tooltip_pending_ = false;         // hovered, with help not shown yet
+    bool active_ = false;                  // a widget was active at the last build
     bool edited_ = false;                  // a widget changed a parameter since before_edit_
     std::vector<std::string> before_edit_; // the values when no widget was last active
     std::string set_line_shown_;

@@ -661,6 +661,27 @@ TEST(Keys, OnlyMovesRepeatWhenHeld) {
     EXPECT_GT(moves, 3u) << r.out;
 }
 
+// A window with nothing new to show draws nothing: idle for half a second, it uses a small part of
+// the CPU time it uses when its sample animates (01's cube spins unless spin is 0), or when it
+// presents without vsync, which draws back to back.
+TEST(Idle, AWindowWithNothingNewToShowDrawsNothing) {
+    REQUIRE_XVFB_AND_XDOTOOL();
+    const auto ticks = [](std::vector<std::string> args) {
+        args.insert(args.end(), {"--size", "160x120"});
+        const RunResult r = run_window(kSample, std::move(args), {}, "idle:0.5");
+        expect_clean_exit(r);
+        const size_t at = r.out.find("cpu ticks: ");
+        EXPECT_NE(at, std::string::npos) << r.out;
+        return at == std::string::npos ? -1L : std::stol(r.out.substr(at + 11));
+    };
+    const long idle = ticks({"--set", "spin=0"});
+    const long spinning = ticks({});
+    const long unsynced = ticks({"--set", "spin=0", "--present-mode", "immediate"});
+    EXPECT_GE(idle, 0);
+    EXPECT_LT(idle * 5, spinning) << "idle " << idle << " ticks, spinning " << spinning;
+    EXPECT_LT(idle * 5, unsynced) << "idle " << idle << " ticks, immediate " << unsynced;
+}
+
 // Esc while the overlay's colour picker is open is the picker's, which it closes; the next Esc
 // is the window's and quits. (01's colour swatch is at 216,84 of its panel.)
 TEST(Overlay, EscapeWithAPopupOpenClosesThePopup) {

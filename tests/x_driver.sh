@@ -19,7 +19,9 @@
 # another client may, for SECONDS, then mapped again, and "mapped again while running" if the
 # sample still runs; it is to exit by itself),
 # resize-drawn:W,H (once the title shows a frame time, a second later the window resized from
-# outside, and two seconds after that Escape) or xdotool:COMMAND (xdotool COMMAND WINDOW, e.g.
+# outside, and two seconds after that Escape), idle:SECONDS (once the title shows a frame time, half
+# a second later the CPU time the sample uses over SECONDS, from /proc, printed as "cpu ticks: N"
+# in clock ticks, then Escape) or xdotool:COMMAND (xdotool COMMAND WINDOW, e.g.
 # xdotool:windowclose, another client destroying the window). The sample is killed after 60 s,
 # so a sample that ignores the action fails its test instead of hanging it.
 set -u
@@ -127,6 +129,16 @@ resize-drawn:*)
     sleep 1
     xdotool windowsize "$window" "${size%,*}" "${size#*,}"
     sleep 2
+    xdotool key --window "$window" Escape
+    ;;
+idle:*)
+    # utime and stime, fields 14 and 15 (the command name, field 2, holds no space here).
+    ticks() { awk '{ print $14 + $15 }' "/proc/$pid/stat"; }
+    wait_for_frame_time
+    sleep 0.5
+    before=$(ticks)
+    sleep "${action#idle:}"
+    echo "cpu ticks: $(($(ticks) - before))"
     xdotool key --window "$window" Escape
     ;;
 xdotool:*) xdotool "${action#xdotool:}" "$window" ;;

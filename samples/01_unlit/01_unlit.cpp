@@ -33,6 +33,8 @@ public:
     }
     // docs:end setup
 
+    bool animated() const override { return spin_ != 0; }
+
 private:
     glm::vec3 color_ = unlit::default_color;
     float spin_ = unlit::default_spin;

@@ -32,6 +32,8 @@ public:
     }
     // docs:end setup
 
+    bool animated() const override { return spin_ != 0; }
+
 private:
     float spin_ = corner_cube::default_spin;
     lit::Mesh cube_;

@@ -44,6 +44,8 @@ public:
     }
     // docs:end setup
 
+    bool animated() const override { return spin_ != 0; }
+
 private:
     float spin_ = corner_cube::default_spin;
     lit::Mesh cube_, quad_ac_, quad_bd_;

@@ -64,6 +64,8 @@ public:
         sphere_.draw(frame.cmd);
     }
 
+    bool animated() const override { return speed_ != 0; }
+
 private:
     float angle_ = 0.0f, speed_ = 30.0f;
     lit::PointLight light_ = baked_shadows::light();
