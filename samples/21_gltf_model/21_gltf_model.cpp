@@ -89,7 +89,7 @@ public:
                         {LIT_BINDING_MODEL_MATERIAL, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, fragment,
                          sizeof(lit::gpu::ModelMaterial)}}),
                    {}};
-            // Every map is used as stored, the base colour too (see the README).
+            // Every map is used as stored, the base colour too (see this sample's README).
             p.sets.write_image(LIT_BINDING_COLOR_MAP,
                                map(ctx, data, material.base_color_texture, white_), sampler_,
                                layout);
