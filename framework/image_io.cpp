@@ -225,11 +225,35 @@ ImageData decode_image(std::span<const uint8_t> bytes, const std::string& name) 
     return take(pixels);
 }
 
-void check_writable(const fs::path& path, uint32_t width, uint32_t height) {
-    const fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+namespace {
+
+// The file `path` names: the end of its chain of symbolic links. The image replaces that file,
+// as a shell's redirection would write into it, and not the link.
+fs::path through_links(fs::path path) {
     std::error_code ec;
-    if (fs::is_directory(path, ec))
+    for (int hops = 0; hops < 40 && fs::is_symlink(path, ec); ++hops) {
+        const fs::path to = fs::read_symlink(path, ec);
+        if (ec)
+            break;
+        path = to.is_absolute() ? to : path.parent_path() / to;
+    }
+    return path;
+}
+
+// check_writable, but for what only writing finds out.
+void check_place(const fs::path& path, uint32_t width, uint32_t height) {
+    const fs::path target = through_links(path);
+    const fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+    std::error_code ec;
+    if (fs::is_directory(target, ec))
         throw Error("cannot write " + path.string() + ": it is a directory");
+    // A device or a named pipe would be replaced by a file of that name.
+    if (fs::exists(target, ec) && !fs::is_regular_file(target, ec))
+        throw Error("cannot write " + path.string() + ": it is not a regular file");
+    if (target.filename().string().size() > NAME_MAX)
+        throw Error("cannot write " + path.string() + ": " + std::strerror(ENAMETOOLONG));
+    if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+        throw Error("cannot write " + path.string() + ": " + dir.string() + " is not a directory");
     if (!fs::is_directory(dir, ec))
         throw Error("cannot write " + path.string() + ": directory " + dir.string() +
                     " does not exist");
@@ -241,22 +265,6 @@ void check_writable(const fs::path& path, uint32_t width, uint32_t height) {
         oiio().can_write(path.c_str(), width, height, err, sizeof err))
         throw Error("cannot write " + path.string() + ": " + err);
 }
-
-namespace {
-FILE* g_written_stream = stdout;
-}
-
-void say_written(const fs::path& path, uint32_t width, uint32_t height, const std::string& what) {
-    std::fprintf(g_written_stream, "wrote %s%s (%ux%u)\n", what.empty() ? "" : (what + " ").c_str(),
-                 fs::absolute(path).lexically_normal().c_str(), width, height);
-    std::fflush(g_written_stream);
-}
-
-void say_written_on_stderr() {
-    g_written_stream = stderr;
-}
-
-namespace {
 
 // A file beside `path` for the image to be written into and then renamed: created here, and
 // only if nothing is there yet under its random name, so a link someone left at a name they could
@@ -283,12 +291,11 @@ fs::path make_partial(const fs::path& path) {
     throw Error("cannot write " + path.string() + ": no free name for its partial file");
 }
 
-} // namespace
-
-void write_image(const fs::path& path, uint32_t width, uint32_t height,
-                 const std::vector<uint8_t>& rgba) {
-    check_writable(path, width, height);
-    const fs::path temp = make_partial(path);
+// Writes the image into a partial file beside `path`'s target, in the format its extension
+// names, and returns that file; throws Error naming `path`, the partial file removed.
+fs::path encode(const fs::path& path, uint32_t width, uint32_t height,
+                const std::vector<uint8_t>& rgba) {
+    const fs::path temp = make_partial(through_links(path));
     try {
         char err[512];
         if (is_ppm(path))
@@ -302,11 +309,7 @@ void write_image(const fs::path& path, uint32_t width, uint32_t height,
         std::error_code size_error;
         if (fs::file_size(temp, size_error) == 0)
             throw Error("cannot write " + path.string() + ": its writer wrote nothing");
-        fs::rename(temp, path);
-    } catch (const fs::filesystem_error& e) { // the rename: its message names both files
-        std::error_code ec;
-        fs::remove(temp, ec);
-        throw Error("cannot write " + path.string() + ": " + e.code().message());
+        return temp;
     } catch (const std::exception& e) {
         std::error_code ec;
         fs::remove(temp, ec);
@@ -318,6 +321,45 @@ void write_image(const fs::path& path, uint32_t width, uint32_t height,
         if (!why.starts_with("cannot write "))
             why = "cannot write " + path.string() + ": " + why;
         throw Error(why);
+    }
+}
+
+} // namespace
+
+void check_writable(const fs::path& path, uint32_t width, uint32_t height) {
+    check_place(path, width, height);
+    // Some of OpenImageIO's writers fail only when they write (Zfile takes one channel) or write
+    // nothing (JPEG 2000): a small image written now finds that out before any rendering.
+    if (!is_ppm(path) && !is_png(path)) {
+        std::error_code ec;
+        fs::remove(encode(path, 2, 2, std::vector<uint8_t>(16, 128)), ec);
+    }
+}
+
+namespace {
+FILE* g_written_stream = stdout;
+}
+
+void say_written(const fs::path& path, uint32_t width, uint32_t height, const std::string& what) {
+    std::fprintf(g_written_stream, "wrote %s%s (%ux%u)\n", what.empty() ? "" : (what + " ").c_str(),
+                 fs::absolute(path).lexically_normal().c_str(), width, height);
+    std::fflush(g_written_stream);
+}
+
+void say_written_on_stderr() {
+    g_written_stream = stderr;
+}
+
+void write_image(const fs::path& path, uint32_t width, uint32_t height,
+                 const std::vector<uint8_t>& rgba) {
+    check_place(path, width, height);
+    const fs::path temp = encode(path, width, height, rgba);
+    std::error_code ec;
+    fs::rename(temp, through_links(path), ec);
+    if (ec) {
+        std::error_code ignored;
+        fs::remove(temp, ignored);
+        throw Error("cannot write " + path.string() + ": " + ec.message());
     }
 }
 

@@ -3,11 +3,13 @@
 #include "harness.hpp"
 
 #include <chrono>
+#include <cstring>
 #include <ctime>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <map>
 #include <sstream>
+#include <sys/stat.h>
 
 using namespace lit;
 using namespace lit::test;
@@ -223,15 +225,48 @@ TEST(CommandLine, WithoutADisplayItRendersHeadlessIntoTheWorkingDirectory) {
     EXPECT_EQ(image.height, 48);
 }
 
+// Before rendering, and before the device: with no driver to be found, the output's problem is
+// the one said.
 TEST(RuntimeErrors, OutputPathProblemsFailBeforeRendering) {
     const fs::path dir = fresh_dir("bad-output");
-    for (const fs::path& bad : {dir / "missing" / "x.png", dir}) {
-        const RunResult r = run(kSample, {"--headless", "--output", bad.string()});
+    std::ofstream(dir / "file.png") << "a file";
+    ASSERT_EQ(mkfifo((dir / "fifo.png").c_str(), 0644), 0);
+    const std::string long_name(300, 'c');
+    for (const auto& [bad, why] : {
+             std::pair{dir / "missing" / "x.png",
+                       "directory " + (dir / "missing").string() + " does not exist"},
+             std::pair{dir, std::string("it is a directory")},
+             std::pair{dir / "file.png" / "x.png",
+                       (dir / "file.png").string() + " is not a directory"},
+             std::pair{dir / "fifo.png", std::string("it is not a regular file")},
+             std::pair{dir / (long_name + ".png"), std::string(std::strerror(ENAMETOOLONG))},
+             // OpenImageIO's JPEG 2000 writer reports success and writes nothing.
+             std::pair{dir / "x.jp2", std::string("its writer wrote nothing")},
+         }) {
+        const RunResult r = run(kSample, {"--headless", "--output", bad.string()},
+                                {.set = {"VK_DRIVER_FILES=/nonexistent/icd.json"}});
         EXPECT_EQ(r.exit_code, 1) << bad << "\n" << r.err;
-        EXPECT_NE(r.err.find("cannot write"), std::string::npos) << r.err;
-        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
+        EXPECT_EQ(r.err, kSample + ": error: cannot write " + bad.string() + ": " + why + "\n");
     }
     EXPECT_FALSE(fs::exists(dir / "missing"));
+    EXPECT_TRUE(fs::is_fifo(dir / "fifo.png")) << "the pipe is left as it was";
+    for (const fs::directory_entry& e : fs::directory_iterator(dir))
+        EXPECT_EQ(e.path().extension(), ".png") << "left behind: " << e.path();
+}
+
+// --output through a symbolic link writes the file it links to, and leaves the link.
+TEST(CommandLine, OutputThroughALinkWritesItsTarget) {
+    const fs::path dir = fresh_dir("output-link");
+    fs::create_directory(dir / "frames");
+    fs::create_symlink("frames/target.png", dir / "link.png");
+    const RunResult r =
+        run(kSample, {"--headless", "--size", "64x48", "--output", "link.png"}, {.cwd = dir});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(fs::is_symlink(dir / "link.png"));
+    ASSERT_TRUE(fs::is_regular_file(dir / "frames" / "target.png"));
+    const img::Image frame = render(kSample, "output-link-reference", {}, "64x48");
+    ASSERT_FALSE(frame.empty());
+    EXPECT_EQ(img::diff(img::load(dir / "frames" / "target.png"), frame, 0).over_tolerance, 0u);
 }
 
 // With validation too: what the loader says of the missing driver is not repeated.
