@@ -109,6 +109,28 @@ struct Options {
 };
 
 constexpr uint32_t kMaxSide = 16384;
+
+// A message on one line whatever it quotes: a value given with a newline or a terminal's escape
+// in it has them written as C escapes.
+std::string one_line(std::string_view text) {
+    std::string out;
+    for (const char c : text) {
+        if (c == '\n')
+            out += "\\n";
+        else if (c == '\r')
+            out += "\\r";
+        else if (c == '\t')
+            out += "\\t";
+        else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+            char escaped[8];
+            std::snprintf(escaped, sizeof escaped, "\\x%02x",
+                          unsigned(static_cast<unsigned char>(c)));
+            out += escaped;
+        } else
+            out += c;
+    }
+    return out;
+}
 constexpr double kDefaultDuration = 5.0; // seconds --benchmark measures
 
 const char* kUsage = R"(Options:
@@ -190,6 +212,8 @@ template <typename T>
 T parse_number(const std::string& option, const std::string& text) {
     if (const std::optional<T> value = number<T>(text))
         return *value;
+    if (out_of_range<T>(text))
+        throw UsageError(option + " " + text + ": out of range");
     throw UsageError(option + " " + text + ": not a valid number");
 }
 
@@ -197,7 +221,7 @@ T parse_number(const std::string& option, const std::string& text) {
 template <typename T>
 T parse_seconds(const std::string& option, const std::string& text) {
     const std::optional<T> s = finite_number<T>(text);
-    if (!s && finite_number<long double>(text))
+    if (!s && out_of_range<T>(text))
         throw UsageError(option + " " + text + ": out of range");
     if (!s)
         throw UsageError(option + " " + text + ": not a valid number of seconds");
@@ -206,14 +230,20 @@ T parse_seconds(const std::string& option, const std::string& text) {
 
 VkExtent2D parse_size(const std::string& text) {
     const auto x = text.find('x');
-    const std::optional<int64_t> w = number<int64_t>(text.substr(0, x));
-    const std::optional<int64_t> h =
-        x == std::string::npos ? std::nullopt : number<int64_t>(text.substr(x + 1));
-    if (!w || !h)
+    const std::string width = text.substr(0, x);
+    const std::string height = x == std::string::npos ? "" : text.substr(x + 1);
+    const std::string range =
+        "--size " + text + ": each side must be 1.." + std::to_string(kMaxSide);
+    if (out_of_range<int64_t>(width) || out_of_range<int64_t>(height))
+        throw UsageError(range);
+    constexpr int64_t kNone = INT64_MIN; // no number
+    const int64_t w = number<int64_t>(width).value_or(kNone);
+    const int64_t h = x == std::string::npos ? kNone : number<int64_t>(height).value_or(kNone);
+    if (w == kNone || h == kNone)
         throw UsageError("--size " + text + ": expected WxH, e.g. 800x600");
-    if (*w < 1 || *h < 1 || *w > kMaxSide || *h > kMaxSide)
-        throw UsageError("--size " + text + ": each side must be 1.." + std::to_string(kMaxSide));
-    return {uint32_t(*w), uint32_t(*h)};
+    if (w < 1 || h < 1 || w > kMaxSide || h > kMaxSide)
+        throw UsageError(range);
+    return {uint32_t(w), uint32_t(h)};
 }
 
 VkPresentModeKHR parse_present_mode(const std::string& text) {
@@ -901,7 +931,8 @@ void serve_batch(const Options& o, const SampleInfo& info, Context& ctx, Instanc
     std::optional<Offscreen> offscreen;
     bool rendered = false;
     // A reason quotes what was wrong, which can be a line of any length: its start says enough.
-    auto reply_error = [](const std::string& reason) {
+    auto reply_error = [](const std::string& what) {
+        const std::string reason = one_line(what);
         constexpr size_t kLongest = 400;
         size_t cut = std::min(reason.size(), kLongest);
         while (cut > 0 && cut < reason.size() && (reason[cut] & 0xC0) == 0x80)
@@ -1511,7 +1542,7 @@ void show_window(const Options& o, const SampleInfo& info, SampleFactory make, W
                     // A screenshot asked for from the window fails alone: the session goes on.
                     if (to_wanted && !o.output)
                         throw;
-                    std::fprintf(stderr, "%s: warning: %s\n", info.id, e.what());
+                    std::fprintf(stderr, "%s: warning: %s\n", info.id, one_line(e.what()).c_str());
                 }
                 wrote_wanted = wrote_wanted || to_wanted;
             }
@@ -1594,7 +1625,7 @@ int run(int argc, char** argv, const SampleInfo& info, SampleFactory make) {
     try {
         probe->declare(params);
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "%s: error: %s\n", info.id, e.what());
+        std::fprintf(stderr, "%s: error: %s\n", info.id, one_line(e.what()).c_str());
         return 1;
     }
     Options options;
@@ -1609,7 +1640,8 @@ int run(int argc, char** argv, const SampleInfo& info, SampleFactory make) {
         if (options.output)
             check_outputs_differ(options.sample_options, *options.output);
     } catch (const UsageError& e) {
-        std::fprintf(stderr, "%s: %s (%s --help lists the options)\n", info.id, e.what(), info.id);
+        std::fprintf(stderr, "%s: %s (%s --help lists the options)\n", info.id,
+                     one_line(e.what()).c_str(), info.id);
         return 2;
     }
     if (options.help) {
@@ -1632,7 +1664,7 @@ int run(int argc, char** argv, const SampleInfo& info, SampleFactory make) {
         else
             run_windowed(options, info, make);
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "%s: error: %s\n", info.id, e.what());
+        std::fprintf(stderr, "%s: error: %s\n", info.id, one_line(e.what()).c_str());
         return 1;
     }
     if (int messages = Context::validation_messages()) {

@@ -124,6 +124,8 @@ void Params::set(const std::string& assignment) {
     switch (param->kind) {
     case Param::Kind::Float: {
         const std::optional<float> parsed = finite_number<float>(text);
+        if (!parsed && out_of_range<float>(text))
+            throw bad("out of range " + range_text(*param));
         if (!parsed)
             throw bad("not a number");
         const float v = *parsed;
@@ -134,6 +136,8 @@ void Params::set(const std::string& assignment) {
     }
     case Param::Kind::Int: {
         const std::optional<int> parsed = number<int>(text);
+        if (!parsed && out_of_range<int>(text))
+            throw bad("out of range " + range_text(*param));
         if (!parsed)
             throw bad("not an integer");
         const int v = *parsed;
@@ -156,9 +160,15 @@ void Params::set(const std::string& assignment) {
         std::string_view rest = text;
         for (int i = 0; i < 3; ++i) {
             auto comma = rest.find(',');
-            const std::optional<float> component = finite_number<float>(rest.substr(0, comma));
-            if ((i < 2) != (comma != std::string_view::npos) || !component)
-                throw bad("expected three numbers x,y,z");
+            const std::string_view part = rest.substr(0, comma);
+            const std::optional<float> component = finite_number<float>(part);
+            if ((i < 2) != (comma != std::string_view::npos))
+                throw bad(param->kind == Param::Kind::Color ? "expected three numbers r,g,b"
+                                                            : "expected three numbers x,y,z");
+            if (!component && out_of_range<float>(part))
+                throw bad("component out of range " + range_text(*param));
+            if (!component)
+                throw bad("'" + std::string(part) + "' is not a number");
             v[i] = *component;
             if (!in_range(v[i]))
                 throw bad("component out of range " + range_text(*param));

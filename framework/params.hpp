@@ -17,14 +17,32 @@
 namespace lit {
 
 // The whole of `text` as a number, in the plain form --set reads: no sign "+", no spaces, no
-// hexadecimal; nothing when it is not one. The command line and --script read numbers so too.
+// hexadecimal; nothing when it is not one, or one too large for T (out_of_range says which). A
+// number too small for a float is the nearest one T holds, as strtof rounds it. The command line
+// and --script read numbers so too.
 template <typename T>
 std::optional<T> number(std::string_view text) {
+    const char* const last = text.data() + text.size();
     T value{};
-    auto [end, err] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (err != std::errc() || end != text.data() + text.size())
+    auto [end, err] = std::from_chars(text.data(), last, value);
+    if constexpr (std::is_floating_point_v<T>) {
+        long double wide = 0;
+        if (err == std::errc::result_out_of_range && end == last &&
+            std::from_chars(text.data(), last, wide).ec == std::errc() && std::fabs(wide) < 1)
+            return T(wide);
+    }
+    if (err != std::errc() || end != last)
         return std::nullopt;
     return value;
+}
+
+// `text` is a number, but one too large for T.
+template <typename T>
+bool out_of_range(std::string_view text) {
+    T value{};
+    const auto [end, err] = std::from_chars(text.data(), text.data() + text.size(), value);
+    return err == std::errc::result_out_of_range && end == text.data() + text.size() &&
+           !number<T>(text);
 }
 
 // The same, and finite (not inf or nan).

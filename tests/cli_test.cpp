@@ -81,6 +81,16 @@ TEST(CommandLine, BadOptionsAreUsageErrors) {
     expect_usage_error({"--frames", "many"}, "many");
     expect_usage_error({"--time", "soon"}, "soon");
     expect_usage_error({"--time", "1e39"}, "--time 1e39: out of range"); // no float holds it
+    expect_usage_error({"--time", "1e5000"}, "--time 1e5000: out of range");
+    expect_usage_error({"--frames", "99999999999999999999"},
+                       "--frames 99999999999999999999: out of range");
+    expect_usage_error({"--size", "99999999999999999999x1"},
+                       "--size 99999999999999999999x1: each side must be 1..16384");
+    expect_usage_error({"--set", "spin=1e39"}, "--set spin=1e39: out of range -5..5");
+    expect_usage_error({"--set", "color=1,1"}, "--set color=1,1: expected three numbers r,g,b");
+    expect_usage_error({"--set", "color=1,x,1"}, "--set color=1,x,1: 'x' is not a number");
+    // A newline in a value is written as an escape: the message stays one line.
+    expect_usage_error({"--set", "spin=1\n2"}, "--set spin=1\\n2: not a number");
     expect_usage_error({"--script", " ; "}, "--script ' ; ': no steps");
     // Numbers as --set takes them: no sign "+", spaces or hexadecimal.
     for (const char* odd : {"+1", " 1", "0x1"})

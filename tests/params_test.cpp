@@ -46,6 +46,25 @@ TEST(Params, FormattedValuesReadBackExactly) {
 }
 
 // R, H, Esc, F1 and F12 belong to the framework in every sample.
+// Numbers as the command line reads them: too large for the type is none (out_of_range says
+// so), too small for a float is the float nearest to it, as strtof would round.
+TEST(Params, NumbersTooLargeAreOutOfRangeAndTooSmallRoundToZero) {
+    using lit::number, lit::out_of_range;
+    EXPECT_FALSE(number<float>("1e39"));
+    EXPECT_TRUE(out_of_range<float>("1e39"));
+    EXPECT_TRUE(out_of_range<float>("-1e39"));
+    EXPECT_TRUE(out_of_range<int64_t>("99999999999999999999"));
+    EXPECT_EQ(number<float>("1e-50"), 0.0f);
+    EXPECT_EQ(number<float>("-1e-50"), -0.0f);
+    EXPECT_FALSE(out_of_range<float>("1e-50"));
+    EXPECT_EQ(number<double>("1e-400"), 0.0);
+    EXPECT_EQ(number<float>("1e-40"), 1e-40f); // a subnormal float holds it
+    for (const char* not_a_number : {"", "x", "1e", "+1", " 1", "0x1", "1e39x"}) {
+        EXPECT_FALSE(number<float>(not_a_number)) << not_a_number;
+        EXPECT_FALSE(out_of_range<float>(not_a_number)) << not_a_number;
+    }
+}
+
 TEST(Params, TheFrameworkKeysCannotBeRebound) {
     Params params;
     for (int key : {int('R'), int('H'), keys::Escape, keys::F1, keys::F12})
