@@ -329,6 +329,8 @@ Options parse(int argc, char** argv, Params& params, VkExtent2D default_size) {
             *option->value = value();
             if (option->value->empty()) // else the sample's default file, without a word
                 throw UsageError(arg + " needs a " + option->metavar);
+            // The last one given is the one in effect, as for the framework's options.
+            std::erase_if(o.sample_options, [&](const auto& given) { return given.first == arg; });
             o.sample_options.emplace_back(arg, *option->value);
         } else if (arg == "--present-mode") {
             o.present_mode = parse_present_mode(value());
@@ -896,11 +898,21 @@ bool render_frames(const Context& ctx, Loop& loop, const Offscreen& offscreen, u
 
 // One line of standard input, or nothing at its end or once a signal has asked the sample to
 // stop (serve_batch lets the signal interrupt the read).
+constexpr const char* kRequestTakes =
+    "a request takes --output PATH, and --size, --time, --set or --frames";
+
+// A request line is never near this long (paths and values are short); a stream with no newline
+// in it, a binary file say, is read through without keeping it all.
+constexpr size_t kLongestLine = 1 << 20;
+
+// The next line of standard input, without its end; its first kLongestLine bytes and one more
+// when it is longer.
 std::optional<std::string> read_line() {
     std::string line;
     int c;
     while ((c = std::getchar()) != EOF && c != '\n')
-        line += char(c);
+        if (line.size() <= kLongestLine)
+            line += char(c);
     if (c == EOF && (line.empty() || g_stop))
         return std::nullopt;
     if (!line.empty() && line.back() == '\r') // a request file with Windows line ends
@@ -956,10 +968,16 @@ void serve_batch(const Options& o, const SampleInfo& info, Context& ctx, Instanc
                 more = line.has_value();
                 break;
             }
-            args.push_back(*line);
+            args.push_back(std::move(*line));
         }
         if (args.size() == 1 || g_stop)
             continue;
+        if (std::any_of(args.begin(), args.end(),
+                        [](const std::string& a) { return a.size() > kLongestLine; })) {
+            reply_error("a request line is longer than " + std::to_string(kLongestLine >> 20) +
+                        " MiB");
+            continue;
+        }
 
         Options request;
         try {
@@ -970,10 +988,14 @@ void serve_batch(const Options& o, const SampleInfo& info, Context& ctx, Instanc
             for (const std::string& assignment : initial_values)
                 instance.params.set(assignment);
             sample.camera = initial_camera;
-            // Checked first, as parsing one would already store its value.
-            for (const std::string& a : args)
+            // Checked first, as parsing one would already store its value (and --batch would
+            // have parse() refuse the request's --output).
+            for (const std::string& a : args) {
                 if (instance.params.find_option(a))
                     throw UsageError(a + " is read once, at start-up: give it on the command line");
+                if (a == "--batch")
+                    throw UsageError(kRequestTakes);
+            }
             std::vector<char*> argv;
             for (std::string& a : args)
                 argv.push_back(a.data());
@@ -982,8 +1004,7 @@ void serve_batch(const Options& o, const SampleInfo& info, Context& ctx, Instanc
                 request.stats || request.benchmark || request.batch || request.screenshot_at ||
                 !request.script.empty() || !request.sample_options.empty() || request.no_ui ||
                 request.present_mode != VK_PRESENT_MODE_FIFO_KHR)
-                throw UsageError(
-                    "a request takes --output PATH, and --size, --time, --set or --frames");
+                throw UsageError(kRequestTakes);
             check_writable(*request.output, request.size.width, request.size.height);
             check_outputs_differ(o.sample_options, *request.output);
         } catch (const std::exception& e) {

@@ -177,6 +177,15 @@ TEST(BumpToNormal, BadPathsAreNamed) {
             << r.err;
     }
     EXPECT_TRUE(fs::is_empty(dir)) << "nothing written";
+    // Given twice, the last one is in effect, and the first clashes with nothing.
+    r = run(LIT_SAMPLE_ID,
+            {"--headless", "--size", "32x24", "--output", "same.png", "--output-normal-map",
+             "same.png", "--output-normal-map", "normals.png"},
+            {.cwd = dir});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(fs::exists(dir / "same.png") && fs::exists(dir / "normals.png"));
+    fs::remove(dir / "same.png");
+    fs::remove(dir / "normals.png");
 
     // A benchmark writes nothing, its normal map neither: refused rather than ignored.
     r = run(LIT_SAMPLE_ID, {"--headless", "--benchmark", "--duration", "0.1", "--output-normal-map",
