@@ -405,10 +405,13 @@ fs::path default_output(const SampleInfo& info) {
     return std::string(info.id) + ".png";
 }
 
+// A display this GLFW can open a window on: X11's, or Wayland's when GLFW was built for Wayland
+// (Debian's libglfw3 is X11 only; libglfw3-wayland is the Wayland build of it).
 bool has_display() {
     const char* x11 = std::getenv("DISPLAY");
     const char* wayland = std::getenv("WAYLAND_DISPLAY");
-    return (x11 && *x11) || (wayland && *wayland);
+    return (x11 && *x11) ||
+           (wayland && *wayland && std::strstr(glfwGetVersionString(), "Wayland") != nullptr);
 }
 
 // SIGINT, SIGTERM and SIGHUP (the terminal it was started from closed) end the frame loop, so

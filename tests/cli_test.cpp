@@ -222,17 +222,22 @@ TEST(CommandLine, HeadlessScreenshotAtWritesThatFrame) {
     EXPECT_EQ(img::diff(img::load(png), frame, 0).over_tolerance, 0u);
 }
 
+// Also with only a Wayland display: Debian's libglfw3, which the suite builds with, opens X11
+// windows alone.
 TEST(CommandLine, WithoutADisplayItRendersHeadlessIntoTheWorkingDirectory) {
-    const fs::path dir = fresh_dir("no-display");
-    const RunResult r =
-        run(kSample, {"--size", "64x48"}, {.unset = {"DISPLAY", "WAYLAND_DISPLAY"}, .cwd = dir});
-    EXPECT_EQ(r.exit_code, 0) << r.err;
-    const fs::path png = dir / (kSample + ".png");
-    ASSERT_TRUE(fs::exists(png));
-    EXPECT_NE(r.out.find(png.string()), std::string::npos) << "says where: " << r.out;
-    const img::Image image = img::load(png);
-    EXPECT_EQ(image.width, 64);
-    EXPECT_EQ(image.height, 48);
+    for (const std::vector<std::string>& set :
+         {std::vector<std::string>{}, std::vector<std::string>{"WAYLAND_DISPLAY=wayland-0"}}) {
+        const fs::path dir = fresh_dir("no-display");
+        const RunResult r = run(kSample, {"--size", "64x48"},
+                                {.set = set, .unset = {"DISPLAY", "WAYLAND_DISPLAY"}, .cwd = dir});
+        EXPECT_EQ(r.exit_code, 0) << r.err;
+        const fs::path png = dir / (kSample + ".png");
+        ASSERT_TRUE(fs::exists(png));
+        EXPECT_NE(r.out.find(png.string()), std::string::npos) << "says where: " << r.out;
+        const img::Image image = img::load(png);
+        EXPECT_EQ(image.width, 64);
+        EXPECT_EQ(image.height, 48);
+    }
 }
 
 // Before rendering, and before the device: with no driver to be found, the output's problem is
