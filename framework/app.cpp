@@ -1024,8 +1024,12 @@ void serve_batch(const Options& o, const SampleInfo& info, Context& ctx, Instanc
         loop.set_time(request.time ? request.time : o.time.value_or(0.0f));
         // As a headless run renders them; the last one is written.
         const uint64_t frames = request.frames.value_or(1);
-        if (!render_frames(ctx, loop, *offscreen, frames, frames))
+        if (!render_frames(ctx, loop, *offscreen, frames, frames)) {
+            // The request is answered still, as a headless run says it.
+            reply_error("stopped by a signal before frame " + std::to_string(frames) +
+                        "; nothing written");
             break;
+        }
         rendered = true;
         try {
             write_image(*request.output, request.size.width, request.size.height,

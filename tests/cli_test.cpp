@@ -391,7 +391,8 @@ TEST(Determinism, TwoRunsAreBitIdentical) {
 
 // Runs kSample with --batch and `requests` (each a list of options) on standard input, written
 // to `dir`.
-RunResult run_batch(const fs::path& dir, const std::vector<std::vector<std::string>>& requests) {
+RunResult run_batch(const fs::path& dir, const std::vector<std::vector<std::string>>& requests,
+                    const std::vector<std::string>& wrapper = {}) {
     const fs::path input = dir / "requests.txt";
     std::ofstream(input) << [&] {
         std::string text;
@@ -402,7 +403,7 @@ RunResult run_batch(const fs::path& dir, const std::vector<std::vector<std::stri
         }
         return text;
     }();
-    return run(kSample, {"--batch", "--validation"}, {.input = input});
+    return run(kSample, {"--batch", "--validation"}, {.wrapper = wrapper, .input = input});
 }
 
 // Each request is the frame of a command line with the same options: the parameters and the
@@ -474,6 +475,27 @@ TEST(Batch, BadRequestIsAnsweredAndTheNextOneRenders) {
     EXPECT_FALSE(fs::exists(dir / "a.ppm") || fs::exists(dir / "b.ppm") || fs::exists(dir / "d") ||
                  fs::exists(dir / "e.ppm") || fs::exists(dir / "f.ppm") ||
                  fs::exists(dir / "g.ppm"));
+}
+
+// A signal during a request ends the run, and the request still gets its answer.
+TEST(Batch, SignalDuringARequestIsAnswered) {
+    const fs::path dir = fresh_dir("batch-signal");
+    const RunResult r = run_batch(
+        dir,
+        {{"--output", (dir / "first.ppm").string(), "--size", "16x16"},
+         {"--output", (dir / "long.ppm").string(), "--size", "16x16", "--frames", "100000000"}},
+        // SIGINT once the first is done and the second under way (given its standard input
+        // explicitly, as an asynchronous command's would be /dev/null)
+        {"sh", "-c",
+         "exec 3<&0; \"$@\" <&3 > \"$0\" & p=$!; n=0; "
+         "until grep -q done \"$0\" || [ $n -ge 600 ]; do sleep 0.05; n=$((n+1)); done; "
+         "sleep 0.3; kill -INT $p; wait $p; s=$?; cat \"$0\"; exit $s",
+         (dir / "replies.txt").string()});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.out, "done " + (dir / "first.ppm").string() +
+                         " validation_messages=0\nerror: stopped by a signal before frame "
+                         "100000000; nothing written\n");
+    EXPECT_FALSE(fs::exists(dir / "long.ppm"));
 }
 
 TEST(Batch, TakesNoOptionsOfAWholeRun) {
