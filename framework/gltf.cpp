@@ -75,12 +75,20 @@ struct Elements {
     size_t stride = 0, count = 0;
 };
 
+// Accessor `index`'s element count, refused past kMaxElements.
+size_t element_count(const tinygltf::Model& model, int index) {
+    const tinygltf::Accessor& a = model.accessors.at(size_t(index));
+    if (a.count > kMaxElements)
+        throw Error("accessor " + std::to_string(index) + " has " + std::to_string(a.count) +
+                    " elements, more than the " + std::to_string(kMaxElements) +
+                    " the suite reads");
+    return a.count;
+}
+
 Elements locate(const tinygltf::Model& model, int index, size_t element) {
     const tinygltf::Accessor& a = model.accessors.at(size_t(index));
     const std::string name = "accessor " + std::to_string(index);
-    if (a.count > kMaxElements)
-        throw Error(name + " has " + std::to_string(a.count) + " elements, more than the " +
-                    std::to_string(kMaxElements) + " the suite reads");
+    element_count(model, index);
     if (a.bufferView < 0)
         return {nullptr, 0, a.count};
     const tinygltf::BufferView& view = model.bufferViews.at(size_t(a.bufferView));
@@ -191,10 +199,77 @@ void make_flat_normals(MeshData& mesh) {
     mesh = std::move(flat);
 }
 
+// Primitive `p`'s accessor for attribute `name`, -1 when it has none.
+int attribute(const tinygltf::Primitive& p, const char* name) {
+    auto it = p.attributes.find(name);
+    return it == p.attributes.end() ? -1 : it->second;
+}
+
+bool triangles(const tinygltf::Primitive& p) {
+    return p.mode == kTriangles || p.mode == -1;
+}
+
+// Whether the loader reads `p`: triangles with positions (it skips the others, with a warning).
+bool readable(const tinygltf::Primitive& p) {
+    return triangles(p) && attribute(p, "POSITION") >= 0;
+}
+
+// What the loaded model may hold in all, vertices and indices, a mesh counted once for every
+// node that draws it. The per-accessor limit does not bound a model: a file of a few hundred
+// bytes can name 2^24 elements (without data: zeros) in each of many primitives, or one mesh
+// under many nodes, and ask for tens of gigabytes. 1 GiB is 16.7 million vertices, or about 12
+// million with a closed mesh's six indices per vertex: several times the largest models of the
+// glTF sample collections (a few million vertices; the bundled ones are a few thousand).
+constexpr size_t kMaxModelBytes = size_t(1) << 30;
+
+// What the part loaded from `p` will hold, from its counts alone (each at most kMaxElements, so
+// the sum cannot wrap): every vertex, or without normals three for each triangle (flat normals,
+// see make_flat_normals), and its indices, whole triangles only.
+size_t part_bytes(const tinygltf::Model& model, const tinygltf::Primitive& p) {
+    if (!readable(p))
+        return 0;
+    const size_t vertices = element_count(model, attribute(p, "POSITION"));
+    size_t indices = p.indices >= 0 ? element_count(model, p.indices) : vertices;
+    indices -= indices % 3;
+    const size_t stored = attribute(p, "NORMAL") >= 0 ? vertices : indices;
+    return stored * sizeof(Vertex) + indices * sizeof(uint32_t);
+}
+
+// Calls f(primitive, transform) for each primitive of the default scene, once for every node
+// that draws its mesh, with the node's transform; without a scene, for every mesh's, untransformed.
+template <typename F>
+void for_each_primitive(const tinygltf::Model& model, F f) {
+    std::vector<bool> visited(model.nodes.size()); // by index: each node is met once
+    auto node = [&](auto& self, int index, const glm::mat4& parent, int depth) -> void {
+        if (depth > 64)
+            throw Error("the node hierarchy is more than 64 levels deep");
+        const tinygltf::Node& n = model.nodes.at(size_t(index));
+        // glTF's nodes form trees: a node met twice (two parents, or twice in a scene) would be
+        // drawn twice, and a few levels of that multiply into more meshes than memory holds.
+        if (visited[size_t(index)])
+            throw Error("node " + std::to_string(index) + " is reached twice: nodes form trees");
+        visited[size_t(index)] = true;
+        const glm::mat4 transform = parent * node_matrix(n);
+        if (n.mesh >= 0)
+            for (const tinygltf::Primitive& p : model.meshes.at(size_t(n.mesh)).primitives)
+                f(p, transform);
+        for (int child : n.children)
+            self(self, child, transform, depth + 1);
+    };
+    const int scene = model.defaultScene >= 0 ? model.defaultScene : 0;
+    if (size_t(scene) < model.scenes.size()) {
+        for (int index : model.scenes[size_t(scene)].nodes)
+            node(node, index, glm::mat4(1.0f), 0);
+    } else {
+        for (const tinygltf::Mesh& mesh : model.meshes)
+            for (const tinygltf::Primitive& p : mesh.primitives)
+                f(p, glm::mat4(1.0f));
+    }
+}
+
 struct Loader {
     const tinygltf::Model& model;
     ModelData& out;
-    std::vector<bool> visited; // nodes, by index: each is met once (see node)
 
     // Once each: a model of many primitives lacking normals says so once, not once a primitive.
     void warn(const std::string& text) {
@@ -203,19 +278,15 @@ struct Loader {
     }
 
     void primitive(const tinygltf::Primitive& p, const glm::mat4& transform) {
-        if (p.mode != kTriangles && p.mode != -1) {
+        if (!triangles(p)) {
             warn("a primitive that is not triangles was skipped");
             return;
         }
-        auto attribute = [&](const char* name) {
-            auto it = p.attributes.find(name);
-            return it == p.attributes.end() ? -1 : it->second;
-        };
-        const int position = attribute("POSITION");
-        if (position < 0) {
+        if (!readable(p)) {
             warn("a primitive without positions was skipped");
             return;
         }
+        const int position = attribute(p, "POSITION");
         if (p.material >= int(model.materials.size()))
             throw Error("a primitive's material is " + std::to_string(p.material) +
                         ", and the file has " + std::to_string(model.materials.size()));
@@ -239,14 +310,14 @@ struct Loader {
                             std::to_string(count) + " positions");
             return values;
         };
-        const int normal = attribute("NORMAL");
+        const int normal = attribute(p, "NORMAL");
         if (normal >= 0) {
             const std::vector<float> n = read_attribute("NORMAL", normal, 3);
             for (size_t i = 0; i < count; ++i)
                 part.mesh.vertices[i].normal =
                     glm::normalize(normal_matrix * glm::vec3(n[3 * i], n[3 * i + 1], n[3 * i + 2]));
         }
-        const int uv = attribute("TEXCOORD_0");
+        const int uv = attribute(p, "TEXCOORD_0");
         if (uv >= 0) {
             const std::vector<float> t = read_attribute("TEXCOORD_0", uv, 2);
             for (size_t i = 0; i < count; ++i)
@@ -263,7 +334,7 @@ struct Loader {
         // A mirroring transform turns the winding around, and the bitangent: cross(N, T) of the
         // transformed N and T points the other way from the transformed bitangent.
         const bool mirrored = glm::determinant(glm::mat3(transform)) < 0;
-        const int tangent = normal >= 0 && uv >= 0 ? attribute("TANGENT") : -1;
+        const int tangent = normal >= 0 && uv >= 0 ? attribute(p, "TANGENT") : -1;
         if (tangent >= 0) {
             const std::vector<float> t = read_attribute("TANGENT", tangent, 4);
             for (size_t i = 0; i < count; ++i)
@@ -272,7 +343,7 @@ struct Loader {
                                              glm::vec3(t[4 * i], t[4 * i + 1], t[4 * i + 2])),
                               (t[4 * i + 3] < 0) != mirrored ? -1.0f : 1.0f);
         }
-        const int color = attribute("COLOR_0");
+        const int color = attribute(p, "COLOR_0");
         if (color >= 0) {
             const int n =
                 tinygltf::GetNumComponentsInType(uint32_t(model.accessors.at(size_t(color)).type));
@@ -306,29 +377,12 @@ struct Loader {
         if (tangent < 0 && uv >= 0) {
             generate_tangents(part.mesh);
             // glTF: tangents are for the file's normals, and so are left with them.
-            warn(attribute("TANGENT") >= 0 ? "a primitive has tangents but no normals: tangents "
-                                             "were generated for the flat normals"
-                                           : "a primitive has no tangents: they were generated");
+            warn(attribute(p, "TANGENT") >= 0 ? "a primitive has tangents but no normals: tangents "
+                                                "were generated for the flat normals"
+                                              : "a primitive has no tangents: they were generated");
         }
         if (!part.mesh.indices.empty())
             out.parts.push_back(std::move(part));
-    }
-
-    void node(int index, const glm::mat4& parent, int depth) {
-        if (depth > 64)
-            throw Error("the node hierarchy is more than 64 levels deep");
-        const tinygltf::Node& n = model.nodes.at(size_t(index));
-        // glTF's nodes form trees: a node met twice (two parents, or twice in a scene) would be
-        // drawn twice, and a few levels of that multiply into more meshes than memory holds.
-        if (visited[size_t(index)])
-            throw Error("node " + std::to_string(index) + " is reached twice: nodes form trees");
-        visited[size_t(index)] = true;
-        const glm::mat4 transform = parent * node_matrix(n);
-        if (n.mesh >= 0)
-            for (const tinygltf::Primitive& p : model.meshes.at(size_t(n.mesh)).primitives)
-                primitive(p, transform);
-        for (int child : n.children)
-            node(child, transform, depth + 1);
     }
 };
 
@@ -555,17 +609,21 @@ ModelData load_gltf(const fs::path& path, bool images) {
         out.materials.push_back(mat);
     }
 
-    Loader loader{model, out, std::vector<bool>(model.nodes.size())};
+    Loader loader{model, out};
     try {
-        const int scene = model.defaultScene >= 0 ? model.defaultScene : 0;
-        if (size_t(scene) < model.scenes.size()) {
-            for (int node : model.scenes[size_t(scene)].nodes)
-                loader.node(node, glm::mat4(1.0f), 0);
-        } else { // no scene: every mesh as it is
-            for (const tinygltf::Mesh& mesh : model.meshes)
-                for (const tinygltf::Primitive& p : mesh.primitives)
-                    loader.primitive(p, glm::mat4(1.0f));
-        }
+        // Added up before anything is read, so a model over the budget allocates nothing.
+        size_t bytes = 0;
+        for_each_primitive(model, [&](const tinygltf::Primitive& p, const glm::mat4&) {
+            bytes += part_bytes(model, p);
+            if (bytes > kMaxModelBytes)
+                throw Error("its meshes would take more than " +
+                            std::to_string(kMaxModelBytes >> 20) +
+                            " MiB of vertices and indices, the most the suite loads (a mesh "
+                            "counts once for every node that draws it)");
+        });
+        for_each_primitive(model, [&](const tinygltf::Primitive& p, const glm::mat4& transform) {
+            loader.primitive(p, transform);
+        });
     } catch (const std::out_of_range&) {
         throw invalid("an index points past the end of a list");
     } catch (const Error& e) {

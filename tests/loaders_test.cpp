@@ -613,6 +613,33 @@ TEST(GltfLoader, HostileFilesAreNamed) {
               std::string::npos);
 }
 
+// Each accessor within its limit, the model past its own: 2^22 positions without data and
+// without normals make a part of 272 MiB (flat normals give every triangle its own vertices),
+// and four such parts, as four primitives or as one mesh under four nodes, are more than the
+// 1024 MiB a model may take. Refused from the counts, before a byte of them is allocated.
+TEST(GltfLoader, AModelIsBoundedAsAWhole) {
+    const std::string positions = R"({"componentType": 5126, "count": 4194304, "type": "VEC3"})";
+    const std::string primitive = R"({"attributes": {"POSITION": 0}})";
+    const std::string four_primitives = R"("scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+        "meshes": [{"primitives": [)" + primitive +
+                                        "," + primitive + "," + primitive + "," + primitive + "]}]";
+    const std::string four_nodes = R"("scenes": [{"nodes": [0, 1, 2, 3]}],
+        "nodes": [{"mesh": 0}, {"mesh": 0}, {"mesh": 0}, {"mesh": 0}],
+        "meshes": [{"primitives": [)" +
+                                   primitive + "]}]";
+    for (const std::string& scene : {four_primitives, four_nodes}) {
+        const fs::path path = scratch("zeros.gltf");
+        write_file(path, R"({"asset": {"version": "2.0"}, "scene": 0, "accessors": [)" + positions +
+                             "], " + scene + "}");
+        const std::string why = error_of([&] { load_gltf(path); });
+        EXPECT_NE(why.find("zeros.gltf: its meshes would take more than 1024 MiB of vertices and "
+                           "indices"),
+                  std::string::npos)
+            << scene << "\n"
+            << why;
+    }
+}
+
 TEST(GltfLoader, BadFilesAreNamed) {
     const fs::path missing = scratch("missing.glb");
     fs::remove(missing);
