@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <glm/gtc/matrix_transform.hpp>
@@ -462,6 +463,15 @@ std::string_view glb_json(std::string_view glb) {
 
 } // namespace
 
+// How far from the origin a model may reach. Past it the 32-bit floats that frame and light it
+// overflow, finite as its positions are, and it draws as background or unlit: a bounding box's
+// diagonal squares its sides, a flat normal's length squares a cross product of two edges (the
+// fourth power of their length, past 3.4e38 for edges of 4e9), and the shaders square distances
+// to a light and an eye some tens of bounding radii away. A billion units is a million
+// kilometres in glTF's metres (nearly three times the Moon's distance), or a thousand kilometres
+// in millimetres.
+constexpr float kMaxReach = 1e9f;
+
 ModelData load_gltf(const fs::path& path, bool images) {
     const std::string what = path.string();
     const auto invalid = [&](const std::string& why) {
@@ -656,6 +666,16 @@ ModelData load_gltf(const fs::path& path, bool images) {
             out.bounds_min = glm::min(out.bounds_min, v.position);
             out.bounds_max = glm::max(out.bounds_max, v.position);
         }
+    const glm::vec3 reach = glm::max(glm::abs(out.bounds_min), glm::abs(out.bounds_max));
+    const float farthest = std::max({reach.x, reach.y, reach.z});
+    if (farthest > kMaxReach) {
+        char text[160];
+        std::snprintf(text, sizeof text,
+                      "its positions reach %g from the origin, more than the %g within which the "
+                      "suite can frame and light a model",
+                      double(farthest), double(kMaxReach));
+        throw invalid(text);
+    }
     return out;
 }
 

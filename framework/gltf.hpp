@@ -50,9 +50,9 @@ struct ModelData {
 // Loads the default scene of a .gltf or .glb file. Throws Error naming the file and the problem
 // (missing or unreadable, truncated, malformed JSON, another glTF version, a missing buffer, an
 // index past the end of its list, more vertices and indices than 1 GiB holds, no triangles with
-// an area, positions that are not finite numbers). Without `images`
-// the images are neither decoded nor reported on (`images` stays empty): for a sample that
-// lights a model's geometry with a material of its own.
+// an area, positions that are not finite numbers or lie more than 1e9 from the origin, too far
+// to frame and light). Without `images` the images are neither decoded nor reported on (`images`
+// stays empty): for a sample that lights a model's geometry with a material of its own.
 ModelData load_gltf(const std::filesystem::path& path, bool images = true);
 
 // All triangles of a model as one mesh (materials aside), moved and uniformly scaled so that

@@ -590,6 +590,21 @@ TEST(GltfLoader, HostileFilesAreNamed) {
                    R"([{"mesh": 0, "scale": [1e39, 1, 1]}])")
                   .find("a position, once transformed, is not a finite number"),
               std::string::npos);
+    // Finite, but too far out for the float arithmetic that frames and lights it (a bounding
+    // box of diagonal infinity drew as background alone); a billion units out is not.
+    for (const auto& [scale, said] :
+         {std::pair{"1e30", "1e+30"}, std::pair{"3e38", "3e+38"}, std::pair{"-2e9", "2e+09"}})
+        EXPECT_NE(gltf(positions, R"("POSITION": 0)", R"({"buffer": 0, "byteLength": 36})",
+                       R"([{"mesh": 0, "scale": [1, )" + std::string(scale) + R"(, 1]}])")
+                      .find("its positions reach " + std::string(said) +
+                            " from the origin, more than the 1e+09 within which the suite can "
+                            "frame and light a model"),
+                  std::string::npos)
+            << scale;
+    EXPECT_EQ(gltf(positions, R"("POSITION": 0)", R"({"buffer": 0, "byteLength": 36})",
+                   R"([{"mesh": 0, "scale": [1e9, 1e9, 1e9]}])"),
+              "")
+        << "large, and framed";
     // An embedded buffer shorter than its byteLength: named, not quoted (a model's buffer can
     // be megabytes of base64).
     const std::string short_buffer =

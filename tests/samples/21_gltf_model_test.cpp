@@ -531,6 +531,23 @@ TEST(GltfModel, NotARegularFileIsAnError) {
     expect_error(path, "cannot read model");
 }
 
+// Finite positions whose bounding box's diagonal overflows a float: the frame showed the
+// background alone; now the run ends on the loader's one line.
+TEST(GltfModel, ModelTooFarOutToFrameIsAnError) {
+    const fs::path path = write_square("far-out", {});
+    std::string text;
+    {
+        std::ifstream in(path);
+        text.assign(std::istreambuf_iterator<char>(in), {});
+    }
+    const std::string node = R"("nodes": [{"mesh": 0}])";
+    const size_t at = text.find(node);
+    ASSERT_NE(at, std::string::npos) << "write_square wrote its node otherwise";
+    text.replace(at, node.size(), R"("nodes": [{"mesh": 0, "scale": [1e30, 1e30, 1e30]}])");
+    std::ofstream(path) << text;
+    expect_error(path, "its positions reach 1e+30 from the origin");
+}
+
 TEST(GltfModel, MissingModelFileIsAnError) {
     expect_error(artifact_dir(LIT_SAMPLE_ID) / "no_such_model.glb", "no such file");
     expect_error(artifact_dir(LIT_SAMPLE_ID), "it is a directory");
