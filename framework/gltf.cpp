@@ -515,28 +515,45 @@ ModelData load_gltf(const fs::path& path, bool images) {
                : gltf.LoadASCIIFromString(&model, &err, &warn, bytes.data(), length, base_dir);
     if (!ok) {
         std::string why = err.empty() ? warn : err;
-        // tinygltf quotes a data uri it could not decode whole: megabytes, for a buffer.
+        // tinygltf quotes a data uri it could not decode whole: megabytes, for a buffer. The uri
+        // runs to the " in Buffer" after it, or else to the end of its line, whatever it holds
+        // (characters that are not base64, line breaks); it is said in a few words.
+        const std::string data_uri = "an embedded data uri";
         for (size_t at = 0; (at = why.find("data:", at)) != std::string::npos;) {
+            const std::string_view undecoded = "Failed to decode 'uri' : ";
+            const bool in_buffer =
+                at >= undecoded.size() &&
+                why.compare(at - undecoded.size(), undecoded.size(), undecoded) == 0;
+            const size_t end =
+                std::min(why.size(), in_buffer ? why.find(" in Buffer\n", at) : why.find('\n', at));
             const size_t comma = why.find(',', at);
-            if (comma == std::string::npos)
-                break;
-            const size_t end = std::min(
-                why.size(), why.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZ"
-                                                  "abcdefghijklmnopqrstuvwxyz0123456789+/=",
-                                                  comma + 1));
-            const std::string said = "an embedded data uri (" + std::to_string(end - comma - 1) +
-                                     " characters of base64)";
+            if (comma >= end) { // not a data uri, which has a comma before its data
+                at = end;
+                continue;
+            }
+            const bool base64 = std::string_view(why).substr(at, comma - at).ends_with(";base64") &&
+                                why.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                                      "abcdefghijklmnopqrstuvwxyz0123456789+/=",
+                                                      comma + 1) >= end;
+            const std::string said =
+                data_uri + " (" + std::to_string(end - comma - 1) +
+                (base64 ? " characters of base64)" : " characters, not base64)");
             why.replace(at, end - at, said);
             at += said.size();
         }
         // tinygltf says "File not found" of every file the FileExists above refused: why instead.
+        // It says so too of a data uri it does not decode, which is no file.
         const std::string not_found = "File not found : ";
         for (size_t at; (at = why.find(not_found)) != std::string::npos;) {
             const size_t end = std::min(why.size(), why.find('\n', at));
             const std::string uri = why.substr(at + not_found.size(), end - at - not_found.size());
-            why.replace(at, end - at,
-                        "cannot read " + uri + ": " +
-                            why_unreadable(path.parent_path() / uri).value_or("no such file"));
+            why.replace(
+                at, end - at,
+                "cannot read " + uri + ": " +
+                    (uri.starts_with(data_uri)
+                         ? "the loader reads base64 ones, of application/octet-stream or "
+                           "application/gltf-buffer"
+                         : why_unreadable(path.parent_path() / uri).value_or("no such file")));
         }
         while (!why.empty() && (why.back() == '\n' || why.back() == ' '))
             why.pop_back();

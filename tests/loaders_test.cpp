@@ -655,6 +655,37 @@ TEST(GltfLoader, AModelIsBoundedAsAWhole) {
     }
 }
 
+// A buffer's data uri that does not decode is said in a few words, on one line: none of its
+// text (which tinygltf quotes whole), not even what follows a character that is not base64.
+TEST(GltfLoader, BadDataUrisAreSaidInAFewWords) {
+    struct Case {
+        std::string uri, why;
+    };
+    for (const Case& c :
+         {Case{"data:application/octet-stream;base64,@@@@",
+               "bad_uri.gltf: Failed to decode 'uri' : an embedded data uri (4 characters, not "
+               "base64) in Buffer"},
+          Case{"data:application/octet-stream;base64,AAAA@@@@\\nBB",
+               "bad_uri.gltf: Failed to decode 'uri' : an embedded data uri (11 characters, not "
+               "base64) in Buffer"},
+          Case{"data:text/plain,hello@",
+               "bad_uri.gltf: cannot read an embedded data uri (6 characters, not base64): the "
+               "loader reads base64 ones, of application/octet-stream or "
+               "application/gltf-buffer"}}) {
+        std::string text = triangle_gltf(false);
+        const size_t from = text.find("data:"), to = text.find('"', from);
+        ASSERT_NE(to, std::string::npos);
+        text.replace(from, to - from, c.uri);
+        const fs::path path = scratch("bad_uri.gltf");
+        write_file(path, text);
+        const std::string why = error_of([&] { load_gltf(path); });
+        EXPECT_NE(why.find(c.why), std::string::npos) << why;
+        EXPECT_TRUE(why.ends_with(c.why)) << why;
+        EXPECT_EQ(why.find('@'), std::string::npos) << why;
+        EXPECT_EQ(why.find('\n'), std::string::npos) << why;
+    }
+}
+
 TEST(GltfLoader, BadFilesAreNamed) {
     const fs::path missing = scratch("missing.glb");
     fs::remove(missing);
