@@ -696,8 +696,7 @@ ModelData load_gltf(const fs::path& path, bool images) {
     return out;
 }
 
-MeshData load_fitted_mesh(const fs::path& path, float radius) {
-    const ModelData model = load_gltf(path, false);
+MeshData fitted_mesh(const ModelData& model, float radius) {
     const glm::vec3 centre = (model.bounds_min + model.bounds_max) * 0.5f;
     const float half_diagonal = glm::length(model.bounds_max - model.bounds_min) * 0.5f;
     const float scale = radius / half_diagonal; // load_gltf refuses a model without an area

@@ -55,11 +55,11 @@ struct ModelData {
 // stays empty): for a sample that lights a model's geometry with a material of its own.
 ModelData load_gltf(const std::filesystem::path& path, bool images = true);
 
-// All triangles of a model as one mesh (materials aside), moved and uniformly scaled so that
-// its bounding box is centred at the origin with half a diagonal of `radius`: the box, and so
-// the model, fits in the sphere of that radius. How a sample shows any model given by --model
-// in place of its own object. Throws as load_gltf does.
-MeshData load_fitted_mesh(const std::filesystem::path& path, float radius = 1.0f);
+// All triangles of a loaded model as one mesh (materials aside), moved and uniformly scaled so
+// that its bounding box is centred at the origin with half a diagonal of `radius`: the box, and
+// so the model, fits in the sphere of that radius. How a sample shows any model given by
+// --model in place of its own object, once it has reported the model's warnings.
+MeshData fitted_mesh(const ModelData& model, float radius = 1.0f);
 
 // `camera`'s direction and field of view, turned on the unit sphere at the origin from the
 // distance where the sphere just fills the frame's height (tan(fov_y / 2) = 1 / distance), as

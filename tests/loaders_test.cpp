@@ -825,7 +825,7 @@ TEST(GltfLoader, GeometryAloneLeavesTheImagesAside) {
             return w.starts_with("texture");
         })) << uri;
         ASSERT_EQ(model.parts.size(), 1u) << uri;
-        EXPECT_EQ(load_fitted_mesh(path).indices.size(), 3u) << uri;
+        EXPECT_EQ(fitted_mesh(model).indices.size(), 3u) << uri;
     }
     EXPECT_NE(error_of([&] { load_gltf(path); }), "") << "the images decoded when asked for";
 }

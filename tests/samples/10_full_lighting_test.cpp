@@ -90,7 +90,7 @@ TEST(FullLighting, ModelFromGltf) {
         std::filesystem::path(LIT_SOURCE_ASSET_DIR) / "meshes" / "torus.glb";
     const img::Image frame = render(LIT_SAMPLE_ID, "model", {"--model", path.string()});
     ASSERT_FALSE(frame.empty());
-    const MeshData model = load_fitted_mesh(path);
+    const MeshData model = fitted_mesh(load_gltf(path, false));
     const OrbitCamera camera = unit_sphere_view(together::camera());
     const PointLight l = together::light();
     const oracle::Expected expected =
@@ -98,6 +98,20 @@ TEST(FullLighting, ModelFromGltf) {
                        oracle::equation(to_oracle(l), to_oracle(together::material()),
                                         to_oracle(Terms{}), camera.eye()));
     oracle::expect_agreement(frame, expected, "model", artifact_dir(LIT_SAMPLE_ID));
+}
+
+// What the loader made up for a --model file is said, as every sample taking --model says it.
+TEST(FullLighting, WhatTheLoaderMadeUpIsSaid) {
+    const std::filesystem::path model = artifact_dir(LIT_SAMPLE_ID) / "no-normals.gltf";
+    save_gltf_without(model, make_cube(), "NORMAL");
+    const RunResult r =
+        run(LIT_SAMPLE_ID, {"--headless", "--size", "64x48", "--model", model.string(), "--output",
+                            (artifact_dir(LIT_SAMPLE_ID) / "x.ppm").string()});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.err.find(std::string(LIT_SAMPLE_ID) +
+                         ": warning: a primitive has no normals: flat normals were computed"),
+              std::string::npos)
+        << r.err;
 }
 
 TEST(FullLighting, MissingModelIsNamed) {

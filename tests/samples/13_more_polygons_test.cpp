@@ -131,11 +131,25 @@ TEST(MorePolygons, ModelFromGltfUnderADirectionalLight) {
                    set("light_position", light.position),
                "240x180");
     ASSERT_FALSE(frame.empty());
-    const MeshData model = load_fitted_mesh(path);
+    const MeshData model = fitted_mesh(load_gltf(path, false));
     const OrbitCamera camera = unit_sphere_view(lighting::camera());
     const oracle::Expected e = oracle::expect(
         camera, full_frame(frame), frame.width, frame.height,
         {{&model, glm::mat4(1), oracle::Shading::PerVertex}},
         oracle::equation(to_oracle(light), to_oracle(lighting::material()), {}, camera.eye()));
     oracle::expect_agreement(frame, e, "model", artifact_dir(LIT_SAMPLE_ID));
+}
+
+// What the loader made up for a --model file is said, as every sample taking --model says it.
+TEST(MorePolygons, WhatTheLoaderMadeUpIsSaid) {
+    const std::filesystem::path model = artifact_dir(LIT_SAMPLE_ID) / "no-normals.gltf";
+    save_gltf_without(model, make_cube(), "NORMAL");
+    const RunResult r =
+        run(LIT_SAMPLE_ID, {"--headless", "--size", "64x48", "--model", model.string(), "--output",
+                            (artifact_dir(LIT_SAMPLE_ID) / "x.ppm").string()});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.err.find(std::string(LIT_SAMPLE_ID) +
+                         ": warning: a primitive has no normals: flat normals were computed"),
+              std::string::npos)
+        << r.err;
 }

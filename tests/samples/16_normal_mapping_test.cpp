@@ -6,7 +6,6 @@
 #include "maps_case.hpp"
 
 #include <cstring>
-#include <fstream>
 #include <gtest/gtest.h>
 
 using namespace lit;
@@ -161,16 +160,7 @@ TEST(NormalMapping, TangentsAreMadePerpendicularToTheNormal) {
 TEST(NormalMapping, WhatTheLoaderMadeUpIsSaid) {
     // The square without its tangents: lit with generated ones, and the sample says so.
     const fs::path model = artifact_dir(LIT_SAMPLE_ID) / "no-tangents.gltf";
-    save_gltf(model, maps::plane(), "no tangents");
-    std::string text;
-    {
-        std::ifstream in(model);
-        text.assign(std::istreambuf_iterator<char>(in), {});
-    }
-    const size_t at = text.find("\"TANGENT\": 3,");
-    ASSERT_NE(at, std::string::npos) << "save_gltf wrote the tangents elsewhere";
-    text.erase(at, std::strlen("\"TANGENT\": 3,"));
-    std::ofstream(model) << text;
+    save_gltf_without(model, maps::plane(), "TANGENT");
     const RunResult r = run(LIT_SAMPLE_ID, {"--headless", "--model", model.string(), "--output",
                                             (artifact_dir(LIT_SAMPLE_ID) / "x.ppm").string()});
     EXPECT_EQ(r.exit_code, 0) << r.err;

@@ -2,12 +2,16 @@
 // from a sample's own values (its scene.hpp), and the --set text that gives the sample them.
 #pragma once
 
+#include "gltf.hpp"
 #include "harness.hpp"
 #include "lighting.hpp"
 #include "oracle.hpp"
 
 #include <charconv>
+#include <filesystem>
+#include <fstream>
 #include <gtest/gtest.h>
+#include <iterator>
 #include <string>
 
 namespace lit::test {
@@ -91,6 +95,23 @@ inline void expect_parameters(const std::string& id, const std::vector<std::stri
     for (const std::string& key : keys)
         EXPECT_NE(help.out.find("\n  " + key + " "), std::string::npos)
             << id << " --help does not list the key " << key;
+}
+
+// `mesh` saved as a glTF model at `path` without its attribute `name` ("NORMAL", "TANGENT"): a
+// --model file lacking it, which the loader makes up and the sample says so.
+inline void save_gltf_without(const std::filesystem::path& path, const MeshData& mesh,
+                              const std::string& name) {
+    save_gltf(path, mesh, "without " + name);
+    std::string text;
+    {
+        std::ifstream in(path);
+        text.assign(std::istreambuf_iterator<char>(in), {});
+    }
+    const size_t at = text.find("\"" + name + "\": ");
+    const size_t end = text.find(',', at);
+    ASSERT_NE(end, std::string::npos) << "save_gltf wrote no " << name << " before another";
+    text.erase(at, end + 1 - at);
+    std::ofstream(path) << text;
 }
 
 } // namespace lit::test
