@@ -8,8 +8,9 @@
 //   is a smeared star that jumps from vertex to vertex as the light moves (arrow keys), and the
 //   shading is wrong between vertices. More vertices sample the equation more densely: the
 //   shape, the shading and the highlight settle onto the true sphere's. `--set segments=N`
-//   shows one tessellation alone, and `--model PATH` any glTF 2.0 model lit per vertex, alone
-//   (light_directional=on: the light at infinity, in the direction light_position).
+//   shows one tessellation alone, and `--model PATH` any glTF 2.0 model lit per vertex, alone,
+//   segments aside (light_directional=on: the light at infinity, in the direction
+//   light_position).
 // See also: shaders/13_more_polygons.vert, 11_flat_smooth_lighting, 10_full_lighting (the
 //   equation per pixel, which needs no extra polygons for this), docs/13_more_polygons.md.
 #include "app.hpp"
@@ -27,7 +28,8 @@ public:
     void declare(lit::Params& params) override {
         params.add("segments", segments_, 0, 256,
                    "0: the panels side by side; N: one sphere with the largest of 4, 8, 16, 32, "
-                   "64, 128, 256 segments (and half as many rings) not above N (4 below 4)");
+                   "64, 128, 256 segments (and half as many rings) not above N (4 below 4); "
+                   "ignored with --model");
         params.add("light_position", light_.position, -20.0f, 20.0f,
                    "where the point light is, in world space");
         params.add("shininess", material_.shininess, 1.0f, 512.0f,
@@ -58,6 +60,12 @@ public:
             lit::report_warnings(model.warnings);
             model_ = renderer.mesh(lit::fitted_mesh(model));
             camera = lit::unit_sphere_view(camera);
+            // The model takes the spheres' place, whatever their tessellation: said, not
+            // silently dropped.
+            if (segments_ != 0)
+                lit::report_warnings({"--set segments=" + std::to_string(segments_) +
+                                      " is ignored: --model draws the model in place of the "
+                                      "spheres"});
         }
     }
 
