@@ -82,6 +82,26 @@ void Frame::push(const Pipeline& pipeline, const glm::mat4& model, float viewpor
                        &draw);
 }
 
+std::string one_line(std::string_view text) {
+    std::string out;
+    for (const char c : text) {
+        if (c == '\n')
+            out += "\\n";
+        else if (c == '\r')
+            out += "\\r";
+        else if (c == '\t')
+            out += "\\t";
+        else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+            char escaped[8];
+            std::snprintf(escaped, sizeof escaped, "\\x%02x",
+                          unsigned(static_cast<unsigned char>(c)));
+            out += escaped;
+        } else
+            out += c;
+    }
+    return out;
+}
+
 namespace {
 
 // ---------------------------------------------------------------------------------------------
@@ -110,27 +130,6 @@ struct Options {
 
 constexpr uint32_t kMaxSide = 16384;
 
-// A message on one line whatever it quotes: a value given with a newline or a terminal's escape
-// in it has them written as C escapes.
-std::string one_line(std::string_view text) {
-    std::string out;
-    for (const char c : text) {
-        if (c == '\n')
-            out += "\\n";
-        else if (c == '\r')
-            out += "\\r";
-        else if (c == '\t')
-            out += "\\t";
-        else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
-            char escaped[8];
-            std::snprintf(escaped, sizeof escaped, "\\x%02x",
-                          unsigned(static_cast<unsigned char>(c)));
-            out += escaped;
-        } else
-            out += c;
-    }
-    return out;
-}
 constexpr double kDefaultDuration = 5.0; // seconds --benchmark measures
 
 const char* kUsage = R"(Options:

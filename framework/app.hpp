@@ -110,11 +110,15 @@ using SampleFactory = std::unique_ptr<Sample> (*)();
 int run(int argc, char** argv, const SampleInfo& info, SampleFactory make);
 
 // The main() of every sample: `return lit::run<MySample>(argc, argv);`.
+// A message on one line whatever it quotes: a value given with a newline or a terminal's escape
+// in it has them written as C escapes.
+std::string one_line(std::string_view text);
+
 // What a loader made up for a file (ModelData::warnings: flat normals, tangents, a missing map),
 // named on stderr one line each: the documented fallback, not an error.
 inline void report_warnings(const std::vector<std::string>& warnings) {
     for (const std::string& warning : warnings)
-        std::fprintf(stderr, "%s: warning: %s\n", kThisSample.id, warning.c_str());
+        std::fprintf(stderr, "%s: warning: %s\n", kThisSample.id, one_line(warning).c_str());
 }
 
 template <typename S>
