@@ -72,16 +72,28 @@ bool is_png(const fs::path& path) {
     return ext == ".png";
 }
 
+// Writes `bytes` as the whole of `path`; throws Error with the system's reason (a full disk).
+void write_file(const fs::path& path, const std::vector<uint8_t>& bytes) {
+    std::FILE* f = std::fopen(path.c_str(), "wb");
+    if (!f)
+        throw Error("cannot write " + path.string() + ": " + std::strerror(errno));
+    // What fwrite leaves buffered fails at fclose.
+    int error = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size() ? 0 : errno;
+    if (std::fclose(f) != 0 && error == 0)
+        error = errno;
+    if (error != 0)
+        throw Error("cannot write " + path.string() + ": " + std::strerror(error));
+}
+
 void write_ppm(const fs::path& path, uint32_t width, uint32_t height,
                const std::vector<uint8_t>& rgba) {
-    std::ofstream out(path, std::ios::binary);
-    out << "P6\n" << width << ' ' << height << "\n255\n";
-    std::vector<char> rgb(size_t(width) * height * 3);
+    const std::string header =
+        "P6\n" + std::to_string(width) + ' ' + std::to_string(height) + "\n255\n";
+    std::vector<uint8_t> ppm(header.begin(), header.end());
+    ppm.resize(header.size() + size_t(width) * height * 3);
     for (size_t i = 0, n = size_t(width) * height; i < n; ++i)
-        std::memcpy(&rgb[i * 3], &rgba[i * 4], 3);
-    out.write(rgb.data(), std::streamsize(rgb.size()));
-    if (!out.flush())
-        throw Error("cannot write " + path.string() + ": write failed");
+        std::memcpy(&ppm[header.size() + i * 3], &rgba[i * 4], 3);
+    write_file(path, ppm);
 }
 
 void append_be32(std::vector<uint8_t>& out, uint32_t v) {
@@ -128,10 +140,7 @@ void write_png(const fs::path& path, uint32_t width, uint32_t height,
     chunk("IDAT", idat);
     chunk("IEND", {});
 
-    std::ofstream out(path, std::ios::binary);
-    out.write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size()));
-    if (!out.flush())
-        throw Error("cannot write " + path.string() + ": write failed");
+    write_file(path, png);
 }
 
 // Before decoding: see LIT_MAX_IMAGE_SIDE.

@@ -269,6 +269,22 @@ TEST(RuntimeErrors, OutputPathProblemsFailBeforeRendering) {
         EXPECT_EQ(e.path().extension(), ".png") << "left behind: " << e.path();
 }
 
+// A write that fails says why, as the system does: here the file size limit (512 bytes), as a full
+// disk would
+// (SIGXFSZ ignored, so the write fails rather than the process).
+TEST(RuntimeErrors, AFailedWriteSaysWhy) {
+    const fs::path dir = fresh_dir("write-fails");
+    for (const char* name : {"x.ppm", "x.png"}) {
+        const RunResult r =
+            run(kSample, {"--headless", "--size", "400x300", "--output", (dir / name).string()},
+                {.wrapper = {"sh", "-c", "trap '' XFSZ; ulimit -f 1; exec \"$@\"", "sh"}});
+        EXPECT_EQ(r.exit_code, 1) << r.err;
+        EXPECT_EQ(r.err, kSample + ": error: cannot write " + (dir / name).string() + ": " +
+                             std::strerror(EFBIG) + "\n");
+    }
+    EXPECT_TRUE(fs::is_empty(dir)) << "no partial file left";
+}
+
 // --output through a symbolic link writes the file it links to, and leaves the link.
 TEST(CommandLine, OutputThroughALinkWritesItsTarget) {
     const fs::path dir = fresh_dir("output-link");
