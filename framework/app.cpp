@@ -129,7 +129,6 @@ struct Options {
 };
 
 constexpr uint32_t kMaxSide = 16384;
-
 constexpr double kDefaultDuration = 5.0; // seconds --benchmark measures
 
 const char* kUsage = R"(Options:
@@ -898,8 +897,6 @@ bool render_frames(const Context& ctx, Loop& loop, const Offscreen& offscreen, u
     return i >= kept;
 }
 
-// One line of standard input, or nothing at its end or once a signal has asked the sample to
-// stop (serve_batch lets the signal interrupt the read).
 constexpr const char* kRequestTakes =
     "a request takes --output PATH, and --size, --time, --set or --frames";
 
@@ -907,8 +904,9 @@ constexpr const char* kRequestTakes =
 // in it, a binary file say, is read through without keeping it all.
 constexpr size_t kLongestLine = 1 << 20;
 
-// The next line of standard input, without its end; its first kLongestLine bytes and one more
-// when it is longer.
+// One line of standard input, without its end (its first kLongestLine bytes and one more when it
+// is longer), or nothing at its end or once a signal has asked the sample to stop (serve_batch
+// lets the signal interrupt the read).
 std::optional<std::string> read_line() {
     std::string line;
     int c;

@@ -109,7 +109,6 @@ public:
 using SampleFactory = std::unique_ptr<Sample> (*)();
 int run(int argc, char** argv, const SampleInfo& info, SampleFactory make);
 
-// The main() of every sample: `return lit::run<MySample>(argc, argv);`.
 // A message on one line whatever it quotes: a value given with a newline or a terminal's escape
 // in it has them written as C escapes.
 std::string one_line(std::string_view text);
@@ -121,6 +120,7 @@ inline void report_warnings(const std::vector<std::string>& warnings) {
         std::fprintf(stderr, "%s: warning: %s\n", kThisSample.id, one_line(warning).c_str());
 }
 
+// The main() of every sample: `return lit::run<MySample>(argc, argv);`.
 template <typename S>
 int run(int argc, char** argv) {
     return run(argc, argv, kThisSample, [] { return std::unique_ptr<Sample>(new S()); });

@@ -515,8 +515,6 @@ TEST(RuntimeErrors, NoVulkanDriverIsNamedInAWindowToo) {
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
 }
 
-// --benchmark in a window: frames back to back for the duration, then the same summary line as
-// headless, with validation clean.
 // The numbers of a window --benchmark's summary line, which is to name `size`.
 struct BenchmarkSummary {
     unsigned frames = 0;

@@ -19,9 +19,9 @@
 # another client may, for SECONDS, then mapped again, and "mapped again while running" if the
 # sample still runs; it is to exit by itself),
 # resize-drawn:W,H (once the title shows a frame time, a second later the window resized from
-# outside, and two seconds after that Escape), idle:SECONDS (once the title shows a frame time, half
-# a second later the CPU time the sample uses over SECONDS, from /proc, printed as "cpu ticks: N"
-# in clock ticks, then Escape) or xdotool:COMMAND (xdotool COMMAND WINDOW, e.g.
+# outside, and two seconds after that Escape), idle:SECONDS (once the title shows a frame time,
+# half a second later the CPU time the sample uses over SECONDS, from /proc, printed as
+# "cpu ticks: N" in clock ticks, then Escape) or xdotool:COMMAND (xdotool COMMAND WINDOW, e.g.
 # xdotool:windowclose, another client destroying the window). The sample is killed after 60 s,
 # so a sample that ignores the action fails its test instead of hanging it.
 set -u
