@@ -1431,6 +1431,7 @@ void show_window(const Options& o, const SampleInfo& info, SampleFactory make, W
         bench.emplace(o.duration.value_or(kDefaultDuration));
     Benchmark::Clock::time_point first_began;
     uint64_t events_seen = 0;
+    bool panel_needed = false;
     auto show_frame_time = [&] {
         char text[32];
         std::snprintf(text, sizeof text, " - %.1f ms", timer.ms());
@@ -1471,14 +1472,25 @@ void show_window(const Options& o, const SampleInfo& info, SampleFactory make, W
         // sample's.
         if (std::exchange(events_seen, input.events) != input.events)
             owed = kSettleFrames;
+        // What the panel needed frames for settles too (a tooltip shown at last).
+        const bool panel_needs = overlay.needs_frames();
+        if (std::exchange(panel_needed, panel_needs) && !panel_needs)
+            owed = kSettleFrames;
         const bool drawing = swapchain.present_mode() != VK_PRESENT_MODE_FIFO_KHR || bench ||
                              o.frames || (wanted && !wrote_wanted) ||
-                             (sample.animated() && !o.time) || overlay.needs_frames() ||
-                             input.screenshot || owed > 0;
+                             (sample.animated() && !o.time) || panel_needs || input.screenshot ||
+                             owed > 0;
         if (!drawing) {
-            if (timer.pause())
+            // One frame more, for the panel to show the frame time the title does.
+            if (timer.pause()) {
                 show_frame_time();
+                owed = 1;
+                continue;
+            }
             glfwWaitEventsTimeout(0.1);
+            // A widget in use, held still, is drawn ten times a second, for its caret to blink.
+            if (overlay.in_use())
+                owed = 1;
             continue;
         }
 

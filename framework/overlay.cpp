@@ -221,8 +221,8 @@ Overlay::Requests Overlay::build(float frame_ms) {
 }
 
 bool Overlay::needs_frames() const {
-    return g_keys.waiting() || !g_seen.empty() || active_ || tooltip_pending_ ||
-           !injected_.empty() || close_popups_;
+    return g_keys.waiting() || !g_seen.empty() || tooltip_pending_ || !injected_.empty() ||
+           close_popups_;
 }
 
 void Overlay::report_edits() {

@@ -56,10 +56,12 @@ public:
     // Builds this frame's panel. Parameter edits are applied here, before the frame is recorded,
     // so the frame already shows them.
     Requests build(float frame_ms);
-    // The panel needs frames whatever the input: events wait for them, a widget is being
-    // dragged or typed into (its caret blinks), a tooltip is yet to show, an edit is to be
-    // injected or a popup closed.
+    // The panel needs frames whatever the input: events wait for them, a tooltip is yet to
+    // show, an edit is to be injected or a popup closed.
     bool needs_frames() const;
+    // A widget is being dragged or typed into: held still, it changes only by its caret's
+    // blinking.
+    bool in_use() const { return active_; }
     // Records the panel onto swapchain image `image`, which the main pass has left in
     // COLOR_ATTACHMENT_OPTIMAL; leaves it there, written at COLOR_ATTACHMENT_OUTPUT. Records
     // nothing when the panel was hidden at build().
