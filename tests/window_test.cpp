@@ -661,12 +661,14 @@ TEST(Keys, OnlyMovesRepeatWhenHeld) {
 
 // A window with nothing new to show draws nothing: idle for half a second, it uses a small part of
 // the CPU time it uses when its sample animates (01's cube spins unless spin is 0), or when it
-// presents without vsync, which draws back to back.
+// presents without vsync, which draws back to back; with a field open for typing and the pointer
+// away, only the caret blinks, drawn ten times a second. (01's spin slider is at 120,130 of its
+// panel.)
 TEST(Idle, AWindowWithNothingNewToShowDrawsNothing) {
     REQUIRE_XVFB_AND_XDOTOOL();
-    const auto ticks = [](std::vector<std::string> args) {
-        args.insert(args.end(), {"--size", "160x120"});
-        const RunResult r = run_window(kSample, std::move(args), {}, "idle:0.5");
+    const auto ticks = [](std::vector<std::string> args, const std::string& action = "idle:0.5") {
+        args.insert(args.end(), {"--size", "400x300"});
+        const RunResult r = run_window(kSample, std::move(args), {}, action);
         expect_clean_exit(r);
         const size_t at = r.out.find("cpu ticks: ");
         EXPECT_NE(at, std::string::npos) << r.out;
@@ -675,9 +677,12 @@ TEST(Idle, AWindowWithNothingNewToShowDrawsNothing) {
     const long idle = ticks({"--set", "spin=0"});
     const long spinning = ticks({});
     const long unsynced = ticks({"--set", "spin=0", "--present-mode", "immediate"});
+    const long typing = ticks({"--set", "spin=0"}, "idle-typing:120,130,0.5");
     EXPECT_GE(idle, 0);
     EXPECT_LT(idle * 5, spinning) << "idle " << idle << " ticks, spinning " << spinning;
     EXPECT_LT(idle * 5, unsynced) << "idle " << idle << " ticks, immediate " << unsynced;
+    EXPECT_GE(typing, 0);
+    EXPECT_LT(typing * 3, spinning) << "typing " << typing << " ticks, spinning " << spinning;
 }
 
 // Esc while the overlay's colour picker is open is the picker's, which it closes; the next Esc

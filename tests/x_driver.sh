@@ -21,7 +21,9 @@
 # resize-drawn:W,H (once the title shows a frame time, a second later the window resized from
 # outside, and two seconds after that Escape), idle:SECONDS (once the title shows a frame time,
 # half a second later the CPU time the sample uses over SECONDS, from /proc, printed as
-# "cpu ticks: N" in clock ticks, then Escape) or xdotool:COMMAND (xdotool COMMAND WINDOW, e.g.
+# "cpu ticks: N" in clock ticks, then Escape), idle-typing:X,Y,SECONDS (the same once a ctrl-click
+# at X,Y has opened a field for typing and the pointer has left the window; then Escape twice)
+# or xdotool:COMMAND (xdotool COMMAND WINDOW, e.g.
 # xdotool:windowclose, another client destroying the window). The sample is killed after 60 s,
 # so a sample that ignores the action fails its test instead of hanging it.
 set -u
@@ -131,15 +133,24 @@ resize-drawn:*)
     sleep 2
     xdotool key --window "$window" Escape
     ;;
-idle:*)
+idle:* | idle-typing:*)
     # utime and stime, fields 14 and 15 (the command name, field 2, holds no space here).
     ticks() { awk '{ print $14 + $15 }' "/proc/$pid/stat"; }
+    args=${action#*:}
     wait_for_frame_time
+    if [ "${action%%:*}" = idle-typing ]; then
+        at=${args%,*}
+        args=${args##*,}
+        xdotool mousemove --window "$window" "${at%,*}" "${at#*,}" keydown ctrl click 1 keyup ctrl
+        sleep 0.3
+        xdotool mousemove 1023 767
+    fi
     sleep 0.5
     before=$(ticks)
-    sleep "${action#idle:}"
+    sleep "$args"
     echo "cpu ticks: $(($(ticks) - before))"
     xdotool key --window "$window" Escape
+    [ "${action%%:*}" = idle-typing ] && sleep 0.3 && xdotool key --window "$window" Escape
     ;;
 xdotool:*) xdotool "${action#xdotool:}" "$window" ;;
 *) echo "x_driver.sh: unknown action $action" >&2 ;;
