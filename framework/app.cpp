@@ -988,12 +988,12 @@ void serve_batch(const Options& o, const SampleInfo& info, Context& ctx, Instanc
             for (const std::string& assignment : initial_values)
                 instance.params.set(assignment);
             sample.camera = initial_camera;
-            // Checked first, as parsing one would already store its value (and --batch would
-            // have parse() refuse the request's --output).
+            // Checked first, as parsing one would already store its value, and the whole-run
+            // modes would have parse() refuse the request's --output in their own words.
             for (const std::string& a : args) {
                 if (instance.params.find_option(a))
                     throw UsageError(a + " is read once, at start-up: give it on the command line");
-                if (a == "--batch")
+                if (a == "--batch" || a == "--benchmark")
                     throw UsageError(kRequestTakes);
             }
             std::vector<char*> argv;
