@@ -270,8 +270,7 @@ TEST(RuntimeErrors, OutputPathProblemsFailBeforeRendering) {
 }
 
 // A write that fails says why, as the system does: here the file size limit (512 bytes), as a full
-// disk would
-// (SIGXFSZ ignored, so the write fails rather than the process).
+// disk would (SIGXFSZ ignored, so the write fails rather than the process).
 TEST(RuntimeErrors, AFailedWriteSaysWhy) {
     const fs::path dir = fresh_dir("write-fails");
     for (const char* name : {"x.ppm", "x.png"}) {
@@ -462,6 +461,7 @@ TEST(Batch, BadRequestIsAnsweredAndTheNextOneRenders) {
               {"--output", (dir / std::string("d\0.ppm", 6)).string()},
               {"--output", (dir / "e.ppm").string(), "--set", "color=" + std::string(100000, '9')},
               {"--output", (dir / "f.ppm").string(), "--batch"},
+              {"--output", (dir / "h.ppm").string(), "--benchmark"},
               {"--output", (dir / "g.ppm").string(), "--set", "color=" + std::string(3 << 20, '9')},
               // Windows line ends, the blank line too
               {"--output\r", good + "\r", "--size\r", "64x48\r", "\r"}});
@@ -470,7 +470,7 @@ TEST(Batch, BadRequestIsAnsweredAndTheNextOneRenders) {
     std::vector<std::string> lines;
     for (std::string line; std::getline(replies, line);)
         lines.push_back(line);
-    ASSERT_EQ(lines.size(), 9u) << r.out.substr(0, 2000);
+    ASSERT_EQ(lines.size(), 10u) << r.out.substr(0, 2000);
     EXPECT_EQ(lines[0].rfind("error: ", 0), 0u) << lines[0];
     EXPECT_NE(lines[0].find("bogus"), std::string::npos) << lines[0];
     for (int i : {1, 2})
@@ -482,15 +482,17 @@ TEST(Batch, BadRequestIsAnsweredAndTheNextOneRenders) {
     EXPECT_EQ(lines[5].rfind("error: --set color=999", 0), 0u) << lines[5].substr(0, 100);
     EXPECT_LT(lines[5].size(), 500u);
     EXPECT_NE(lines[5].find(" more bytes)"), std::string::npos) << lines[5].substr(0, 500);
-    // --batch in a request is the request's error, not the whole run's with --output
-    EXPECT_EQ(lines[6],
-              "error: a request takes --output PATH, and --size, --time, --set or --frames");
-    EXPECT_EQ(lines[7], "error: a request line is longer than 1 MiB");
-    EXPECT_EQ(lines[8], "done " + good + " validation_messages=0");
+    // --batch or --benchmark in a request is the request's error, not the whole run's with
+    // --output
+    for (int i : {6, 7})
+        EXPECT_EQ(lines[size_t(i)],
+                  "error: a request takes --output PATH, and --size, --time, --set or --frames");
+    EXPECT_EQ(lines[8], "error: a request line is longer than 1 MiB");
+    EXPECT_EQ(lines[9], "done " + good + " validation_messages=0");
     EXPECT_TRUE(fs::exists(good));
     EXPECT_FALSE(fs::exists(dir / "a.ppm") || fs::exists(dir / "b.ppm") || fs::exists(dir / "d") ||
                  fs::exists(dir / "e.ppm") || fs::exists(dir / "f.ppm") ||
-                 fs::exists(dir / "g.ppm"));
+                 fs::exists(dir / "g.ppm") || fs::exists(dir / "h.ppm"));
 }
 
 // A signal during a request ends the run, and the request still gets its answer.
