@@ -23,7 +23,7 @@
 # half a second later the CPU time the sample uses over SECONDS, from /proc, printed as
 # "cpu ticks: N" in clock ticks, then Escape), idle-typing:X,Y,SECONDS (the same once a ctrl-click
 # at X,Y has opened a field for typing and the pointer has left the window; then Escape twice)
-# or xdotool:COMMAND (xdotool COMMAND WINDOW, e.g.
+# or xdotool:COMMAND (once the title shows a frame time, xdotool COMMAND WINDOW, e.g.
 # xdotool:windowclose, another client destroying the window). The sample is killed after 60 s,
 # so a sample that ignores the action fails its test instead of hanging it.
 set -u
@@ -152,7 +152,12 @@ idle:* | idle-typing:*)
     xdotool key --window "$window" Escape
     [ "${action%%:*}" = idle-typing ] && sleep 0.3 && xdotool key --window "$window" Escape
     ;;
-xdotool:*) xdotool "${action#xdotool:}" "$window" ;;
+xdotool:*)
+    # On a window that draws: killed while the sample still sets up its surface, the connection
+    # takes lavapipe down inside vkGetPhysicalDeviceSurfaceSupportKHR (a null dereference).
+    wait_for_frame_time
+    xdotool "${action#xdotool:}" "$window"
+    ;;
 *) echo "x_driver.sh: unknown action $action" >&2 ;;
 esac
 wait "$pid"
