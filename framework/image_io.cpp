@@ -29,7 +29,7 @@ namespace {
 struct Oiio {
     decltype(&lit_oiio_read) read;
     decltype(&lit_oiio_can_write) can_write;
-    decltype(&lit_oiio_write) write;
+    decltype(&lit_oiio_encode) encode;
     decltype(&lit_oiio_free) free;
 };
 
@@ -47,9 +47,9 @@ const Oiio& oiio() {
         api.read = reinterpret_cast<decltype(api.read)>(dlsym(module, "lit_oiio_read"));
         api.can_write =
             reinterpret_cast<decltype(api.can_write)>(dlsym(module, "lit_oiio_can_write"));
-        api.write = reinterpret_cast<decltype(api.write)>(dlsym(module, "lit_oiio_write"));
+        api.encode = reinterpret_cast<decltype(api.encode)>(dlsym(module, "lit_oiio_encode"));
         api.free = reinterpret_cast<decltype(api.free)>(dlsym(module, "lit_oiio_free"));
-        if (!api.read || !api.can_write || !api.write || !api.free)
+        if (!api.read || !api.can_write || !api.encode || !api.free)
             failure = "cannot load image support: " + path.string() + " is incomplete";
     });
     if (!failure.empty())
@@ -72,28 +72,14 @@ bool is_png(const fs::path& path) {
     return ext == ".png";
 }
 
-// Writes `bytes` as the whole of `path`; throws Error with the system's reason (a full disk).
-void write_file(const fs::path& path, const std::vector<uint8_t>& bytes) {
-    std::FILE* f = std::fopen(path.c_str(), "wb");
-    if (!f)
-        throw Error("cannot write " + path.string() + ": " + std::strerror(errno));
-    // What fwrite leaves buffered fails at fclose.
-    int error = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size() ? 0 : errno;
-    if (std::fclose(f) != 0 && error == 0)
-        error = errno;
-    if (error != 0)
-        throw Error("cannot write " + path.string() + ": " + std::strerror(error));
-}
-
-void write_ppm(const fs::path& path, uint32_t width, uint32_t height,
-               const std::vector<uint8_t>& rgba) {
+std::vector<uint8_t> ppm_bytes(uint32_t width, uint32_t height, const std::vector<uint8_t>& rgba) {
     const std::string header =
         "P6\n" + std::to_string(width) + ' ' + std::to_string(height) + "\n255\n";
     std::vector<uint8_t> ppm(header.begin(), header.end());
     ppm.resize(header.size() + size_t(width) * height * 3);
     for (size_t i = 0, n = size_t(width) * height; i < n; ++i)
         std::memcpy(&ppm[header.size() + i * 3], &rgba[i * 4], 3);
-    write_file(path, ppm);
+    return ppm;
 }
 
 void append_be32(std::vector<uint8_t>& out, uint32_t v) {
@@ -105,8 +91,8 @@ void append_be32(std::vector<uint8_t>& out, uint32_t v) {
 // the pixel to its left), which turns a frame's flat background and smooth shading into runs of
 // small numbers, and zlib's level 3: on two 800x600 frames of the suite, 13 and 27 ms against
 // stb_image_write's 70 and 98 ms, and files a quarter smaller.
-void write_png(const fs::path& path, uint32_t width, uint32_t height,
-               const std::vector<uint8_t>& rgba) {
+std::vector<uint8_t> png_bytes(const fs::path& path, uint32_t width, uint32_t height,
+                               const std::vector<uint8_t>& rgba) {
     const size_t stride = size_t(width) * 4;
     std::vector<uint8_t> rows((stride + 1) * height);
     for (size_t y = 0; y < height; ++y) {
@@ -139,8 +125,7 @@ void write_png(const fs::path& path, uint32_t width, uint32_t height,
     chunk("IHDR", header);
     chunk("IDAT", idat);
     chunk("IEND", {});
-
-    write_file(path, png);
+    return png;
 }
 
 // Before decoding: see LIT_MAX_IMAGE_SIDE.
@@ -300,49 +285,46 @@ fs::path make_partial(const fs::path& path) {
     throw Error("cannot write " + path.string() + ": no free name for its partial file");
 }
 
-// Writes the image into a partial file beside `path`'s target, in the format its extension
-// names, and returns that file; throws Error naming `path`, the partial file removed.
-fs::path encode(const fs::path& path, uint32_t width, uint32_t height,
-                const std::vector<uint8_t>& rgba) {
-    const fs::path temp = make_partial(through_links(path));
-    try {
-        char err[512];
-        if (is_ppm(path))
-            write_ppm(temp, width, height, rgba);
-        else if (is_png(path))
-            write_png(temp, width, height, rgba);
-        else if (oiio().write(temp.c_str(), path.c_str(), width, height, rgba.data(), err,
-                              sizeof err))
-            throw Error("cannot write " + temp.string() + ": " + err);
-        // Some of OpenImageIO's writers (JPEG 2000 here) report success and write nothing.
-        std::error_code size_error;
-        if (fs::file_size(temp, size_error) == 0)
-            throw Error("cannot write " + path.string() + ": its writer wrote nothing");
-        return temp;
-    } catch (const std::exception& e) {
-        std::error_code ec;
-        fs::remove(temp, ec);
-        // The writers name the file they had open, the temporary one: the message names the
-        // file asked for.
-        std::string why = e.what();
-        for (size_t at; (at = why.find(temp.string())) != std::string::npos;)
-            why.replace(at, temp.string().size(), path.string());
-        if (!why.starts_with("cannot write "))
-            why = "cannot write " + path.string() + ": " + why;
-        throw Error(why);
-    }
+// The image in the format `path`'s extension names; throws Error naming `path`.
+std::vector<uint8_t> encode(const fs::path& path, uint32_t width, uint32_t height,
+                            const std::vector<uint8_t>& rgba) {
+    if (is_ppm(path))
+        return ppm_bytes(width, height, rgba);
+    if (is_png(path))
+        return png_bytes(path, width, height, rgba);
+    uint8_t* bytes = nullptr;
+    size_t size = 0;
+    char err[512];
+    if (oiio().encode(path.c_str(), width, height, rgba.data(), &bytes, &size, err, sizeof err))
+        throw Error("cannot write " + path.string() + ": " + err);
+    std::vector<uint8_t> encoded(bytes, bytes + size);
+    oiio().free(bytes);
+    // A writer that reports success and writes nothing wrote no image.
+    if (encoded.empty())
+        throw Error("cannot write " + path.string() + ": its writer wrote nothing");
+    return encoded;
+}
+
+// Writes `bytes` as the whole of `file`; returns 0, or the errno of what failed (a full disk).
+int write_file(const fs::path& file, const std::vector<uint8_t>& bytes) {
+    std::FILE* f = std::fopen(file.c_str(), "wb");
+    if (!f)
+        return errno;
+    // What fwrite leaves buffered fails at fclose.
+    int error = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size() ? 0 : errno;
+    if (std::fclose(f) != 0 && error == 0)
+        error = errno;
+    return error;
 }
 
 } // namespace
 
 void check_writable(const fs::path& path, uint32_t width, uint32_t height) {
     check_place(path, width, height);
-    // Some of OpenImageIO's writers fail only when they write (Zfile takes one channel) or write
-    // nothing (JPEG 2000): a small image written now finds that out before any rendering.
-    if (!is_ppm(path) && !is_png(path)) {
-        std::error_code ec;
-        fs::remove(encode(path, 2, 2, std::vector<uint8_t>(16, 128)), ec);
-    }
+    // Some of OpenImageIO's writers fail only when they write (Zfile takes one channel): a small
+    // image encoded now finds that out before any rendering.
+    if (!is_ppm(path) && !is_png(path))
+        encode(path, 2, 2, std::vector<uint8_t>(16, 128));
 }
 
 namespace {
@@ -362,13 +344,16 @@ void say_written_on_stderr() {
 void write_image(const fs::path& path, uint32_t width, uint32_t height,
                  const std::vector<uint8_t>& rgba) {
     check_place(path, width, height);
-    const fs::path temp = encode(path, width, height, rgba);
-    std::error_code ec;
-    fs::rename(temp, through_links(path), ec);
-    if (ec) {
+    const std::vector<uint8_t> bytes = encode(path, width, height, rgba);
+    const fs::path target = through_links(path);
+    const fs::path temp = make_partial(target);
+    int error = write_file(temp, bytes);
+    if (error == 0 && std::rename(temp.c_str(), target.c_str()) != 0)
+        error = errno;
+    if (error != 0) {
         std::error_code ignored;
         fs::remove(temp, ignored);
-        throw Error("cannot write " + path.string() + ": " + ec.message());
+        throw Error("cannot write " + path.string() + ": " + std::strerror(error));
     }
 }
 

@@ -6,6 +6,7 @@
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -14,6 +15,8 @@
 #include <sanitizer/common_interface_defs.h>
 #endif
 #include <sstream>
+#include <sys/mman.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 namespace {
@@ -145,8 +148,8 @@ int lit_oiio_can_write(const char* format_name, uint32_t width, uint32_t height,
                : fail(err, err_size, "no image format for its extension");
 }
 
-int lit_oiio_write(const char* path, const char* format_name, uint32_t width, uint32_t height,
-                   const uint8_t* rgba, char* err, size_t err_size) {
+int lit_oiio_encode(const char* format_name, uint32_t width, uint32_t height, const uint8_t* rgba,
+                    uint8_t** bytes, size_t* size, char* err, size_t err_size) {
     auto out = OIIO::ImageOutput::create(format_name);
     if (!out)
         return fail(err, err_size, "no image format for its extension");
@@ -156,9 +159,48 @@ int lit_oiio_write(const char* path, const char* format_name, uint32_t width, ui
     const int channels = out->supports("alpha") ? 4 : 3;
     OIIO::ImageSpec spec(int(width), int(height), channels, OIIO::TypeDesc::UINT8);
     spec.attribute("oiio:UnassociatedAlpha", 1); // store the pixels as they are
-    if (!out->open(path, spec) || !out->write_image(OIIO::TypeDesc::UINT8, rgba, 4) ||
+    // In memory, where a write cannot fail: the caller writes the bytes and reports a full disk.
+    // Writers that stop at a failed write said nothing (BMP, WebP: a truncated file and success)
+    // or ended the process (libjpeg, "out of disk space?"). A writer that writes only to a named
+    // file gets a memory file's name.
+    OIIO::Filesystem::IOVecOutput memory;
+    OIIO::Filesystem::IOProxy* proxy = &memory;
+    std::string name = format_name;
+    int memfd = -1;
+    if (out->supports("ioproxy")) {
+        spec.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
+    } else {
+        memfd = memfd_create("lit-image", MFD_CLOEXEC);
+        if (memfd < 0)
+            return fail(err, err_size, std::strerror(errno));
+        name = "/proc/self/fd/" + std::to_string(memfd);
+    }
+    int result = 0;
+    if (!out->open(name, spec) || !out->write_image(OIIO::TypeDesc::UINT8, rgba, 4) ||
         !out->close())
-        return fail(err, err_size, out->geterror());
+        result = fail(err, err_size, out->geterror());
+    std::vector<unsigned char>& encoded = memory.buffer();
+    if (memfd >= 0) {
+        if (result == 0) {
+            encoded.resize(size_t(lseek(memfd, 0, SEEK_END)));
+            // A memory file is a file too: one as long as the file size limit was cut there, and
+            // these writers do not check their writes.
+            rlimit limit{};
+            if (getrlimit(RLIMIT_FSIZE, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY &&
+                encoded.size() >= limit.rlim_cur)
+                result = fail(err, err_size, std::strerror(EFBIG));
+            else if (pread(memfd, encoded.data(), encoded.size(), 0) != ssize_t(encoded.size()))
+                result = fail(err, err_size, std::strerror(errno));
+        }
+        close(memfd);
+    }
+    if (result != 0)
+        return result;
+    *size = encoded.size();
+    *bytes = static_cast<uint8_t*>(std::malloc(std::max<size_t>(1, encoded.size())));
+    if (!*bytes)
+        return fail(err, err_size, "out of memory");
+    std::memcpy(*bytes, encoded.data(), encoded.size());
     return 0;
 }
 

@@ -35,8 +35,9 @@ int lit_oiio_read(const char* name, const uint8_t* bytes, size_t size, LitPixels
 // when those are known (not 0).
 int lit_oiio_can_write(const char* format_name, uint32_t width, uint32_t height, char* err,
                        size_t err_size);
-// Writes RGBA8 pixels to `path` in the format `format_name`'s extension names.
-int lit_oiio_write(const char* path, const char* format_name, uint32_t width, uint32_t height,
-                   const uint8_t* rgba, char* err, size_t err_size);
+// Encodes RGBA8 pixels in the format `format_name`'s extension names, into `*bytes`, `*size`
+// long; release with lit_oiio_free.
+int lit_oiio_encode(const char* format_name, uint32_t width, uint32_t height, const uint8_t* rgba,
+                    uint8_t** bytes, size_t* size, char* err, size_t err_size);
 void lit_oiio_free(uint8_t* pixels);
 }

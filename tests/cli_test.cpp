@@ -255,8 +255,8 @@ TEST(RuntimeErrors, OutputPathProblemsFailBeforeRendering) {
                        (dir / "file.png").string() + " is not a directory"},
              std::pair{dir / "fifo.png", std::string("it is not a regular file")},
              std::pair{dir / (long_name + ".png"), std::string(std::strerror(ENAMETOOLONG))},
-             // OpenImageIO's JPEG 2000 writer reports success and writes nothing.
-             std::pair{dir / "x.jp2", std::string("its writer wrote nothing")},
+             // OpenImageIO's Zfile writer takes one channel, and says so only when it writes.
+             std::pair{dir / "x.zfile", std::string("Zfile only supports 1 channel, not 3")},
          }) {
         const RunResult r = run(kSample, {"--headless", "--output", bad.string()},
                                 {.set = {"VK_DRIVER_FILES=/nonexistent/icd.json"}});
@@ -270,10 +270,12 @@ TEST(RuntimeErrors, OutputPathProblemsFailBeforeRendering) {
 }
 
 // A write that fails says why, as the system does: here the file size limit (512 bytes), as a full
-// disk would (SIGXFSZ ignored, so the write fails rather than the process).
+// disk would (SIGXFSZ ignored, so the write fails rather than the process). Also in the formats
+// OpenImageIO writes, whose writers end the process (libjpeg), report success with the file cut
+// short (BMP), or write only to a named file (SGI).
 TEST(RuntimeErrors, AFailedWriteSaysWhy) {
     const fs::path dir = fresh_dir("write-fails");
-    for (const char* name : {"x.ppm", "x.png"}) {
+    for (const char* name : {"x.ppm", "x.png", "x.jpg", "x.bmp", "x.sgi"}) {
         const RunResult r =
             run(kSample, {"--headless", "--size", "400x300", "--output", (dir / name).string()},
                 {.wrapper = {"sh", "-c", "trap '' XFSZ; ulimit -f 1; exec \"$@\"", "sh"}});
