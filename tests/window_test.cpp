@@ -659,30 +659,35 @@ TEST(Keys, OnlyMovesRepeatWhenHeld) {
     EXPECT_GT(moves, 3u) << r.out;
 }
 
-// A window with nothing new to show draws nothing: idle for half a second, it uses a small part of
-// the CPU time it uses when its sample animates (01's cube spins unless spin is 0), or when it
-// presents without vsync, which draws back to back; with a field open for typing and the pointer
-// away, only the caret blinks, drawn ten times a second. (01's spin slider is at 120,130 of its
-// panel.)
+// A window with nothing new to show draws nothing: half a second idle draws no frame, while the
+// sample animating (01's cube spins unless spin is 0), or presenting without vsync, draws back to
+// back; with a field open for typing and the pointer away, only the caret blinks, drawn ten times
+// a second. Frames are counted (a frame presented is its 400x300 pixels written to the X server),
+// not CPU time, which a machine busy with other tests shares out: the idle and caret counts do not
+// depend on it. (01's spin slider is at 120,130 of its panel.)
 TEST(Idle, AWindowWithNothingNewToShowDrawsNothing) {
     REQUIRE_XVFB_AND_XDOTOOL();
-    const auto ticks = [](std::vector<std::string> args, const std::string& action = "idle:0.5") {
+    const auto frames = [](std::vector<std::string> args, const std::string& action = "idle:0.5") {
         args.insert(args.end(), {"--size", "400x300"});
         const RunResult r = run_window(kSample, std::move(args), {}, action);
         expect_clean_exit(r);
-        const size_t at = r.out.find("cpu ticks: ");
+        const size_t at = r.out.find("bytes written: ");
         EXPECT_NE(at, std::string::npos) << r.out;
-        return at == std::string::npos ? -1L : std::stol(r.out.substr(at + 11));
+        return at == std::string::npos ? -1L : std::stol(r.out.substr(at + 15)) / (400 * 300 * 4);
     };
-    const long idle = ticks({"--set", "spin=0"});
-    const long spinning = ticks({});
-    const long unsynced = ticks({"--set", "spin=0", "--present-mode", "immediate"});
-    const long typing = ticks({"--set", "spin=0"}, "idle-typing:120,130,0.5");
+    const long idle = frames({"--set", "spin=0"});
+    const long spinning = frames({});
+    const long unsynced = frames({"--set", "spin=0", "--present-mode", "immediate"});
+    const long typing = frames({"--set", "spin=0"}, "idle-typing:120,130,0.5");
     EXPECT_GE(idle, 0);
-    EXPECT_LT(idle * 5, spinning) << "idle " << idle << " ticks, spinning " << spinning;
-    EXPECT_LT(idle * 5, unsynced) << "idle " << idle << " ticks, immediate " << unsynced;
-    EXPECT_GE(typing, 0);
-    EXPECT_LT(typing * 3, spinning) << "typing " << typing << " ticks, spinning " << spinning;
+    EXPECT_LE(idle, 1) << "frames drawn idle";
+    // Back to back: some 200 unloaded, down to 17 seen with other tests busy on every core; more
+    // than the caret's, in any case.
+    EXPECT_GE(spinning, 8) << "frames drawn spinning";
+    EXPECT_GE(unsynced, 8) << "frames drawn with --present-mode immediate";
+    // Five, give or take the one in progress.
+    EXPECT_GE(typing, 3) << "frames drawn for the caret";
+    EXPECT_LE(typing, 7) << "frames drawn for the caret";
 }
 
 // Esc while the overlay's colour picker is open is the picker's, which it closes; the next Esc

@@ -20,8 +20,9 @@
 # sample still runs; it is to exit by itself),
 # resize-drawn:W,H (once the title shows a frame time, a second later the window resized from
 # outside, and two seconds after that Escape), idle:SECONDS (once the title shows a frame time,
-# half a second later the CPU time the sample uses over SECONDS, from /proc, printed as
-# "cpu ticks: N" in clock ticks, then Escape), idle-typing:X,Y,SECONDS (the same once a ctrl-click
+# half a second later the bytes the sample writes over SECONDS, from /proc, printed as
+# "bytes written: N", then Escape: lavapipe presents to X11 by writing the frame's pixels to
+# the server's socket, so this counts the frames drawn), idle-typing:X,Y,SECONDS (the same once a ctrl-click
 # at X,Y has opened a field for typing and the pointer has left the window; then Escape twice)
 # or xdotool:COMMAND (once the title shows a frame time, xdotool COMMAND WINDOW, e.g.
 # xdotool:windowclose, another client destroying the window). The sample is killed after 60 s,
@@ -134,8 +135,7 @@ resize-drawn:*)
     xdotool key --window "$window" Escape
     ;;
 idle:* | idle-typing:*)
-    # utime and stime, fields 14 and 15 (the command name, field 2, holds no space here).
-    ticks() { awk '{ print $14 + $15 }' "/proc/$pid/stat"; }
+    written() { awk '/^wchar:/ { print $2 }' "/proc/$pid/io"; }
     args=${action#*:}
     wait_for_frame_time
     if [ "${action%%:*}" = idle-typing ]; then
@@ -146,9 +146,9 @@ idle:* | idle-typing:*)
         xdotool mousemove 1023 767
     fi
     sleep 0.5
-    before=$(ticks)
+    before=$(written)
     sleep "$args"
-    echo "cpu ticks: $(($(ticks) - before))"
+    echo "bytes written: $(($(written) - before))"
     xdotool key --window "$window" Escape
     [ "${action%%:*}" = idle-typing ] && sleep 0.3 && xdotool key --window "$window" Escape
     ;;
