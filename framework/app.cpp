@@ -1670,8 +1670,14 @@ int run(int argc, char** argv, const SampleInfo& info, SampleFactory make) {
     try {
         options = parse(argc, argv, params, probe->size);
         headless = options.headless || options.batch || !has_display();
-        if (!options.help && !options.script.empty() && headless)
-            throw UsageError("--script drives a window: it needs a display, and no --headless");
+        if (!options.help && headless) {
+            // A window's options, which a headless run would ignore.
+            if (!options.script.empty())
+                throw UsageError("--script drives a window: it needs a display, and no --headless");
+            if (options.present_mode != VK_PRESENT_MODE_FIFO_KHR || options.no_ui)
+                throw UsageError(std::string(options.no_ui ? "--no-ui" : "--present-mode") +
+                                 " is for a window: it needs a display, and no --headless");
+        }
         if (headless && !options.batch && !options.benchmark && !options.output)
             options.output = default_output(info);
         if (options.output)

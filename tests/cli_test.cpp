@@ -125,6 +125,11 @@ TEST(CommandLine, BadOptionsAreUsageErrors) {
                        "'frames 1': the window is closed by the step before ('close')");
     expect_usage_error({"--script", "key Escape; key R"},
                        "'key R': the window is closed by the step before ('key Escape')");
+    // A window's options are refused headless, not ignored.
+    expect_usage_error({"--headless", "--script", "frames 2"}, "--script drives a window");
+    expect_usage_error({"--headless", "--present-mode", "immediate"},
+                       "--present-mode is for a window");
+    expect_usage_error({"--headless", "--no-ui"}, "--no-ui is for a window");
     // ... which Escape, like close, ends: this one is valid, and fails only for want of a display.
     EXPECT_EQ(run(kSample, {"--script", "frames 1; hide; key Escape"}, {.unset = {"DISPLAY"}})
                   .err.find("ends with the window hidden"),

@@ -694,7 +694,8 @@ TEST(Idle, AWindowWithNothingNewToShowDrawsNothing) {
 // is the window's and quits. (01's colour swatch is at 216,84 of its panel.)
 TEST(Overlay, EscapeWithAPopupOpenClosesThePopup) {
     REQUIRE_XVFB_AND_XDOTOOL();
-    const RunResult r = run_window(kSample, {"--size", "400x300"}, {}, "escape-after-click:216,84");
+    const RunResult r = run_window(kSample, {"--size", "400x300", "--set", "spin=0"}, {},
+                                   "escape-after-click:216,84");
     expect_clean_exit(r);
     EXPECT_NE(r.out.find("running after Escape"), std::string::npos) << r.out;
     EXPECT_EQ(r.out.find("running after a second Escape"), std::string::npos) << r.out;
@@ -759,8 +760,9 @@ TEST(Overlay, AKeyButtonAfterATypedValuePrintsBoth) {
 // field makes red 1. (01's red field is at 40,84 of its panel.)
 TEST(Overlay, ATypedColourOutOfRangeIsClamped) {
     REQUIRE_XVFB_AND_XDOTOOL();
-    const RunResult r = run_window(kSample, {"--size", "400x300", "--set", "color=0.5,0.5,0.5"}, {},
-                                   "play:ctrl-click 40,84;keys 2 Return");
+    const RunResult r =
+        run_window(kSample, {"--size", "400x300", "--set", "color=0.5,0.5,0.5", "--set", "spin=0"},
+                   {}, "play:ctrl-click 40,84;keys 2 Return");
     expect_clean_exit(r);
     EXPECT_NE(r.out.find("\ncolor=1,0.5,0.5\n"), std::string::npos) << r.out;
 }
