@@ -690,6 +690,25 @@ TEST(Idle, AWindowWithNothingNewToShowDrawsNothing) {
     EXPECT_LE(typing, 7) << "frames drawn for the caret";
 }
 
+// A tooltip appears once the pointer has rested half a second on a widget, with no event to
+// draw its frame: the window draws until it is shown, then nothing more. (01's spin slider, which
+// has one, is at 120,130 of its panel.)
+TEST(Idle, ATooltipIsDrawnWhenItsDelayEnds) {
+    REQUIRE_XVFB_AND_XDOTOOL();
+    const RunResult r =
+        run_window(kSample, {"--size", "400x300", "--set", "spin=0"}, {}, "idle-hover:120,130,0.8");
+    expect_clean_exit(r);
+    const auto frames = [&](const std::string& label) {
+        const size_t at = r.out.find(label);
+        EXPECT_NE(at, std::string::npos) << r.out;
+        return at == std::string::npos
+                   ? -1L
+                   : std::stol(r.out.substr(at + label.size())) / (400 * 300 * 4);
+    };
+    EXPECT_GE(frames("bytes written: "), 1) << "no frame drawn to show the tooltip";
+    EXPECT_LE(frames("bytes written after: "), 1) << "frames drawn with the tooltip shown";
+}
+
 // Esc while the overlay's colour picker is open is the picker's, which it closes; the next Esc
 // is the window's and quits. (01's colour swatch is at 216,84 of its panel.)
 TEST(Overlay, EscapeWithAPopupOpenClosesThePopup) {

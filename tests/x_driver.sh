@@ -23,7 +23,10 @@
 # half a second later the bytes the sample writes over SECONDS, from /proc, printed as
 # "bytes written: N", then Escape: lavapipe presents to X11 by writing the frame's pixels to
 # the server's socket, so this counts the frames drawn), idle-typing:X,Y,SECONDS (the same once a ctrl-click
-# at X,Y has opened a field for typing and the pointer has left the window; then Escape twice)
+# at X,Y has opened a field for typing and the pointer has left the window; then Escape twice),
+# idle-hover:X,Y,SECONDS (once the title shows a frame time, the pointer moved to X,Y and held
+# there; from a fifth of a second later, the bytes written over SECONDS as above, then over the
+# next half second as "bytes written after: N"; then Escape)
 # or xdotool:COMMAND (once the title shows a frame time, xdotool COMMAND WINDOW, e.g.
 # xdotool:windowclose, another client destroying the window). The sample is killed after 60 s,
 # so a sample that ignores the action fails its test instead of hanging it.
@@ -41,6 +44,8 @@ pid=$!
         waited=$((waited + 1))
     done
 ) >/dev/null 2>&1 &
+# What the sample has written: its frames, which lavapipe presents as pixels on the X socket.
+written() { awk '/^wchar:/ { print $2 }' "/proc/$pid/io"; }
 # The frame time in the title: frames are being drawn, the overlay's panel among them (which
 # shows the frame time too, so its layout is final).
 wait_for_frame_time() {
@@ -135,7 +140,6 @@ resize-drawn:*)
     xdotool key --window "$window" Escape
     ;;
 idle:* | idle-typing:*)
-    written() { awk '/^wchar:/ { print $2 }' "/proc/$pid/io"; }
     args=${action#*:}
     wait_for_frame_time
     if [ "${action%%:*}" = idle-typing ]; then
@@ -151,6 +155,21 @@ idle:* | idle-typing:*)
     echo "bytes written: $(($(written) - before))"
     xdotool key --window "$window" Escape
     [ "${action%%:*}" = idle-typing ] && sleep 0.3 && xdotool key --window "$window" Escape
+    ;;
+idle-hover:*)
+    args=${action#*:}
+    at=${args%,*}
+    wait_for_frame_time
+    sleep 0.5
+    xdotool mousemove --window "$window" "${at%,*}" "${at#*,}"
+    sleep 0.2
+    before=$(written)
+    sleep "${args##*,}"
+    middle=$(written)
+    echo "bytes written: $((middle - before))"
+    sleep 0.5
+    echo "bytes written after: $(($(written) - middle))"
+    xdotool key --window "$window" Escape
     ;;
 xdotool:*)
     # On a window that draws: killed while the sample still sets up its surface, the connection
