@@ -183,14 +183,43 @@ glm::mat4 node_matrix(const tinygltf::Node& node) {
     return m;
 }
 
+// `v` scaled to a largest component of 1, or zero: the vectors of a model of nanometres, whose
+// products underflow a float, keep their direction.
+glm::vec3 scaled_to_one(glm::vec3 v) {
+    const float largest = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+    return largest > 0 && std::isfinite(largest) ? v / largest : glm::vec3(0);
+}
+
+// The unit vector along `v`, or `otherwise` for a zero vector.
+glm::vec3 direction(glm::vec3 v, glm::vec3 otherwise) {
+    v = scaled_to_one(v);
+    return v != glm::vec3(0) ? glm::normalize(v) : otherwise;
+}
+
+// What turns a normal under `transform`: the inverse transpose up to a positive factor (the
+// cofactor matrix, less one division by the determinant, which underflows or overflows a float for
+// a node scaled by 1e-13 or 1e13), scaled to a largest element of 1.
+glm::mat3 normal_matrix(const glm::mat4& transform) {
+    const glm::dmat3 m{glm::mat3(transform)};
+    glm::dmat3 c(glm::cross(m[1], m[2]), glm::cross(m[2], m[0]), glm::cross(m[0], m[1]));
+    if (glm::determinant(m) < 0) // a mirror: the cofactors are the inverse transpose times it
+        c = -c;
+    double largest = 0;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+            largest = std::max(largest, std::abs(c[i][j]));
+    return largest > 0 ? glm::mat3(c / largest) : glm::mat3(1.0f);
+}
+
 // Without normals glTF asks for flat ones: each triangle gets its own three vertices.
 void make_flat_normals(MeshData& mesh) {
     MeshData flat;
     for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
         Vertex v[3] = {mesh.vertices[mesh.indices[t]], mesh.vertices[mesh.indices[t + 1]],
                        mesh.vertices[mesh.indices[t + 2]]};
-        glm::vec3 n = glm::cross(v[1].position - v[0].position, v[2].position - v[0].position);
-        n = glm::length(n) > 0 ? glm::normalize(n) : glm::vec3(0, 0, 1);
+        const glm::vec3 n = direction(glm::cross(scaled_to_one(v[1].position - v[0].position),
+                                                 scaled_to_one(v[2].position - v[0].position)),
+                                      {0, 0, 1});
         for (Vertex& vertex : v) {
             vertex.normal = n;
             flat.indices.push_back(uint32_t(flat.vertices.size()));
@@ -296,7 +325,7 @@ struct Loader {
         ModelPart part;
         part.material = p.material;
         part.mesh.vertices.resize(count);
-        const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(transform)));
+        const glm::mat3 normals = normal_matrix(transform);
         for (size_t i = 0; i < count; ++i)
             part.mesh.vertices[i].position =
                 glm::vec3(transform * glm::vec4(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2], 1));
@@ -316,7 +345,7 @@ struct Loader {
             const std::vector<float> n = read_attribute("NORMAL", normal, 3);
             for (size_t i = 0; i < count; ++i)
                 part.mesh.vertices[i].normal =
-                    glm::normalize(normal_matrix * glm::vec3(n[3 * i], n[3 * i + 1], n[3 * i + 2]));
+                    direction(normals * glm::vec3(n[3 * i], n[3 * i + 1], n[3 * i + 2]), {0, 0, 1});
         }
         const int uv = attribute(p, "TEXCOORD_0");
         if (uv >= 0) {
@@ -340,8 +369,9 @@ struct Loader {
             const std::vector<float> t = read_attribute("TANGENT", tangent, 4);
             for (size_t i = 0; i < count; ++i)
                 part.mesh.vertices[i].tangent =
-                    glm::vec4(glm::normalize(glm::mat3(transform) *
-                                             glm::vec3(t[4 * i], t[4 * i + 1], t[4 * i + 2])),
+                    glm::vec4(direction(glm::mat3(transform) *
+                                            glm::vec3(t[4 * i], t[4 * i + 1], t[4 * i + 2]),
+                                        {1, 0, 0}),
                               (t[4 * i + 3] < 0) != mirrored ? -1.0f : 1.0f);
         }
         const int color = attribute(p, "COLOR_0");
@@ -410,8 +440,9 @@ void generate_tangents(MeshData& mesh) {
     }
     for (size_t k = 0; k < mesh.vertices.size(); ++k) {
         Vertex& v = mesh.vertices[k];
-        glm::vec3 t = tan[k] - v.normal * glm::dot(v.normal, tan[k]);
-        if (glm::length(t) < 1e-12f) { // no UV gradient: any vector perpendicular to the normal
+        const glm::vec3 along = direction(tan[k], glm::vec3(0)); // a model's size of its own
+        glm::vec3 t = along - v.normal * glm::dot(v.normal, along);
+        if (glm::length(t) < 1e-6f) { // no UV gradient: any vector perpendicular to the normal
             const glm::vec3 axis =
                 std::abs(v.normal.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
             t = glm::cross(axis, v.normal);

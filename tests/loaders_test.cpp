@@ -391,6 +391,46 @@ TEST(GltfLoader, MirroredNodeKeepsTheTangentFrame) {
     }
 }
 
+// A node's scale changes a model's size, not the way its surfaces face: a model a millionth of a
+// unit across, scaled by 1e-14 (its squared lengths underflow a float) or by 1e14 (the
+// determinant overflows it), has the file's normals and tangents, and the flat normals and
+// tangents made when it has none, of the model unscaled.
+TEST(GltfLoader, ExtremeScalesKeepNormalsAndTangents) {
+    MeshData torus = make_torus(0.7f, 0.3f, 12, 8);
+    for (Vertex& v : torus.vertices)
+        v.position *= 1e-6f; // scaled by 1e14, within the reach a model may have
+    const fs::path path = scratch("scaled.gltf");
+    save_gltf(path, torus, "torus");
+    const std::string saved = read_file(path);
+    auto load = [&](const std::string& scale, const std::string& dropped) {
+        std::string json = saved;
+        const size_t node = json.find(R"("mesh": 0,)");
+        EXPECT_NE(node, std::string::npos) << json;
+        json.insert(node, R"("scale": [)" + scale + ", " + scale + ", " + scale + "], ");
+        if (!dropped.empty()) {
+            const size_t at = json.find(dropped);
+            EXPECT_NE(at, std::string::npos) << dropped;
+            json.erase(at, dropped.size());
+        }
+        write_file(path, json);
+        return load_gltf(path).parts.at(0).mesh;
+    };
+    for (const char* dropped : {"", R"("TANGENT": 3,)", R"("NORMAL": 1,)"}) {
+        const MeshData unscaled = load("1", dropped);
+        for (const char* scale : {"1e-14", "1e14"}) {
+            const MeshData scaled = load(scale, dropped);
+            ASSERT_EQ(scaled.vertices.size(), unscaled.vertices.size()) << scale << dropped;
+            for (size_t i = 0; i < scaled.vertices.size(); ++i) {
+                const Vertex &got = scaled.vertices[i], &want = unscaled.vertices[i];
+                EXPECT_LT(glm::length(got.normal - want.normal), 1e-5f)
+                    << "scale " << scale << ", without " << dropped << ": vertex " << i;
+                EXPECT_LT(glm::length(got.tangent - want.tangent), 1e-5f)
+                    << "scale " << scale << ", without " << dropped << ": vertex " << i;
+            }
+        }
+    }
+}
+
 // A material saved with its maps comes back with the same factors and pixels: as files beside a
 // .gltf (with its buffer in a .bin), and as bytes inside a .glb.
 TEST(GltfLoader, MaterialsRoundTripInBothForms) {
