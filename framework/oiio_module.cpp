@@ -174,6 +174,9 @@ int lit_oiio_encode(const char* format_name, uint32_t width, uint32_t height, co
         if (memfd < 0)
             return fail(err, err_size, std::strerror(errno));
         name = "/proc/self/fd/" + std::to_string(memfd);
+        // The HEIF writer picks its codec by the file's extension, which this name lacks.
+        if (OIIO::Strutil::iends_with(format_name, ".avif"))
+            spec.attribute("Compression", "avif");
     }
     int result = 0;
     if (!out->open(name, spec) || !out->write_image(OIIO::TypeDesc::UINT8, rgba, 4) ||

@@ -106,8 +106,9 @@ TEST(ImageLoader, OtherFormatsRoundTrip) {
     ImageData image{4, 2, {}};
     for (int i = 0; i < 8; ++i)
         image.rgba.insert(image.rgba.end(), {uint8_t(i * 30), uint8_t(255 - i * 30), 128, 255});
-    // Radiance HDR holds no alpha: the colour alone is written, and reads back opaque.
-    for (const char* ext : {".tif", ".exr", ".png", ".hdr"}) {
+    // Radiance HDR holds no alpha: the colour alone is written, and reads back opaque. SGI's
+    // writer writes only to a named file, not to memory as the others do.
+    for (const char* ext : {".tif", ".exr", ".png", ".hdr", ".sgi"}) {
         const fs::path path = scratch(std::string("roundtrip") + ext);
         write_image(path, image.width, image.height, image.rgba);
         const ImageData back = read_image(path);
@@ -120,8 +121,9 @@ TEST(ImageLoader, OtherFormatsRoundTrip) {
     const fs::path jpg = scratch("roundtrip.jpg");
     write_image(jpg, image.width, image.height, image.rgba);
     EXPECT_EQ(read_image(jpg).width, 4u);
-    // JPEG 2000: Debian's OpenImageIO reports success and writes nothing. Whatever a writer
-    // does, a write that returns leaves a file that reads back, and one that fails leaves none.
+    // JPEG 2000 as a bare codestream (.j2k): Debian's OpenImageIO reports success and writes
+    // nothing. Whatever a writer does, a write that returns leaves a file that reads back, and one
+    // that fails leaves none.
     const fs::path j2k = scratch("roundtrip.j2k");
     fs::remove(j2k);
     const std::string why =
@@ -130,6 +132,13 @@ TEST(ImageLoader, OtherFormatsRoundTrip) {
         EXPECT_EQ(read_image(j2k).width, 4u);
     else
         EXPECT_FALSE(fs::exists(j2k)) << why;
+    // HEIF, lossy too, in the codec its extension names: HEVC for .heic, AV1 for .avif.
+    for (const auto& [ext, brand] : {std::pair{".heic", "heic"}, std::pair{".avif", "avif"}}) {
+        const fs::path path = scratch(std::string("roundtrip") + ext);
+        write_image(path, image.width, image.height, image.rgba);
+        EXPECT_EQ(read_file(path).substr(8, 4), brand) << ext << ": the ftyp box's major brand";
+        EXPECT_EQ(read_image(path).width, 4u) << ext;
+    }
 }
 
 TEST(ImageWriter, WhatAFormatCannotHoldIsNamedAndLeavesNoFile) {
