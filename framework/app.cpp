@@ -1677,6 +1677,8 @@ int run(int argc, char** argv, const SampleInfo& info, SampleFactory make) {
             if (options.present_mode != VK_PRESENT_MODE_FIFO_KHR || options.no_ui)
                 throw UsageError(std::string(options.no_ui ? "--no-ui" : "--present-mode") +
                                  " is for a window: it needs a display, and no --headless");
+        } else if (!options.help && options.stats) {
+            throw UsageError("--stats is for a headless run: it needs --headless (or no display)");
         }
         if (headless && !options.batch && !options.benchmark && !options.output)
             options.output = default_output(info);

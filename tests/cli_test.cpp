@@ -130,6 +130,10 @@ TEST(CommandLine, BadOptionsAreUsageErrors) {
     expect_usage_error({"--headless", "--present-mode", "immediate"},
                        "--present-mode is for a window");
     expect_usage_error({"--headless", "--no-ui"}, "--no-ui is for a window");
+    // ... and a headless run's in a window.
+    EXPECT_EQ(run(kSample, {"--stats"}, {.set = {"DISPLAY=:0"}}).err,
+              kSample + ": --stats is for a headless run: it needs --headless (or no display) (" +
+                  kSample + " --help lists the options)\n");
     // ... which Escape, like close, ends: this one is valid, and fails only for want of a display.
     EXPECT_EQ(run(kSample, {"--script", "frames 1; hide; key Escape"}, {.unset = {"DISPLAY"}})
                   .err.find("ends with the window hidden"),
