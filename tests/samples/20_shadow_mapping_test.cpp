@@ -195,6 +195,16 @@ TEST(ShadowMapping, LightFromTheLeftWithoutPcf) {
           light);
 }
 
+// A light low and near the scene: the floor far from it lies outside the light's frustum, which
+// the shadow map does not cover, and is lit (nothing outside the frustum casts a shadow). At the
+// largest map: at such a grazing light the default one's texels make shadow edges steps wider
+// than the band the comparison leaves out.
+TEST(ShadowMapping, WhatTheLightsFrustumLeavesOutIsLit) {
+    PointLight light = shadows::light();
+    light.position = {2.0f, 1.0f, 0.0f};
+    check("low", set("light_position", light.position) + set("shadow_map_size", 2048.0f), light);
+}
+
 // Acne: with no bias half the comparisons on the lit floor fail; with the plane's bound, slope
 // factor 2r + 1, none do, for a single comparison and for a PCF kernel alike.
 TEST(ShadowMapping, BiasRemovesAcne) {
