@@ -203,7 +203,8 @@ int lit_oiio_encode(const char* format_name, uint32_t width, uint32_t height, co
     *bytes = static_cast<uint8_t*>(std::malloc(std::max<size_t>(1, encoded.size())));
     if (!*bytes)
         return fail(err, err_size, "out of memory");
-    std::memcpy(*bytes, encoded.data(), encoded.size());
+    if (!encoded.empty()) // a writer can write nothing (the caller says so)
+        std::memcpy(*bytes, encoded.data(), encoded.size());
     return 0;
 }
 
