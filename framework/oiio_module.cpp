@@ -178,8 +178,13 @@ int lit_oiio_encode(const char* format_name, uint32_t width, uint32_t height, co
         if (OIIO::Strutil::iends_with(format_name, ".avif"))
             spec.attribute("Compression", "avif");
     }
+    // OpenImageIO's HEIF writer copies whole rows of libheif's padded width (256 bytes for a
+    // 4-pixel row) out of the rows it is given: the pixels go in a copy with a row's room after.
+    const size_t row = size_t(width) * 4, bytes_in = row * height;
+    std::vector<uint8_t> pixels(bytes_in + row + 4096);
+    std::memcpy(pixels.data(), rgba, bytes_in);
     int result = 0;
-    if (!out->open(name, spec) || !out->write_image(OIIO::TypeDesc::UINT8, rgba, 4) ||
+    if (!out->open(name, spec) || !out->write_image(OIIO::TypeDesc::UINT8, pixels.data(), 4) ||
         !out->close())
         result = fail(err, err_size, out->geterror());
     std::vector<unsigned char>& encoded = memory.buffer();
