@@ -117,3 +117,11 @@ TEST(TextureMapping, UvCheckerUnderAMovedLight) {
     check("checker", set("uv_checker", true) + set("light_position", light.position),
           texture_mapping::Trilinear, true, light);
 }
+
+// A light under the floor lights none of its top: the diffuse term stops at the terminator, and
+// what is left is the ambient term times the texel (no negative diffuse darkening it further).
+TEST(TextureMapping, ALightUnderTheFloorLeavesItAmbient) {
+    PointLight light = texture_mapping::light();
+    light.position = {1.0f, -2.0f, 1.5f};
+    check("below", set("light_position", light.position), texture_mapping::Trilinear, false, light);
+}
