@@ -363,7 +363,8 @@ struct Loader {
         }
         // A mirroring transform turns the winding around, and the bitangent: cross(N, T) of the
         // transformed N and T points the other way from the transformed bitangent.
-        const bool mirrored = glm::determinant(glm::mat3(transform)) < 0;
+        const bool mirrored =
+            glm::determinant(glm::dmat3(glm::mat3(transform))) < 0; // double: see normal_matrix
         const int tangent = normal >= 0 && uv >= 0 ? attribute(p, "TANGENT") : -1;
         if (tangent >= 0) {
             const std::vector<float> t = read_attribute("TANGENT", tangent, 4);
@@ -440,7 +441,8 @@ void generate_tangents(MeshData& mesh) {
     }
     for (size_t k = 0; k < mesh.vertices.size(); ++k) {
         Vertex& v = mesh.vertices[k];
-        const glm::vec3 along = direction(tan[k], glm::vec3(0)); // a model's size of its own
+        // Unit length first: the sum is as long as the model is large.
+        const glm::vec3 along = direction(tan[k], glm::vec3(0));
         glm::vec3 t = along - v.normal * glm::dot(v.normal, along);
         if (glm::length(t) < 1e-6f) { // no UV gradient: any vector perpendicular to the normal
             const glm::vec3 axis =

@@ -401,9 +401,10 @@ TEST(GltfLoader, MirroredNodeKeepsTheTangentFrame) {
 }
 
 // A node's scale changes a model's size, not the way its surfaces face: a model a millionth of a
-// unit across, scaled by 1e-14 (its squared lengths underflow a float) or by 1e14 (the
-// determinant overflows it), has the file's normals and tangents, and the flat normals and
-// tangents made when it has none, of the model unscaled.
+// unit across, scaled by 1e-16 (its squared lengths and the node's determinant underflow a float)
+// or by 1e14 (the determinant overflows it), has the file's normals and tangents, and the flat
+// normals and tangents made when it has none, of the model unscaled; mirrored too (x scaled by
+// -1e-16 is -1's mirror: the winding turns and the bitangent flips).
 TEST(GltfLoader, ExtremeScalesKeepNormalsAndTangents) {
     MeshData torus = make_torus(0.7f, 0.3f, 12, 8);
     for (Vertex& v : torus.vertices)
@@ -411,11 +412,11 @@ TEST(GltfLoader, ExtremeScalesKeepNormalsAndTangents) {
     const fs::path path = scratch("scaled.gltf");
     save_gltf(path, torus, "torus");
     const std::string saved = read_file(path);
-    auto load = [&](const std::string& scale, const std::string& dropped) {
+    auto load = [&](const std::string& x, const std::string& scale, const std::string& dropped) {
         std::string json = saved;
         const size_t node = json.find(R"("mesh": 0,)");
         EXPECT_NE(node, std::string::npos) << json;
-        json.insert(node, R"("scale": [)" + scale + ", " + scale + ", " + scale + "], ");
+        json.insert(node, R"("scale": [)" + x + scale + ", " + scale + ", " + scale + "], ");
         if (!dropped.empty()) {
             const size_t at = json.find(dropped);
             EXPECT_NE(at, std::string::npos) << dropped;
@@ -424,20 +425,22 @@ TEST(GltfLoader, ExtremeScalesKeepNormalsAndTangents) {
         write_file(path, json);
         return load_gltf(path).parts.at(0).mesh;
     };
-    for (const char* dropped : {"", R"("TANGENT": 3,)", R"("NORMAL": 1,)"}) {
-        const MeshData unscaled = load("1", dropped);
-        for (const char* scale : {"1e-14", "1e14"}) {
-            const MeshData scaled = load(scale, dropped);
-            ASSERT_EQ(scaled.vertices.size(), unscaled.vertices.size()) << scale << dropped;
-            for (size_t i = 0; i < scaled.vertices.size(); ++i) {
-                const Vertex &got = scaled.vertices[i], &want = unscaled.vertices[i];
-                EXPECT_LT(glm::length(got.normal - want.normal), 1e-5f)
-                    << "scale " << scale << ", without " << dropped << ": vertex " << i;
-                EXPECT_LT(glm::length(got.tangent - want.tangent), 1e-5f)
-                    << "scale " << scale << ", without " << dropped << ": vertex " << i;
+    for (const char* x : {"", "-"})
+        for (const char* dropped : {"", R"("TANGENT": 3,)", R"("NORMAL": 1,)"}) {
+            const MeshData unscaled = load(x, "1", dropped);
+            for (const char* scale : {"1e-16", "1e14"}) {
+                const MeshData scaled = load(x, scale, dropped);
+                ASSERT_EQ(scaled.vertices.size(), unscaled.vertices.size())
+                    << x << scale << dropped;
+                for (size_t i = 0; i < scaled.vertices.size(); ++i) {
+                    const Vertex &got = scaled.vertices[i], &want = unscaled.vertices[i];
+                    EXPECT_LT(glm::length(got.normal - want.normal), 1e-5f)
+                        << "scale " << x << scale << ", without " << dropped << ": vertex " << i;
+                    EXPECT_LT(glm::length(got.tangent - want.tangent), 1e-5f)
+                        << "scale " << x << scale << ", without " << dropped << ": vertex " << i;
+                }
             }
         }
-    }
 }
 
 // A material saved with its maps comes back with the same factors and pixels: as files beside a
