@@ -36,13 +36,14 @@ Render render_with(const std::string& tag, std::vector<std::string> args) {
 // The oracle's frame of panel `panel`, lit with `maps`, of the square or of `mesh`.
 oracle::Expected expect_panel(const img::Image& frame, uint32_t panel,
                               std::shared_ptr<const Maps> maps, const oracle::Terms& terms = {},
-                              const MeshData* mesh = nullptr) {
+                              const MeshData* mesh = nullptr,
+                              const Material& material = maps::material()) {
     static const MeshData plane = maps::plane();
     const OrbitCamera camera = maps::camera();
     return oracle::expect(camera, column(frame, panel, 2), frame.width, frame.height,
                           {{mesh ? mesh : &plane}},
-                          equation_with_maps(to_oracle(maps::light()), to_oracle(maps::material()),
-                                             terms, camera.eye(), std::move(maps)));
+                          equation_with_maps(to_oracle(maps::light()), to_oracle(material), terms,
+                                             camera.eye(), std::move(maps)));
 }
 
 std::shared_ptr<Maps> colour_only() {
@@ -119,6 +120,21 @@ TEST(NormalMapping, BundledMapAgreesWithTheOracle) {
     // disagree on many pixels.
     const oracle::Expected plain_left = expect_panel(r.frame, 0, colour_only());
     EXPECT_GT(pixels_differing(r.frame, plain_left.image(glm::vec3(0.0f)), plain_left, 8), 2000u);
+}
+
+// A low shininess widens the highlight past where the mapped normals turn from the light, where
+// the specular term stops with the diffuse one.
+TEST(NormalMapping, ALowShininessStopsAtTheTerminator) {
+    Material material = maps::material();
+    material.shininess = 4.0f;
+    const Render r = render_with("shininess-4", set("shininess", material.shininess));
+    ASSERT_FALSE(r.frame.empty());
+    for (uint32_t panel : {0u, 1u})
+        oracle::expect_agreement(
+            r.frame,
+            expect_panel(r.frame, panel, panel == 0 ? with_normals(false) : colour_only(), {},
+                         nullptr, material),
+            "shininess-4-panel" + std::to_string(panel), artifact_dir(LIT_SAMPLE_ID));
 }
 
 TEST(NormalMapping, FlippingGreenChangesTheFrame) {
