@@ -22,8 +22,9 @@
 # outside, and two seconds after that Escape), idle:SECONDS (once the title shows a frame time,
 # half a second later the bytes the sample writes over SECONDS, from /proc, printed as
 # "bytes written: N", then Escape: lavapipe presents to X11 by writing the frame's pixels to
-# the server's socket, so this counts the frames drawn), idle-typing:X,Y,SECONDS (the same once a ctrl-click
-# at X,Y has opened a field for typing and the pointer has left the window; then Escape twice),
+# the server's socket, so this counts the frames drawn), idle-typing:X,Y,SECONDS (the same once
+# a ctrl-click at X,Y has opened a field for typing and the pointer has left the window; then
+# Escape twice),
 # idle-hover:X,Y,SECONDS (once the title shows a frame time, the pointer moved to X,Y and held
 # there; from a fifth of a second later, the bytes written over SECONDS as above, then over the
 # next half second as "bytes written after: N"; then Escape)
