@@ -1117,11 +1117,12 @@ struct WindowInput {
     Window& window;
     Overlay& overlay;
     OrbitCamera& camera;
-    const OrbitCamera initial; // what R resets to
-    const Params& params;      // the sample's, with its keys
-    const bool moves_camera;   // Sample::moves_camera
-    bool screenshot = false;   // F12: save the next frame
-    uint64_t events = 0;       // GLFW's input and window events so far
+    const OrbitCamera initial;   // what R resets to
+    const Params& params;        // the sample's, with its keys
+    const bool moves_camera;     // Sample::moves_camera
+    bool screenshot = false;     // F12: save the next frame
+    uint64_t events = 0;         // GLFW's input and window events so far
+    bool repeat_dropped = false; // and with it the character GLFW hands on next, of the same key
     double last_x = 0, last_y = 0;
     bool rotating = false, panning = false;
     int drag_button = -1;
@@ -1202,6 +1203,17 @@ struct WindowInput {
             if (binding.key == key && (!repeat || binding.repeats))
                 return params.press(binding);
     }
+
+    // Whether a repeat of `key`, held down, can change anything: a field open for typing takes
+    // it, and a sample's moving key acts again; every other key acts once per press.
+    bool acts_on_repeat(int key) const {
+        if (overlay.wants_keyboard())
+            return true;
+        for (const KeyBinding& binding : params.key_bindings())
+            if (binding.key == key && binding.repeats)
+                return true;
+        return false;
+    }
 };
 
 WindowInput& input_of(GLFWwindow* window) {
@@ -1230,13 +1242,20 @@ void install_input(GLFWwindow* window, WindowInput& input) {
         input_of(w).scroll(dy, x, y);
     });
     glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int scancode, int action, int mods) {
-        ++input_of(w).events;
+        // A repeat nothing acts on is no event: a toggle held down draws nothing more.
+        WindowInput& input = input_of(w);
+        input.repeat_dropped = action == GLFW_REPEAT && !input.acts_on_repeat(key);
+        if (input.repeat_dropped)
+            return;
+        ++input.events;
         Overlay::key(w, key, scancode, action, mods);
     });
     Overlay::listen_to_keys([](GLFWwindow* w, int key, bool repeat, int mods) {
         input_of(w).press(key, repeat, mods);
     });
     glfwSetCharCallback(window, [](GLFWwindow* w, unsigned int c) {
+        if (std::exchange(input_of(w).repeat_dropped, false))
+            return;
         ++input_of(w).events;
         Overlay::character(w, c);
     });

@@ -709,6 +709,25 @@ TEST(Idle, ATooltipIsDrawnWhenItsDelayEnds) {
     EXPECT_LE(frames("bytes written after: "), 1) << "frames drawn with the tooltip shown";
 }
 
+// A key held down draws only what it changes: 06's 2 toggles the diffuse term once per press,
+// and its X repeats draw nothing; Left moves the light on every repeat, each drawn.
+TEST(Idle, AHeldKeyDrawsOnlyWhatItsRepeatsChange) {
+    REQUIRE_XVFB_AND_XDOTOOL();
+    const auto frames = [](const std::string& key) {
+        const RunResult r =
+            run_window("06_diffuse", {"--size", "400x300"}, {}, "hold-idle:" + key + ",0.5");
+        expect_clean_exit(r);
+        const size_t at = r.out.find("bytes written: ");
+        EXPECT_NE(at, std::string::npos) << r.out;
+        return at == std::string::npos ? -1L : std::stol(r.out.substr(at + 15)) / (400 * 300 * 4);
+    };
+    const long toggle = frames("2"), move = frames("Left");
+    EXPECT_GE(toggle, 0);
+    EXPECT_LE(toggle, 1) << "frames drawn with a toggle held down";
+    // The X server repeats 25 times a second.
+    EXPECT_GE(move, 5) << "frames drawn with a moving key held down";
+}
+
 // Esc while the overlay's colour picker is open is the picker's, which it closes; the next Esc
 // is the window's and quits. (01's colour swatch is at 216,84 of its panel.)
 TEST(Overlay, EscapeWithAPopupOpenClosesThePopup) {

@@ -28,6 +28,8 @@
 # idle-hover:X,Y,SECONDS (once the title shows a frame time, the pointer moved to X,Y and held
 # there; from a fifth of a second later, the bytes written over SECONDS as above, then over the
 # next half second as "bytes written after: N"; then Escape)
+# hold-idle:KEY,SECONDS (once the title shows a frame time, KEY held down; from a second later,
+# when the X server repeats it, the bytes written over SECONDS as above; then KEY let go, Escape)
 # or xdotool:COMMAND (once the title shows a frame time, xdotool COMMAND WINDOW, e.g.
 # xdotool:windowclose, another client destroying the window). The sample is killed after 60 s,
 # so a sample that ignores the action fails its test instead of hanging it.
@@ -170,6 +172,19 @@ idle-hover:*)
     echo "bytes written: $((middle - before))"
     sleep 0.5
     echo "bytes written after: $(($(written) - middle))"
+    xdotool key --window "$window" Escape
+    ;;
+hold-idle:*)
+    args=${action#*:}
+    wait_for_frame_time
+    sleep 0.5
+    xdotool keydown --window "$window" "${args%,*}"
+    sleep 1
+    before=$(written)
+    sleep "${args##*,}"
+    echo "bytes written: $(($(written) - before))"
+    xdotool keyup --window "$window" "${args%,*}"
+    sleep 0.3
     xdotool key --window "$window" Escape
     ;;
 xdotool:*)
