@@ -1122,7 +1122,7 @@ struct WindowInput {
     const bool moves_camera;     // Sample::moves_camera
     bool screenshot = false;     // F12: save the next frame
     uint64_t events = 0;         // GLFW's input and window events so far
-    bool repeat_dropped = false; // and with it the character GLFW hands on next, of the same key
+    bool repeat_dropped = false; // a key repeat was ignored: so is the character after it
     double last_x = 0, last_y = 0;
     bool rotating = false, panning = false;
     int drag_button = -1;
