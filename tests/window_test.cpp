@@ -659,21 +659,31 @@ TEST(Keys, OnlyMovesRepeatWhenHeld) {
     EXPECT_GT(moves, 3u) << r.out;
 }
 
+namespace {
+
+// The frames a 400x300 window drew, from x_driver's "LABEL N" (N the bytes the sample wrote: a
+// frame presented is its pixels written to the X server); -1, and a failure, when not said.
+long frames_said(const RunResult& r, const std::string& label = "bytes written: ") {
+    const size_t at = r.out.find(label);
+    EXPECT_NE(at, std::string::npos) << label << "\n" << r.out;
+    return at == std::string::npos ? -1L
+                                   : std::stol(r.out.substr(at + label.size())) / (400 * 300 * 4);
+}
+
+} // namespace
+
 // A window with nothing new to show draws nothing: half a second idle draws no frame, while the
 // sample animating (01's cube spins unless spin is 0), or presenting without vsync, draws back to
 // back; with a field open for typing and the pointer away, only the caret blinks, drawn ten times
-// a second. Frames are counted (a frame presented is its 400x300 pixels written to the X server),
-// not CPU time, which a machine busy with other tests shares out: the idle and caret counts do not
-// depend on it. (01's spin slider is at 120,130 of its panel.)
+// a second. Frames are counted, not CPU time, which a machine busy with other tests shares out:
+// the idle and caret counts do not depend on it. (01's spin slider is at 120,130 of its panel.)
 TEST(Idle, AWindowWithNothingNewToShowDrawsNothing) {
     REQUIRE_XVFB_AND_XDOTOOL();
     const auto frames = [](std::vector<std::string> args, const std::string& action = "idle:0.5") {
         args.insert(args.end(), {"--size", "400x300"});
         const RunResult r = run_window(kSample, std::move(args), {}, action);
         expect_clean_exit(r);
-        const size_t at = r.out.find("bytes written: ");
-        EXPECT_NE(at, std::string::npos) << r.out;
-        return at == std::string::npos ? -1L : std::stol(r.out.substr(at + 15)) / (400 * 300 * 4);
+        return frames_said(r);
     };
     const long idle = frames({"--set", "spin=0"});
     const long spinning = frames({});
@@ -698,15 +708,8 @@ TEST(Idle, ATooltipIsDrawnWhenItsDelayEnds) {
     const RunResult r =
         run_window(kSample, {"--size", "400x300", "--set", "spin=0"}, {}, "idle-hover:120,130,0.8");
     expect_clean_exit(r);
-    const auto frames = [&](const std::string& label) {
-        const size_t at = r.out.find(label);
-        EXPECT_NE(at, std::string::npos) << r.out;
-        return at == std::string::npos
-                   ? -1L
-                   : std::stol(r.out.substr(at + label.size())) / (400 * 300 * 4);
-    };
-    EXPECT_GE(frames("bytes written: "), 1) << "no frame drawn to show the tooltip";
-    EXPECT_LE(frames("bytes written after: "), 1) << "frames drawn with the tooltip shown";
+    EXPECT_GE(frames_said(r), 1) << "no frame drawn to show the tooltip";
+    EXPECT_LE(frames_said(r, "bytes written after: "), 1) << "frames drawn with the tooltip shown";
 }
 
 // A key held down draws only what it changes: 06's 2 toggles the diffuse term once per press,
@@ -717,9 +720,7 @@ TEST(Idle, AHeldKeyDrawsOnlyWhatItsRepeatsChange) {
         const RunResult r =
             run_window("06_diffuse", {"--size", "400x300"}, {}, "hold-idle:" + key + ",0.5");
         expect_clean_exit(r);
-        const size_t at = r.out.find("bytes written: ");
-        EXPECT_NE(at, std::string::npos) << r.out;
-        return at == std::string::npos ? -1L : std::stol(r.out.substr(at + 15)) / (400 * 300 * 4);
+        return frames_said(r);
     };
     const long toggle = frames("2"), move = frames("Left");
     EXPECT_GE(toggle, 0);
