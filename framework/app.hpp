@@ -7,6 +7,7 @@
 
 #include "camera.hpp"
 #include "descriptors.hpp"
+#include "gltf.hpp"
 #include "mesh.hpp"
 #include "params.hpp"
 #include "pipeline.hpp"
@@ -118,6 +119,14 @@ std::string one_line(std::string_view text);
 inline void report_warnings(const std::vector<std::string>& warnings) {
     for (const std::string& warning : warnings)
         std::fprintf(stderr, "%s: warning: %s\n", kThisSample.id, one_line(warning).c_str());
+}
+
+// A --model file's geometry alone, fitted into the unit sphere (fitted_mesh), with what the
+// loader made up for it named (report_warnings).
+inline MeshData load_fitted_mesh(const std::filesystem::path& path) {
+    const ModelData model = load_gltf(path, false);
+    report_warnings(model.warnings);
+    return fitted_mesh(model);
 }
 
 // The main() of every sample: `return lit::run<MySample>(argc, argv);`.

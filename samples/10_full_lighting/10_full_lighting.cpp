@@ -43,10 +43,7 @@ public:
             sphere_ = renderer.mesh(together::sphere());
             floor_ = renderer.mesh(together::floor());
         } else {
-            // Its geometry alone; what the file lacked and the loader made up is named.
-            const lit::ModelData model = lit::load_gltf(model_path_, false);
-            lit::report_warnings(model.warnings);
-            sphere_ = renderer.mesh(lit::fitted_mesh(model));
+            sphere_ = renderer.mesh(lit::load_fitted_mesh(model_path_));
             camera = lit::unit_sphere_view(camera);
         }
         pipeline_ = renderer.pipeline(

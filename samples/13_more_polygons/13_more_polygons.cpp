@@ -55,10 +55,7 @@ public:
             {.vertex = "13_more_polygons.vert", .fragment = "11_smooth_lighting.frag"});
         // docs:end spheres
         if (!model_path_.empty()) {
-            // Its geometry alone; what the file lacked and the loader made up is named.
-            const lit::ModelData model = lit::load_gltf(model_path_, false);
-            lit::report_warnings(model.warnings);
-            model_ = renderer.mesh(lit::fitted_mesh(model));
+            model_ = renderer.mesh(lit::load_fitted_mesh(model_path_));
             camera = lit::unit_sphere_view(camera);
             // The model takes the spheres' place, whatever their tessellation: said, not
             // silently dropped.
