@@ -196,13 +196,19 @@ glm::vec3 direction(glm::vec3 v, glm::vec3 otherwise) {
     return v != glm::vec3(0) ? glm::normalize(v) : otherwise;
 }
 
+// Whether `transform` mirrors, turning the winding around: its determinant is negative, taken in
+// double (a float's underflows to 0 for a node scaled by 1e-16, and overflows past 1e13).
+bool mirrors(const glm::mat4& transform) {
+    return glm::determinant(glm::dmat3(glm::mat3(transform))) < 0;
+}
+
 // What turns a normal under `transform`: the inverse transpose up to a positive factor (the
-// cofactor matrix, less one division by the determinant, which underflows or overflows a float for
-// a node scaled by 1e-13 or 1e13), scaled to a largest element of 1.
+// cofactor matrix, less the division by the determinant, see mirrors), scaled to a largest element
+// of 1.
 glm::mat3 normal_matrix(const glm::mat4& transform) {
     const glm::dmat3 m{glm::mat3(transform)};
     glm::dmat3 c(glm::cross(m[1], m[2]), glm::cross(m[2], m[0]), glm::cross(m[0], m[1]));
-    if (glm::determinant(m) < 0) // a mirror: the cofactors are the inverse transpose times it
+    if (mirrors(transform)) // the cofactors are the inverse transpose times the determinant
         c = -c;
     double largest = 0;
     for (int i = 0; i < 3; ++i)
@@ -363,8 +369,7 @@ struct Loader {
         }
         // A mirroring transform turns the winding around, and the bitangent: cross(N, T) of the
         // transformed N and T points the other way from the transformed bitangent.
-        const bool mirrored =
-            glm::determinant(glm::dmat3(glm::mat3(transform))) < 0; // double: see normal_matrix
+        const bool mirrored = mirrors(transform);
         const int tangent = normal >= 0 && uv >= 0 ? attribute(p, "TANGENT") : -1;
         if (tangent >= 0) {
             const std::vector<float> t = read_attribute("TANGENT", tangent, 4);
