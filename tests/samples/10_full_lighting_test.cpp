@@ -102,16 +102,8 @@ TEST(FullLighting, ModelFromGltf) {
 
 // What the loader made up for a --model file is said, as every sample taking --model says it.
 TEST(FullLighting, WhatTheLoaderMadeUpIsSaid) {
-    const std::filesystem::path model = artifact_dir(LIT_SAMPLE_ID) / "no-normals.gltf";
-    save_gltf_without(model, make_cube(), "NORMAL");
-    const RunResult r =
-        run(LIT_SAMPLE_ID, {"--headless", "--size", "64x48", "--model", model.string(), "--output",
-                            (artifact_dir(LIT_SAMPLE_ID) / "x.ppm").string()});
-    EXPECT_EQ(r.exit_code, 0) << r.err;
-    EXPECT_NE(r.err.find(std::string(LIT_SAMPLE_ID) +
-                         ": warning: a primitive has no normals: flat normals were computed"),
-              std::string::npos)
-        << r.err;
+    expect_model_warnings(LIT_SAMPLE_ID, make_cube(), "NORMAL",
+                          {"a primitive has no normals: flat normals were computed"});
 }
 
 TEST(FullLighting, MissingModelIsNamed) {

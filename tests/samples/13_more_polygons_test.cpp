@@ -143,16 +143,9 @@ TEST(MorePolygons, ModelFromGltfUnderADirectionalLight) {
 // What the loader made up for a --model file is said, as every sample taking --model says it;
 // and so is the segments the model makes of no use, which drew nothing different.
 TEST(MorePolygons, WhatTheLoaderMadeUpAndTheIgnoredSegmentsAreSaid) {
-    const std::filesystem::path model = artifact_dir(LIT_SAMPLE_ID) / "no-normals.gltf";
-    save_gltf_without(model, make_cube(), "NORMAL");
-    const RunResult r = run(LIT_SAMPLE_ID, {"--headless", "--size", "64x48", "--model",
-                                            model.string(), "--set", "segments=8", "--output",
-                                            (artifact_dir(LIT_SAMPLE_ID) / "x.ppm").string()});
-    EXPECT_EQ(r.exit_code, 0) << r.err;
-    for (const std::string warning :
-         {"a primitive has no normals: flat normals were computed",
-          "--set segments=8 is ignored: --model draws the model in place of the spheres"})
-        EXPECT_NE(r.err.find(std::string(LIT_SAMPLE_ID) + ": warning: " + warning),
-                  std::string::npos)
-            << r.err;
+    expect_model_warnings(
+        LIT_SAMPLE_ID, make_cube(), "NORMAL",
+        {"a primitive has no normals: flat normals were computed",
+         "--set segments=8 is ignored: --model draws the model in place of the spheres"},
+        {"--set", "segments=8"});
 }

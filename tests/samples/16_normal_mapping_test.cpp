@@ -175,15 +175,8 @@ TEST(NormalMapping, TangentsAreMadePerpendicularToTheNormal) {
 
 TEST(NormalMapping, WhatTheLoaderMadeUpIsSaid) {
     // The square without its tangents: lit with generated ones, and the sample says so.
-    const fs::path model = artifact_dir(LIT_SAMPLE_ID) / "no-tangents.gltf";
-    save_gltf_without(model, maps::plane(), "TANGENT");
-    const RunResult r = run(LIT_SAMPLE_ID, {"--headless", "--model", model.string(), "--output",
-                                            (artifact_dir(LIT_SAMPLE_ID) / "x.ppm").string()});
-    EXPECT_EQ(r.exit_code, 0) << r.err;
-    EXPECT_NE(r.err.find(std::string(LIT_SAMPLE_ID) +
-                         ": warning: a primitive has no tangents: they were generated"),
-              std::string::npos)
-        << r.err;
+    expect_model_warnings(LIT_SAMPLE_ID, maps::plane(), "TANGENT",
+                          {"a primitive has no tangents: they were generated"});
 }
 
 TEST(NormalMapping, BadModelIsNamed) {

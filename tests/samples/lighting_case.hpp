@@ -114,4 +114,26 @@ inline void save_gltf_without(const std::filesystem::path& path, const MeshData&
     std::ofstream(path) << text;
 }
 
+// Sample `id` run headless with `mesh`, saved without its attribute `without`, as its --model
+// (and `args` after): it renders, and names each of `warnings` on stderr as "ID: warning: ...".
+inline void expect_model_warnings(const std::string& id, const MeshData& mesh,
+                                  const std::string& without,
+                                  const std::vector<std::string>& warnings,
+                                  const std::vector<std::string>& args = {}) {
+    const std::filesystem::path model = artifact_dir(id) / ("no-" + without + ".gltf");
+    save_gltf_without(model, mesh, without);
+    std::vector<std::string> all = {"--headless",
+                                    "--size",
+                                    "64x48",
+                                    "--model",
+                                    model.string(),
+                                    "--output",
+                                    (artifact_dir(id) / "x.ppm").string()};
+    all.insert(all.end(), args.begin(), args.end());
+    const RunResult r = run(id, all);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    for (const std::string& warning : warnings)
+        EXPECT_NE(r.err.find(id + ": warning: " + warning), std::string::npos) << r.err;
+}
+
 } // namespace lit::test
