@@ -49,6 +49,12 @@ pid=$!
 ) >/dev/null 2>&1 &
 # What the sample has written: its frames, which lavapipe presents as pixels on the X socket.
 written() { awk '/^wchar:/ { print $2 }' "/proc/$pid/io"; }
+# What it writes over SECONDS ($1), said as "bytes written[ WHEN]: N" (WHEN is $2).
+say_written() {
+    before=$(written)
+    sleep "$1"
+    echo "bytes written${2:+ $2}: $(($(written) - before))"
+}
 # The frame time in the title: frames are being drawn, the overlay's panel among them (which
 # shows the frame time too, so its layout is final).
 wait_for_frame_time() {
@@ -153,9 +159,7 @@ idle:* | idle-typing:*)
         xdotool mousemove 1023 767
     fi
     sleep 0.5
-    before=$(written)
-    sleep "$args"
-    echo "bytes written: $(($(written) - before))"
+    say_written "$args"
     xdotool key --window "$window" Escape
     [ "${action%%:*}" = idle-typing ] && sleep 0.3 && xdotool key --window "$window" Escape
     ;;
@@ -166,12 +170,8 @@ idle-hover:*)
     sleep 0.5
     xdotool mousemove --window "$window" "${at%,*}" "${at#*,}"
     sleep 0.2
-    before=$(written)
-    sleep "${args##*,}"
-    middle=$(written)
-    echo "bytes written: $((middle - before))"
-    sleep 0.5
-    echo "bytes written after: $(($(written) - middle))"
+    say_written "${args##*,}"
+    say_written 0.5 after
     xdotool key --window "$window" Escape
     ;;
 hold-idle:*)
@@ -180,9 +180,7 @@ hold-idle:*)
     sleep 0.5
     xdotool keydown --window "$window" "${args%,*}"
     sleep 1
-    before=$(written)
-    sleep "${args##*,}"
-    echo "bytes written: $(($(written) - before))"
+    say_written "${args##*,}"
     xdotool keyup --window "$window" "${args%,*}"
     sleep 0.3
     xdotool key --window "$window" Escape
