@@ -254,6 +254,11 @@ void check_place(const fs::path& path, uint32_t width, uint32_t height) {
     if (access(dir.c_str(), W_OK) != 0)
         throw Error("cannot write " + path.string() + ": directory " + dir.string() +
                     " is not writable");
+    // OpenImageIO's PNM writer puts the colour frame under either name, as P6 (a .ppm).
+    const fs::path ext = path.extension();
+    if (ext == ".pgm" || ext == ".pbm")
+        throw Error("cannot write " + path.string() + ": " + ext.string() +
+                    " holds grey levels, and the frame is in colour: write .ppm");
     char err[512];
     if (!is_ppm(path) && !is_png(path) &&
         oiio().can_write(path.c_str(), width, height, err, sizeof err))

@@ -266,6 +266,13 @@ TEST(RuntimeErrors, OutputPathProblemsFailBeforeRendering) {
              std::pair{dir / (long_name + ".png"), std::string(std::strerror(ENAMETOOLONG))},
              // OpenImageIO's Zfile writer takes one channel, and says so only when it writes.
              std::pair{dir / "x.zfile", std::string("Zfile only supports 1 channel, not 3")},
+             // OpenImageIO's PNM writer would put P6 colour data under these names.
+             std::pair{dir / "x.pgm",
+                       std::string(".pgm holds grey levels, and the frame is in colour: write "
+                                   ".ppm")},
+             std::pair{dir / "x.pbm",
+                       std::string(".pbm holds grey levels, and the frame is in colour: write "
+                                   ".ppm")},
          }) {
         const RunResult r = run(kSample, {"--headless", "--output", bad.string()},
                                 {.set = {"VK_DRIVER_FILES=/nonexistent/icd.json"}});
