@@ -19,6 +19,7 @@
 #include <functional>
 #include <glm/gtc/matrix_transform.hpp>
 #include <malloc.h>
+#include <new>
 #include <optional>
 #include <unistd.h>
 #include <utility>
@@ -1727,6 +1728,9 @@ int run(int argc, char** argv, const SampleInfo& info, SampleFactory make) {
             run_headless(options, info, make);
         else
             run_windowed(options, info, make);
+    } catch (const std::bad_alloc&) { // its what() is "std::bad_alloc"
+        std::fprintf(stderr, "%s: error: out of memory\n", info.id);
+        return 1;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "%s: error: %s\n", info.id, one_line(e.what()).c_str());
         return 1;

@@ -216,12 +216,18 @@ Context::Context(const ContextOptions& options) {
         vkGetDeviceQueue(device_, queue_family_, 0, &queue_);
         upload_pool_ = make_command_pool();
     } catch (...) {
-        this->~Context();
+        // The members are destroyed as the exception leaves; the handles are not members that
+        // destroy themselves.
+        release();
         throw;
     }
 }
 
 Context::~Context() {
+    release();
+}
+
+void Context::release() {
     if (device_) {
         vkDeviceWaitIdle(device_);
         submitted_.clear(); // the command buffers go with their pool

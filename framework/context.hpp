@@ -71,6 +71,7 @@ private:
                                                      VkDebugUtilsMessageTypeFlagsEXT,
                                                      const VkDebugUtilsMessengerCallbackDataEXT*,
                                                      void*);
+    void release(); // the device, messenger and instance, each if made
     static inline std::atomic<int> messages_{0};
     static inline std::vector<std::string>* held_ = nullptr; // while the instance is created
 
