@@ -275,9 +275,11 @@ def main():
     # Where the per-pixel gap is: 10_full_lighting on the horse with its fragment shader
     # replaced, from a copy of the build tree (the samples find their shaders beside their
     # executable), so only the lighting changes. Unlit (one constant colour) is the floor of the
-    # suite's frame; glmark2's own shader, ported, is the same frame doing glmark2's work.
-    def variant_fps(name, source):
-        progress(f"10_full_lighting on the horse, {name} fragment shader")
+    # suite's frame; glmark2's own shader, ported, is the same frame doing glmark2's work; and
+    # between the sample's shader and the unlit one, the sample's taken apart: each step is the
+    # one before with one more part of the work left out (the pictures are no longer the
+    # lecture's; these measure cost only).
+    def variant_tree(name, source):
         tree = work / name
         (tree / "bin").mkdir(parents=True)
         shutil.copy2(bin_dir / "10_full_lighting", tree / "bin")
@@ -291,32 +293,46 @@ def main():
                         str(tree / "shaders" / "10_full_lighting.frag.spv"), str(frag)],
                        check=True)
         benchmark(tree / "bin", "10_full_lighting", horse_args, 0.1)
-        fps = statistics.median(
-            benchmark(tree / "bin", "10_full_lighting", horse_args, long_s)["fps"]
-            for _ in range(3))
-        print(f"{name}: {fps:.0f} fps, {fps / peers[0][2]['fps']:.2f}x glmark2's lit frame",
-              flush=True)
-        return fps, tree
-    floor_fps, _ = variant_fps("unlit", "#version 460\nlayout(location = 0) out vec4 out_color;\n"
-                            "void main() { out_color = vec4(0.8, 0.3, 0.1, 1.0); }\n")
-    # glmark2's frame unlit the same way: its data directory copied with the shader replaced.
-    progress("glmark2 on the horse, unlit fragment shader")
-    glmark2_unlit = work / "glmark2-unlit"
-    glmark2_unlit.mkdir()
-    for entry in GLMARK2_DATA.iterdir():
-        if entry.name != "shaders":
-            (glmark2_unlit / entry.name).symlink_to(entry)
-    shutil.copytree(GLMARK2_DATA / "shaders", glmark2_unlit / "shaders")
-    (glmark2_unlit / "shaders" / "light-advanced.frag").write_text(
-        "varying vec3 Normal;\nvoid main(void) { gl_FragColor = vec4(0.8, 0.3, 0.1, 1.0); }\n")
-    glmark2_floor_fps = statistics.median(
-        glmark2(peers[0][1], long_s, data_path=glmark2_unlit)["fps"] for _ in range(3))
-    print(f"glmark2 unlit: {glmark2_floor_fps:.0f} fps; the suite unlit "
-          f"{floor_fps / glmark2_floor_fps:.2f}x that", flush=True)
+        return tree
+    head = """#version 460
+#extension GL_GOOGLE_include_directive : require
+#include "shared.h"
+#include "lighting.glsl"
+layout(set = LIT_SET_SCENE, binding = LIT_BINDING_SCENE) uniform SceneBlock { Scene scene; };
+layout(location = 0) in vec3 v_position;
+layout(location = 1) in vec3 v_normal;
+layout(location = 0) out vec4 out_color;
+void main() {
+    vec3 P = v_position, N = normalize(v_normal);
+    vec3 L = normalize(scene.light_position.xyz);
+"""
+    local_viewer = "    vec3 V = normalize(scene.eye.xyz - P);\n"
+    viewer_at_infinity = "    vec3 V = vec3(0.0, 0.0, 1.0);\n"
+    terms = """    vec3 ambient = ambient_term(scene.light_ambient.rgb, scene.material_ambient.rgb);
+    vec3 diffuse = diffuse_term(N, L, scene.light_diffuse.rgb, scene.material_diffuse.rgb);
+    vec3 specular = specular_term(N, L, V, scene.light_specular.rgb, scene.material_specular.rgb,
+                                  scene.material_specular.w);
+    out_color = vec4(scene.terms.x * ambient + scene.terms.y * diffuse + scene.terms.z * specular,
+                     1.0);
+}
+"""
+    products = """    vec3 ambient = scene.light_ambient.rgb;
+    vec3 diffuse = diffuse_term(N, L, scene.light_diffuse.rgb, vec3(1.0));
+    vec3 specular = specular_term(N, L, V, scene.light_specular.rgb, vec3(1.0),
+                                  scene.material_specular.w);
+    out_color = vec4(ambient + diffuse + specular, 1.0);
+}
+"""
+    interpolated = """#version 460
+layout(location = 0) in vec3 v_position;
+layout(location = 1) in vec3 v_normal;
+layout(location = 0) out vec4 out_color;
+void main() { out_color = vec4(0.5 * v_normal + 0.01 * v_position, 1.0); }
+"""
     # glmark2's light-advanced.frag: light and material compiled in as constants, the viewer at
     # infinity. Only the light's direction comes from the frame (the Scene block), and the half
     # vector is normalised here rather than on glmark2's CPU.
-    glmark2_fps, glmark2_tree = variant_fps("glmark2", """#version 460
+    glmark2_source = """#version 460
 #extension GL_GOOGLE_include_directive : require
 #include "shared.h"
 layout(set = LIT_SET_SCENE, binding = LIT_BINDING_SCENE) uniform SceneBlock { Scene scene; };
@@ -332,7 +348,56 @@ void main() {
     vec3 specular = material_specular * light_specular * pow(max(dot(N, H), 0.0), 100.0);
     out_color = vec4(light_ambient + specular + diffuse, 1.0);
 }
-""")
+"""
+    ladder = [
+        ("sample", "the sample's `lighting()`, as built",
+         (ROOT / "shaders" / "10_full_lighting.frag").read_text()),
+        ("directional", "the light only at infinity: the point light's L, distance and "
+         "attenuation, evaluated beside it and then not chosen, left out",
+         head + local_viewer + terms),
+        ("viewer-at-infinity", "the viewer at infinity too: V = (0, 0, 1), so H is the same at "
+         "every pixel", head + viewer_at_infinity + terms),
+        ("products", "each term's light x material product and switch read as one value from "
+         "the Scene block, as if multiplied once on the CPU",
+         head + viewer_at_infinity + products),
+        ("glmark2", "glmark2's shader, ported: its light and material as constants, no "
+         "terminator check", glmark2_source),
+        ("interpolated", "the normal and position interpolated and written, no lighting",
+         interpolated),
+        ("unlit", "one constant colour", "#version 460\nlayout(location = 0) out vec4 "
+         "out_color;\nvoid main() { out_color = vec4(0.8, 0.3, 0.1, 1.0); }\n"),
+    ]
+    trees = {}
+    for name, _, source in ladder:
+        progress(f"10_full_lighting on the horse, {name} fragment shader: compiled")
+        trees[name] = variant_tree(name, source)
+    # Three runs of each, in turns, so the machine's drift falls on all of them alike.
+    variant_runs = {name: [] for name in trees}
+    for rep in range(3):
+        for name, tree in trees.items():
+            progress(f"[{rep + 1}/3] 10_full_lighting on the horse, {name} fragment shader")
+            variant_runs[name].append(
+                benchmark(tree / "bin", "10_full_lighting", horse_args, long_s)["fps"])
+    variant_fps = {name: statistics.median(runs) for name, runs in variant_runs.items()}
+    for name, fps in variant_fps.items():
+        print(f"{name}: {fps:.0f} fps, {fps / peers[0][2]['fps']:.2f}x glmark2's lit frame",
+              flush=True)
+    floor_fps, glmark2_fps = variant_fps["unlit"], variant_fps["glmark2"]
+    glmark2_tree = trees["glmark2"]
+    # glmark2's frame unlit the same way: its data directory copied with the shader replaced.
+    progress("glmark2 on the horse, unlit fragment shader")
+    glmark2_unlit = work / "glmark2-unlit"
+    glmark2_unlit.mkdir()
+    for entry in GLMARK2_DATA.iterdir():
+        if entry.name != "shaders":
+            (glmark2_unlit / entry.name).symlink_to(entry)
+    shutil.copytree(GLMARK2_DATA / "shaders", glmark2_unlit / "shaders")
+    (glmark2_unlit / "shaders" / "light-advanced.frag").write_text(
+        "varying vec3 Normal;\nvoid main(void) { gl_FragColor = vec4(0.8, 0.3, 0.1, 1.0); }\n")
+    glmark2_floor_fps = statistics.median(
+        glmark2(peers[0][1], long_s, data_path=glmark2_unlit)["fps"] for _ in range(3))
+    print(f"glmark2 unlit: {glmark2_floor_fps:.0f} fps; the suite unlit "
+          f"{floor_fps / glmark2_floor_fps:.2f}x that", flush=True)
     # The same two with one rasterizer thread and with two (llvmpipe and lavapipe both read
     # LP_NUM_THREADS; two is their default here), three runs of each in turns: how each frame
     # scales to the second thread, with the machine's drift falling on all four alike.
@@ -572,6 +637,25 @@ void main() {
         f"shader {threads[('suite', 1)]:.0f} and {threads[('suite', 2)]:.0f} "
         f"({threads[('suite', 2)] / threads[('suite', 1)]:.2f}x); with one thread each the "
         f"suite renders {threads[('suite', 1)] / threads[('glmark2', 1)]:.2f}x glmark2's fps.",
+        "",
+        "The sample's shader taken apart, on the same frame (each row is the one above with one "
+        "more part of the work left out, its fragment shader compiled into a copy of the build "
+        "tree as above; fps the median of three runs; the pictures are no longer the lecture's, "
+        "these rows measure cost only):",
+        "",
+        "| fragment shader | fps | ms per frame | ms less than the row above |",
+        "|---|---|---|---|",
+    ]
+    for i, (name, label, _) in enumerate(ladder):
+        fps = variant_fps[name]
+        saved = f"{1000 / variant_fps[ladder[i - 1][0]] - 1000 / fps:.2f}" if i else ""
+        md.append(f"| {label} | {fps:.0f} | {1000 / fps:.2f} | {saved} |")
+    md += [
+        "",
+        "A CPU rasterizer runs a fragment shader on eight pixels at once, every instruction for "
+        "all eight: both sides of a choice are evaluated, and a value that is the same at every "
+        "pixel (a product of two of the Scene block's colours) is computed again for each group "
+        "of eight, where a GPU compiler or glmark2's compiled-in constants would fold it away.",
         "",
         "## What start-up is made of",
         "",
