@@ -8,8 +8,9 @@ Every sample runs headless with `--benchmark` at 800x600 on Mesa lavapipe, witho
 Then: frame time against triangle count (13_more_polygons' tessellations) and against
 resolution (10_full_lighting, 256x256 to 2048x2048); glmark2 on llvmpipe (OpenGL) beside the
 suite on the same horse model, both frames with an unlit fragment shader (the floor under the
-per-pixel comparison), and the suite's with glmark2's shader ported, at one and two rasterizer
-threads; the start-up levers (ICD selection, Mesa's device-selection layer, huge pages for
+per-pixel comparison), the suite's per-pixel shader taken apart step by step down to glmark2's
+ported and the unlit one, glmark2's shader in the suite's frame at one and two rasterizer
+threads; 10_full_lighting built with one, two and three frames in flight; the start-up levers (ICD selection, Mesa's device-selection layer, huge pages for
 malloc, Mesa's shader cache, readback and image encoding); the whole ctest suite; a clean build
 and a one-shader rebuild.
 Progress goes to stderr; the report replaces docs/performance.md and docs/images/performance/.
@@ -412,6 +413,39 @@ void main() {
                 env=lavapipe_env(LP_NUM_THREADS=str(n)))["fps"])
     threads = {k: statistics.median(v) for k, v in threads.items()}
 
+    # --- frames in flight ---------------------------------------------------------------------
+    # kFramesInFlight is a compile-time constant (framework/descriptors.hpp): 10_full_lighting
+    # is built again from a copy of the sources with each other count from one to three, and
+    # the three builds render the horse in turns.
+    declared = re.search(r"kFramesInFlight = (\d+);",
+                         (ROOT / "framework" / "descriptors.hpp").read_text())
+    if not declared:
+        raise SystemExit("bench: no kFramesInFlight = N; in framework/descriptors.hpp")
+    suite_in_flight = int(declared.group(1))
+    in_flight_bins = {suite_in_flight: bin_dir}
+    for n in sorted({1, 2, 3} - {suite_in_flight}):
+        progress(f"10_full_lighting built with {n} frame{'s' if n > 1 else ''} in flight")
+        src = work / f"in-flight-{n}"
+        # The sources without the repository and the build trees at the top.
+        shutil.copytree(ROOT, src, ignore=lambda d, names: [
+            n for n in names if Path(d) == ROOT and (n == ".git" or n.startswith("build"))])
+        header = src / "framework" / "descriptors.hpp"
+        header.write_text(header.read_text().replace(declared.group(0),
+                                                     f"kFramesInFlight = {n};"))
+        subprocess.run(["cmake", "--preset", "default", "-B", str(src / "build")], cwd=src,
+                       capture_output=True, check=True)
+        subprocess.run(["cmake", "--build", str(src / "build"), "--target", "10_full_lighting"],
+                       capture_output=True, check=True)
+        in_flight_bins[n] = src / "build" / "bin"
+        benchmark(in_flight_bins[n], "10_full_lighting", horse_args, 0.1)
+    in_flight_runs = {n: [] for n in in_flight_bins}
+    for rep in range(3):
+        for n, bins in sorted(in_flight_bins.items()):
+            progress(f"[{rep + 1}/3] 10_full_lighting on the horse, {n} in flight")
+            in_flight_runs[n].append(
+                benchmark(bins, "10_full_lighting", horse_args, long_s)["fps"])
+    in_flight = {n: statistics.median(runs) for n, runs in in_flight_runs.items()}
+
     # --- start-up levers ----------------------------------------------------------------------
     progress("start-up levers")
     def median_of(n, sample, args=(), env=None, key="start_ms"):
@@ -656,6 +690,20 @@ void main() {
         "all eight: both sides of a choice are evaluated, and a value that is the same at every "
         "pixel (a product of two of the Scene block's colours) is computed again for each group "
         "of eight, where a GPU compiler or glmark2's compiled-in constants would fold it away.",
+        "",
+        "## Frames in flight",
+        "",
+        f"The framework records a frame while the device still renders the one before it "
+        f"(`kFramesInFlight` in `framework/descriptors.hpp`, {suite_in_flight}). "
+        f"`10_full_lighting` on the horse as above, built again from a copy of the sources with "
+        f"each count (three runs of each, in turns; fps the median):",
+        "",
+        "| frames in flight | fps | ms per frame |",
+        "|---|---|---|",
+    ]
+    md += [f"| {n}{' (the suite)' if n == suite_in_flight else ''} | {fps:.0f} | "
+           f"{1000 / fps:.2f} |" for n, fps in sorted(in_flight.items())]
+    md += [
         "",
         "## What start-up is made of",
         "",
