@@ -686,10 +686,11 @@ void main() {
         md.append(f"| {label} | {fps:.0f} | {1000 / fps:.2f} | {saved} |")
     md += [
         "",
-        "A CPU rasterizer runs a fragment shader on eight pixels at once, every instruction for "
-        "all eight: both sides of a choice are evaluated, and a value that is the same at every "
-        "pixel (a product of two of the Scene block's colours) is computed again for each group "
-        "of eight, where a GPU compiler or glmark2's compiled-in constants would fold it away.",
+        "lavapipe runs a fragment shader on eight pixels at once (AVX2's 256-bit registers), "
+        "every instruction for all eight: both sides of a choice are evaluated, and a value "
+        "that is the same at every pixel (a product of two of the Scene block's colours) is "
+        "computed again for each group of eight. glmark2's are constants, folded away when its "
+        "shader is compiled.",
         "",
         "## Frames in flight",
         "",
