@@ -1,6 +1,6 @@
 // 15 Bump Map -> Normal Map: a compute shader turns heights into normals
 //
-// Lecture slides: "Bump Map -> Normal Map", "Normal Map".
+// Lecture slides: "Key: Normal" ("Bump Map -> Normal Map"), "Normal Map Example", "Normal Map".
 // What to look at: left, a greyscale height (bump) map; right, the tangent-space normal map a
 //   compute shader derives from it every frame: each texel's normal from the slope of the
 //   heights around it, stored as map = n / 2 + 0.5. Flat areas are (0.5, 0.5, 1): the blue tint

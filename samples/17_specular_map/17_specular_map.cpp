@@ -1,6 +1,6 @@
 // 17 Specular Map: the specular term modulated per texel
 //
-// Lecture slide: "Specular Map" ("More Texture Maps").
+// Lecture slides: "More Texture Maps" ("Specular Map"), "Specular Map Example".
 // What to look at: 16's normal-mapped tiles, with a third map: specular_material per texel.
 //   The glazed tile tops have the map's full value, 1, so the highlight shows on them; the
 //   grout and the bevels have 0, so the highlight stops at every tile edge, as it would on

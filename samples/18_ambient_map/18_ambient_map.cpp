@@ -1,6 +1,6 @@
 // 18 Ambient Map: the ambient term modulated per texel
 //
-// Lecture slide: "Ambient Map" ("More Texture Maps").
+// Lecture slides: "More Texture Maps" ("Ambient Map"), "Ambient Map Example".
 // What to look at: 17's tiles, with a fourth map: how much ambient light reaches each texel.
 //   The ambient term has no direction, so on its own it lights every point alike; the map
 //   darkens the grout, which the tiles around it shade from light arriving from most
