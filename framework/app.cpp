@@ -849,13 +849,21 @@ void set_up(Sample& sample, Renderer& renderer) {
     renderer.context().wait_submitted();
 }
 
-Instance instantiate(SampleFactory make, const Options& o) {
+// Each --set of a parameter this run ignores (Params::ignored_when), on stderr.
+void warn_ignored_sets(const SampleInfo& info, const Params& params,
+                       const std::vector<std::string>& sets) {
+    for (const std::string& warning : params.ignored_sets(sets))
+        std::fprintf(stderr, "%s: warning: %s\n", info.id, one_line(warning).c_str());
+}
+
+Instance instantiate(SampleFactory make, const Options& o, const SampleInfo& info) {
     Instance out{make(), {}};
     out.sample->declare(out.params);
     for (const std::string& assignment : o.sets)
         out.params.set(assignment);
     for (const auto& [flag, value] : o.sample_options)
         *out.params.find_option(flag)->value = value;
+    warn_ignored_sets(info, out.params, o.sets);
     return out;
 }
 
@@ -1008,6 +1016,7 @@ void serve_batch(const Options& o, const SampleInfo& info, Context& ctx, Instanc
                 throw UsageError(kRequestTakes);
             check_writable(*request.output, request.size.width, request.size.height);
             check_outputs_differ(o.sample_options, *request.output);
+            warn_ignored_sets(info, instance.params, request.sets);
         } catch (const std::exception& e) {
             reply_error(e.what());
             continue;
@@ -1053,7 +1062,7 @@ void run_headless(const Options& o, const SampleInfo& info, SampleFactory make) 
 
     Context ctx({.validation = o.validation, .best_practices = o.best_practices});
     Renderer renderer(ctx, {Offscreen::kColorFormat, kDepthFormat});
-    Instance instance = instantiate(make, o);
+    Instance instance = instantiate(make, o, info);
     Sample* sample = instance.sample.get();
     set_up(*sample, renderer);
 
@@ -1382,7 +1391,7 @@ void show_window(const Options& o, const SampleInfo& info, SampleFactory make, W
         std::printf("this window cannot present with %s; using fifo\n",
                     present_mode_name(o.present_mode));
     Renderer renderer(ctx, {swapchain.format(), kDepthFormat});
-    Instance instance = instantiate(make, o);
+    Instance instance = instantiate(make, o, info);
     Sample& sample = *instance.sample;
     set_up(sample, renderer);
 

@@ -319,6 +319,9 @@ void Overlay::widget(const Param& p) {
     glm::vec3 v{};
     bool changed = false;
     const char* kind = "";
+    // A parameter this run ignores is shown, greyed out and not editable, with the reason.
+    const std::string ignored = Params::ignored(p);
+    ImGui::BeginDisabled(!ignored.empty());
     switch (p.kind) {
     case Param::Kind::Float:
         kind = "slider";
@@ -355,9 +358,10 @@ void Overlay::widget(const Param& p) {
         v = glm::clamp(v, p.min, p.max);
         break;
     }
+    ImGui::EndDisabled();
     // After half a second's hover over the widget or its label (at once, it covered the next
     // row as the pointer went by), wrapped to the panel's width.
-    if (!p.help.empty() && ImGui::IsItemHovered()) {
+    if (!p.help.empty() && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
         if (hovered_ != p.name)
             hovered_ = p.name, hovered_since_ = ImGui::GetTime();
         any_hovered_ = true;
@@ -366,6 +370,8 @@ void Overlay::widget(const Param& p) {
             ImGui::BeginTooltip();
             ImGui::PushTextWrapPos(ImGui::GetFontSize() * 24);
             ImGui::TextUnformatted(p.help.c_str());
+            if (!ignored.empty())
+                ImGui::Text("Ignored: %s.", ignored.c_str());
             ImGui::PopTextWrapPos();
             ImGui::EndTooltip();
         }
@@ -382,7 +388,9 @@ void Overlay::widget(const Param& p) {
         changed = true;
         injected_.erase(it);
     }
-    if (changed) {
+    if (changed && !ignored.empty()) {
+        error_ = p.name + " is ignored: " + ignored;
+    } else if (changed) {
         try {
             params_.set(p.name + "=" + edit);
             error_.clear();

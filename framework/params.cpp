@@ -229,6 +229,25 @@ void Params::key(int key, std::string help, std::function<void()> action, bool r
     keys_.push_back({key, keys::label(key), std::move(help), std::move(action), repeats});
 }
 
+void Params::ignored_when(std::string_view name, std::function<std::string()> why) {
+    for (Param& p : params_)
+        if (p.name == name) {
+            p.ignored = std::move(why);
+            return;
+        }
+    throw std::logic_error("ignored_when: no parameter " + std::string(name));
+}
+
+std::vector<std::string> Params::ignored_sets(const std::vector<std::string>& assignments) const {
+    std::vector<std::string> warnings;
+    for (const std::string& assignment : assignments)
+        if (const Param* p = find(assignment.substr(0, assignment.find('=')))) {
+            if (const std::string why = ignored(*p); !why.empty())
+                warnings.push_back("--set " + assignment + " is ignored: " + why);
+        }
+    return warnings;
+}
+
 const Param* Params::find(std::string_view name) const {
     for (const Param& p : params_)
         if (p.name == name)

@@ -62,6 +62,8 @@ struct Param {
     std::variant<float*, int*, bool*, glm::vec3*> value;
     float min = 0, max = 0; // per component for Vec3 and Color
     std::string default_text;
+    // Why the parameter has no effect in this run, or empty (Params::ignored_when).
+    std::function<std::string()> ignored;
 };
 
 // Key codes for Params::key: printable keys are their upper-case character ('A', '1', '+');
@@ -111,6 +113,15 @@ public:
     void option(std::string flag, std::string metavar, std::string& value, std::string help);
     // The option with this flag, or nullptr.
     const SampleOption* find_option(const std::string& flag) const;
+
+    // Marks `name` as having no effect in a run where `why` gives a reason ("--model draws the
+    // model in place of the spheres"), asked once the command line is read: the overlay shows
+    // it disabled, and a --set of it is warned about.
+    void ignored_when(std::string_view name, std::function<std::string()> why);
+    static std::string ignored(const Param& p) { return p.ignored ? p.ignored() : std::string(); }
+    // Each of `assignments` ("name=value", as --set took them) whose parameter is ignored, as a
+    // warning: "--set segments=8 is ignored: ...".
+    std::vector<std::string> ignored_sets(const std::vector<std::string>& assignments) const;
 
     // Applies "name=value"; throws UsageError naming the parameter or the value.
     void set(const std::string& assignment);

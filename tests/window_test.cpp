@@ -320,6 +320,23 @@ TEST(Overlay, AnEditWhileItIsHiddenFailsCleanly) {
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
 }
 
+// A parameter the run ignores (13's segments with --model) is shown greyed out, and an edit
+// of it changes nothing and says why.
+TEST(Overlay, AParameterTheRunIgnoresIsNotEdited) {
+    REQUIRE_XVFB();
+    const fs::path model = fs::path(LIT_TESTS_DIR).parent_path() / "assets/meshes/cube.glb";
+    const RunResult r =
+        run_window("13_more_polygons", {"--size", "160x120", "--model", model.string(), "--script",
+                                        "frames 1; ui segments=8; frames 1; ui-state; close"});
+    expect_clean_exit(r);
+    const auto lines = ui_lines(r.out);
+    EXPECT_TRUE(has_line(lines, "ui error segments is ignored: --model draws the model in place "
+                                "of the spheres"))
+        << r.out;
+    EXPECT_TRUE(has_line(lines, "ui param segments int-slider 0")) << r.out;
+    EXPECT_EQ(r.out.find("segments=8"), std::string::npos) << "no edit reported: " << r.out;
+}
+
 // --no-ui starts with the panel hidden; F1 shows it, and H hides it again.
 TEST(Overlay, NoUiStartsHiddenAndF1AndHToggleIt) {
     REQUIRE_XVFB();

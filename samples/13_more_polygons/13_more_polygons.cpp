@@ -30,6 +30,10 @@ public:
                    "0: the panels side by side; N: one sphere with the largest of 4, 8, 16, 32, "
                    "64, 128, 256 segments (and half as many rings) not above N (4 below 4); "
                    "ignored with --model");
+        // Said, not silently dropped: a --set of it is warned about, the overlay greys it out.
+        params.ignored_when("segments", [this] {
+            return model_path_.empty() ? "" : "--model draws the model in place of the spheres";
+        });
         params.add("light_position", light_.position, -20.0f, 20.0f,
                    "where the point light is, in world space");
         params.add("shininess", material_.shininess, 1.0f, 512.0f,
@@ -57,12 +61,6 @@ public:
         if (!model_path_.empty()) {
             model_ = renderer.mesh(lit::load_fitted_mesh(model_path_));
             camera = lit::unit_sphere_view(camera);
-            // The model takes the spheres' place, whatever their tessellation: said, not
-            // silently dropped.
-            if (segments_ != 0)
-                lit::report_warnings({"--set segments=" + std::to_string(segments_) +
-                                      " is ignored: --model draws the model in place of the "
-                                      "spheres"});
         }
     }
 

@@ -7,6 +7,7 @@
 #include "lighting_case.hpp"
 #include "scene.hpp"
 
+#include <fstream>
 #include <gtest/gtest.h>
 #include <optional>
 
@@ -141,11 +142,28 @@ TEST(MorePolygons, ModelFromGltfUnderADirectionalLight) {
 }
 
 // What the loader made up for a --model file is said, as every sample taking --model says it;
-// and so is the segments the model makes of no use, which drew nothing different.
+// and so is the segments the model makes of no use, which drew nothing different, also when a
+// later --batch request sets it.
 TEST(MorePolygons, WhatTheLoaderMadeUpAndTheIgnoredSegmentsAreSaid) {
+    const std::string ignored = " is ignored: --model draws the model in place of the spheres";
     expect_model_warnings(
         LIT_SAMPLE_ID, make_cube(), "NORMAL",
-        {"a primitive has no normals: flat normals were computed",
-         "--set segments=8 is ignored: --model draws the model in place of the spheres"},
+        {"a primitive has no normals: flat normals were computed", "--set segments=8" + ignored},
         {"--set", "segments=8"});
+
+    const std::filesystem::path dir = artifact_dir(LIT_SAMPLE_ID);
+    const std::filesystem::path requests = dir / "segments-requests.txt";
+    std::ofstream(requests) << "--output\n"
+                            << (dir / "a.ppm").string() << "\n\n"
+                            << "--output\n"
+                            << (dir / "b.ppm").string() << "\n--set\nsegments=16\n\n";
+    const RunResult r = run(LIT_SAMPLE_ID,
+                            {"--batch", "--validation", "--size", "32x24", "--model",
+                             (dir / "no-NORMAL.gltf").string()},
+                            {.input = requests});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    const std::string warning = LIT_SAMPLE_ID ": warning: --set segments=16" + ignored + "\n";
+    EXPECT_NE(r.err.find(warning), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find(warning), r.err.rfind(warning)) << "said once, for its request: " << r.err;
+    EXPECT_NE(r.out.find("done " + (dir / "b.ppm").string()), std::string::npos) << r.out;
 }
