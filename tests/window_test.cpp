@@ -712,8 +712,9 @@ TEST(Idle, AWindowWithNothingNewToShowDrawsNothing) {
     // than the caret's, in any case.
     EXPECT_GE(spinning, 8) << "frames drawn spinning";
     EXPECT_GE(unsynced, 8) << "frames drawn with --present-mode immediate";
-    // Five, give or take the one in progress.
-    EXPECT_GE(typing, 3) << "frames drawn for the caret";
+    // Five, give or take the one in progress; two seen with the machine loaded three times over,
+    // its timed wake-ups late. More than idle, in any case.
+    EXPECT_GE(typing, 2) << "frames drawn for the caret";
     EXPECT_LE(typing, 7) << "frames drawn for the caret";
 }
 

@@ -45,17 +45,19 @@ vec3 specular_term(vec3 N, vec3 L, vec3 V, vec3 light_specular, vec3 material_sp
 // The whole equation at surface point P with unit normal N, each term switched by scene.terms:
 //   color = ambient + attenuation x (diffuse + specular)
 // A light with w = 0 is at infinity in the direction xyz (a directional light, like the sun):
-// L is the same at every point and the light is not attenuated.
+// L is the same at every point and the light is not attenuated. xyz - P w is the way to the
+// light for both kinds, so one vector and one square root serve both (a choice between two
+// ways would compute both, at every pixel).
 vec3 lighting(Scene scene, vec3 P, vec3 N) {
-    bool infinite = scene.light_position.w == 0.0;
-    vec3 L = normalize(infinite ? scene.light_position.xyz : scene.light_position.xyz - P);
+    vec3 to_light = scene.light_position.xyz - P * scene.light_position.w;
+    float d = length(to_light);
+    vec3 L = to_light / d;
     vec3 V = normalize(scene.eye.xyz - P);
-    float d = distance(scene.light_position.xyz, P);
     vec3 ambient = ambient_term(scene.light_ambient.rgb, scene.material_ambient.rgb);
     vec3 diffuse = diffuse_term(N, L, scene.light_diffuse.rgb, scene.material_diffuse.rgb);
     vec3 specular = specular_term(N, L, V, scene.light_specular.rgb, scene.material_specular.rgb,
                                   scene.material_specular.w);
-    float factor = infinite ? 1.0 : attenuation(d, scene.attenuation.xyz);
+    float factor = scene.light_position.w == 0.0 ? 1.0 : attenuation(d, scene.attenuation.xyz);
     return scene.terms.x * ambient + factor * (scene.terms.y * diffuse + scene.terms.z * specular);
 }
 // docs:end lighting
