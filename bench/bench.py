@@ -353,8 +353,8 @@ void main() {
     ladder = [
         ("sample", "the sample's `lighting()`, as built",
          (ROOT / "shaders" / "10_full_lighting.frag").read_text()),
-        ("directional", "the light only at infinity: the point light's L, distance and "
-         "attenuation, evaluated beside it and then not chosen, left out",
+        ("directional", "the light only at infinity: the distance to the light and the "
+         "attenuation factor, computed at every pixel for either kind of light, left out",
          head + local_viewer + terms),
         ("viewer-at-infinity", "the viewer at infinity too: V = (0, 0, 1), so H is the same at "
          "every pixel", head + viewer_at_infinity + terms),
