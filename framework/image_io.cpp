@@ -194,7 +194,7 @@ ImageData read_image(const fs::path& path) {
         throw Error("cannot read " + what + ": " + *why);
     if (is_ppm(path))
         return read_ppm(path);
-    {
+    if (is_png(path)) {
         std::ifstream in(path, std::ios::binary);
         const std::vector<uint8_t> bytes{std::istreambuf_iterator<char>(in), {}};
         if (std::optional<ImageData> png = decode_png8(bytes, what))

@@ -7,6 +7,7 @@
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -74,6 +75,17 @@ private:
     int saved_ = -1;
 };
 
+// The format whose reader takes files named like `name` ("png" for x.PNG), or empty.
+std::string reader_format(const std::string& name) {
+    std::string ext = OIIO::Filesystem::extension(name, false);
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
+    for (const auto& [format, extensions] : OIIO::get_extension_map())
+        if (std::find(extensions.begin(), extensions.end(), ext) != extensions.end())
+            return format;
+    return {};
+}
+
 // Reads the open image into 8-bit RGBA; grey is replicated into RGB.
 int read_open(OIIO::ImageInput& in, LitPixels* out, char* err, size_t err_size) {
     const OIIO::ImageSpec& spec = in.spec();
@@ -135,9 +147,21 @@ int lit_oiio_read(const char* name, const uint8_t* bytes, size_t size, LitPixels
     config.attribute("oiio:UnassociatedAlpha", 1);
     if (bytes)
         config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
-    auto in = OIIO::ImageInput::open(name, &config, bytes ? proxy : nullptr);
+    // Only the reader of the file's extension: OpenImageIO, given a file that reader refuses or
+    // an extension it has no reader for, tries every reader in turn, and some read the whole
+    // file to refuse it (PNM's takes minutes over a large file of zeros).
+    const std::string format = reader_format(name);
+    if (format.empty())
+        return fail(err, err_size, "no image format for its extension");
+    auto in = OIIO::ImageInput::create(format, false, &config, bytes ? proxy : nullptr);
+    OIIO::ImageSpec spec;
     if (!in)
         return fail(err, err_size, OIIO::geterror());
+    if (!in->open(name, spec, config)) {
+        const std::string why = in->geterror();
+        return fail(err, err_size,
+                    why.empty() ? "not a " + format + " file its reader can read" : why);
+    }
     return read_open(*in, out, err, err_size);
 }
 

@@ -277,9 +277,16 @@ TEST(ImageLoader, BadFilesAreNamed) {
     write_file(cut_jpg, jpg.substr(0, jpg.size() * 3 / 5));
     EXPECT_NE(error_of([&] { read_image(cut_jpg); }).find("cut.jpg"), std::string::npos);
 
+    // Only the reader of the file's extension tries it: OpenImageIO would try every reader in
+    // turn, and some read the whole file to refuse it (minutes, for a large file of zeros).
     const fs::path text = scratch("notes.txt");
     write_file(text, "not an image at all\n");
-    EXPECT_NE(error_of([&] { read_image(text); }).find("notes.txt"), std::string::npos);
+    EXPECT_EQ(error_of([&] { read_image(text); }),
+              "cannot read " + text.string() + ": no image format for its extension");
+    const fs::path zeros = scratch("zeros.tif");
+    write_file(zeros, std::string(4096, '\0'));
+    const std::string tiff = error_of([&] { read_image(zeros); });
+    EXPECT_NE(tiff.find("zeros.tif: Could not open file: Not a TIFF"), std::string::npos) << tiff;
 
     const fs::path fifo = scratch("fifo.png"); // reading it would wait for a writer for ever
     fs::remove(fifo);
