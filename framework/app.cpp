@@ -966,7 +966,8 @@ void serve_batch(const Options& o, const SampleInfo& info, Context& ctx, Instanc
         std::fflush(stdout);
     };
 
-    for (bool more = true; more && !g_stop;) {
+    // Until the requests end, or the replies cannot be written (their reader went away).
+    for (bool more = true; more && !g_stop && !std::ferror(stdout);) {
         std::vector<std::string> args{info.id};
         while (true) {
             std::optional<std::string> line = read_line();
@@ -1684,6 +1685,10 @@ int run(int argc, char** argv, const SampleInfo& info, SampleFactory make) {
     // First, so a signal at any point of the run ends it through its destructors.
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
+    // A reader of standard output that went away (a `| head`), or an X server's connection
+    // that broke, makes a write fail instead of ending the process without a word: the run
+    // says so at its end, as for a full disk, and a window's X error handler says the other.
+    std::signal(SIGPIPE, SIG_IGN);
     if (std::signal(SIGHUP, on_signal) == SIG_IGN) // nohup: the run is to outlive the terminal
         std::signal(SIGHUP, SIG_IGN);
     Params params;
@@ -1750,8 +1755,7 @@ int run(int argc, char** argv, const SampleInfo& info, SampleFactory make) {
         return 3;
     }
     // What the run printed (where a frame went, a benchmark's line, --batch's replies) must
-    // have reached its reader: a full disk is a failed run, and so is a closed pipe (which ends
-    // a headless run with SIGPIPE; a window ignores SIGPIPE, see window.cpp).
+    // have reached its reader: a full disk is a failed run, and so is a closed pipe.
     const bool flushed = std::fflush(stdout) == 0;
     if (!flushed || std::ferror(stdout)) {
         // errno is the flush's; an earlier write's was overwritten since.

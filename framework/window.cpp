@@ -6,7 +6,6 @@
 #include <GLFW/glfw3native.h>
 
 #include <algorithm>
-#include <csignal>
 #include <cstdio>
 #include <string>
 #include <string_view>
@@ -67,11 +66,7 @@ Window::Window(const std::string& program, const std::string& title, VkExtent2D 
     if (glfwGetX11Display()) {
         g_program = program;
         XSetErrorHandler(end_at_x_error);
-        XSetIOErrorHandler(end_at_x_connection_lost);
-        // A connection the server closed would otherwise end the process with SIGPIPE at the
-        // next request, before Xlib sees that it broke. (A closed standard output then fails
-        // the run at its end, as a full disk does: lit::run.)
-        std::signal(SIGPIPE, SIG_IGN);
+        XSetIOErrorHandler(end_at_x_connection_lost); // SIGPIPE is ignored (lit::run)
     }
 }
 

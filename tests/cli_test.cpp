@@ -375,12 +375,17 @@ TEST(RuntimeErrors, HelpThatCannotBeWrittenFails) {
 }
 
 // The same for a run's own lines (where its frame went) and for --batch's requests: a standard
-// stream that fails fails the run, in one line.
+// stream that fails (a full disk, a closed pipe) fails the run, in one line.
 TEST(RuntimeErrors, StandardStreamsThatFailAreSaid) {
     const fs::path dir = fresh_dir("streams");
     RunResult r =
         run(kSample, {"--headless", "--size", "32x32", "--output", (dir / "x.ppm").string()},
             {.wrapper = {"sh", "-c", "exec \"$@\" >/dev/full", "sh"}});
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_EQ(r.err, "01_unlit: error: cannot write to standard output\n");
+    // A reader that went away (a `| head` that has read enough): said as well, not SIGPIPE.
+    r = run(kSample, {"--headless", "--size", "32x32", "--output", (dir / "y.ppm").string()},
+            {.wrapper = {"bash", "-c", "\"$@\" | (exec 0<&-); exit ${PIPESTATUS[0]}", "bash"}});
     EXPECT_EQ(r.exit_code, 1) << r.err;
     EXPECT_EQ(r.err, "01_unlit: error: cannot write to standard output\n");
     r = run(kSample, {"--batch"}, {.input = dir});
