@@ -535,12 +535,22 @@ ModelData load_gltf(const fs::path& path, bool images) {
     tinygltf::Model model;
     std::string err, warn;
     std::ifstream in(path, std::ios::binary);
-    const std::string bytes{std::istreambuf_iterator<char>(in), {}};
-    const bool binary = bytes.starts_with("glTF");
+    // Told from its first bytes and its size, before a large file that is not glTF is read.
+    std::string head(4096, '\0');
+    in.read(head.data(), std::streamsize(head.size()));
+    head.resize(size_t(in.gcount()));
+    const bool binary = head.starts_with("glTF");
     const size_t first =
-        bytes.find_first_not_of(" \t\r\n", bytes.starts_with("\xEF\xBB\xBF") ? 3 : 0);
-    if (!binary && first != std::string::npos && bytes[first] != '{')
+        head.find_first_not_of(" \t\r\n", head.starts_with("\xEF\xBB\xBF") ? 3 : 0);
+    if (!binary && first != std::string::npos && head[first] != '{')
         throw invalid("not glTF: neither JSON nor a binary .glb");
+    std::error_code ec;
+    if (const uintmax_t size = fs::file_size(path, ec); !ec && size > UINT32_MAX)
+        throw invalid("it is " + std::to_string(size) +
+                      " bytes, and tinygltf reads files of less than 4 GiB");
+    in.clear();
+    in.seekg(0);
+    const std::string bytes{std::istreambuf_iterator<char>(in), {}};
     if (json_depth(binary ? glb_json(bytes) : bytes) > kMaxJsonDepth)
         throw invalid("its JSON nests deeper than " + std::to_string(kMaxJsonDepth) + " levels");
     // Parsed from the bytes read above; the uris it names are found beside the file.

@@ -791,6 +791,16 @@ TEST(GltfLoader, BadFilesAreNamed) {
     EXPECT_TRUE(std::all_of(why.begin(), why.end(), [](char c) { return c >= 32 && c < 127; }))
         << why;
 
+    // A file past tinygltf's 32-bit length is said so before it is read (a sparse file: no disk).
+    const fs::path huge = scratch("huge.glb");
+    write_file(huge, "glTF");
+    fs::resize_file(huge, (uintmax_t(1) << 32) + 1);
+    why = error_of([&] { load_gltf(huge); });
+    fs::remove(huge);
+    EXPECT_TRUE(why.ends_with("huge.glb: it is 4294967297 bytes, and tinygltf reads files of less "
+                              "than 4 GiB"))
+        << why;
+
     write_file(malformed, "{}");
     EXPECT_NE(error_of([&] {
                   load_gltf(malformed);
