@@ -90,6 +90,9 @@ Elements locate(const tinygltf::Model& model, int index, size_t element) {
     const tinygltf::Accessor& a = model.accessors.at(size_t(index));
     const std::string name = "accessor " + std::to_string(index);
     element_count(model, index);
+    // Read without its substitutions, it would be the wrong geometry, said nowhere.
+    if (a.sparse.isSparse)
+        throw Error(name + " is sparse, which the suite does not read");
     if (a.bufferView < 0)
         return {nullptr, 0, a.count};
     const tinygltf::BufferView& view = model.bufferViews.at(size_t(a.bufferView));
@@ -315,7 +318,13 @@ struct Loader {
 
     void primitive(const tinygltf::Primitive& p, const glm::mat4& transform) {
         if (!triangles(p)) {
-            warn("a primitive that is not triangles was skipped");
+            static const char* const kModes[] = {"points",        "lines",     "a line loop",
+                                                 "a line strip",  "triangles", "a triangle strip",
+                                                 "a triangle fan"};
+            warn("a primitive of " +
+                 (p.mode >= 0 && p.mode < 7 ? std::string(kModes[p.mode])
+                                            : "mode " + std::to_string(p.mode)) +
+                 " was skipped: the suite draws triangle lists");
             return;
         }
         if (!readable(p)) {
@@ -704,8 +713,13 @@ ModelData load_gltf(const fs::path& path, bool images) {
     } catch (const Error& e) {
         throw invalid(e.what());
     }
-    if (out.parts.empty())
-        throw invalid("it has no triangles");
+    if (out.parts.empty()) {
+        // What was skipped is why.
+        std::string skipped;
+        for (const std::string& warning : out.warnings)
+            skipped += (skipped.empty() ? " (" : "; ") + warning;
+        throw invalid("it has no triangles" + (skipped.empty() ? "" : skipped + ")"));
+    }
     // Such a model would draw nothing, or nothing that can be framed (and positions that are
     // not finite numbers, which make an area of NaN, are refused with the bounds below).
     bool area = false;

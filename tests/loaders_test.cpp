@@ -617,6 +617,17 @@ TEST(GltfLoader, HostileFilesAreNamed) {
                    R"("POSITION": 0, "COLOR_0": 1)")
                   .find("COLOR_0 has 1 components"),
               std::string::npos);
+    // Sparse substitutions, which the loader does not apply: refused, not drawn without them.
+    EXPECT_NE(gltf(R"({"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
+                       "sparse": {"count": 1, "indices": {"bufferView": 1, "componentType": 5125},
+                                  "values": {"bufferView": 1}}})",
+                   R"("POSITION": 0)")
+                  .find("accessor 0 is sparse, which the suite does not read"),
+              std::string::npos);
+    // A model of nothing but what the loader skips says what that was.
+    EXPECT_TRUE(gltf(positions, R"("POSITION": 0}, "mode": 5, "extras": {)")
+                    .ends_with("it has no triangles (a primitive of a triangle strip was "
+                               "skipped: the suite draws triangle lists)"));
     // Offsets and counts whose products and sums wrap around 2^64.
     EXPECT_NE(gltf(R"({"bufferView": 0, "byteOffset": 18446744073709551580, "componentType": 5126,
                        "count": 3, "type": "VEC3"})",
