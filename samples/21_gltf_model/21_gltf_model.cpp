@@ -54,11 +54,15 @@ public:
     void setup(lit::Renderer& renderer) override {
         const lit::Context& ctx = renderer.context();
         // docs:begin load
-        // What the file lacked and the loader made up (flat normals, tangents, a map replaced
-        // by its factor) is the documented fallback: named, one line each, not an error.
         const lit::ModelData data =
             lit::load_gltf(model_path_.empty() ? lit::asset_dir() / model::kModel
                                                : std::filesystem::path(model_path_));
+        if (data.parts.size() > model::kMaxParts)
+            throw lit::Error("cannot draw model " + model_path_ + ": it has " +
+                             std::to_string(data.parts.size()) + " parts, more than the " +
+                             std::to_string(model::kMaxParts) + " this sample draws");
+        // What the file lacked and the loader made up (flat normals, tangents, a map replaced
+        // by its factor) is the documented fallback: named, one line each, not an error.
         lit::report_warnings(data.warnings);
         frame_ = model::frame(data.bounds_min, data.bounds_max);
         camera = model::camera(frame_);

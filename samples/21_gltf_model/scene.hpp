@@ -14,6 +14,11 @@ namespace model {
 // Under asset_dir(): a .gltf with its buffer and four maps beside it.
 inline const std::string kModel = "models/tiled_box.gltf";
 
+// Each part (a primitive where a node places it) is drawn with buffers and descriptor sets of
+// its own: a file of a hundred thousand small ones took a minute and gigabytes, and more
+// allocations than some drivers allow.
+inline constexpr size_t kMaxParts = 1024;
+
 // The bounding sphere of the box [lo, hi]: the frame any model is placed in.
 struct Frame {
     glm::vec3 centre;

@@ -548,6 +548,31 @@ TEST(GltfModel, ModelTooFarOutToFrameIsAnError) {
     expect_error(path, "its positions reach 1e+30 from the origin");
 }
 
+// Thousands of parts would each take their own buffers and descriptor sets: refused, by count.
+TEST(GltfModel, ModelOfTooManyPartsIsAnError) {
+    const fs::path path = write_square("many-parts", {});
+    std::string text;
+    {
+        std::ifstream in(path);
+        text.assign(std::istreambuf_iterator<char>(in), {});
+    }
+    const size_t n = model::kMaxParts + 1;
+    std::string nodes = R"("nodes": [)", list;
+    for (size_t i = 0; i < n; ++i) {
+        nodes += std::string(i ? ", " : "") + R"({"mesh": 0})";
+        list += (i ? ", " : "") + std::to_string(i);
+    }
+    for (const auto& [from, to] :
+         {std::pair{std::string(R"("nodes": [{"mesh": 0}])"), nodes + "]"},
+          std::pair{std::string(R"("nodes": [0])"), R"("nodes": [)" + list + "]"}}) {
+        const size_t at = text.find(from);
+        ASSERT_NE(at, std::string::npos) << "write_square wrote " << from << " otherwise";
+        text.replace(at, from.size(), to);
+    }
+    std::ofstream(path) << text;
+    expect_error(path, "it has 1025 parts, more than the 1024 this sample draws");
+}
+
 TEST(GltfModel, MissingModelFileIsAnError) {
     expect_error(artifact_dir(LIT_SAMPLE_ID) / "no_such_model.glb", "no such file");
     expect_error(artifact_dir(LIT_SAMPLE_ID), "it is a directory");
