@@ -5,6 +5,7 @@
 #include "vk.hpp"
 
 #include <cctype>
+#include <charconv>
 #include <climits>
 #include <cstdio>
 #include <cstring>
@@ -134,14 +135,22 @@ void check_side(const std::string& what, uint64_t width, uint64_t height) {
         throw Error("cannot read " + what + ": " + why);
 }
 
-ImageData read_ppm(const fs::path& path) {
+// The PPM the suite writes (binary, 8-bit, no comments); nullopt for any other, which
+// OpenImageIO reads (ASCII, 16-bit, a header with comments).
+std::optional<ImageData> read_ppm(const fs::path& path) {
     std::ifstream in(path, std::ios::binary);
-    std::string magic;
-    uint32_t width = 0, height = 0, maxval = 0;
-    in >> magic >> width >> height >> maxval;
+    std::string magic, w, h, maxval;
+    in >> magic >> w >> h >> maxval;
     in.get(); // the one whitespace byte before the pixels
-    if (!in || magic != "P6" || maxval != 255 || width == 0 || height == 0)
-        throw Error("cannot read " + path.string() + ": not an 8-bit binary PPM");
+    uint32_t width = 0, height = 0;
+    const auto parse = [](const std::string& text, uint32_t& value) {
+        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+        return ec == std::errc() && end == text.data() + text.size();
+    };
+    if (!in || magic != "P6" || maxval != "255" || !parse(w, width) || !parse(h, height))
+        return std::nullopt;
+    if (width == 0 || height == 0)
+        throw Error("cannot read " + path.string() + ": it has no pixels");
     check_side(path.string(), width, height);
     std::vector<char> rgb(size_t(width) * height * 3);
     if (!in.read(rgb.data(), std::streamsize(rgb.size())))
@@ -193,7 +202,8 @@ ImageData read_image(const fs::path& path) {
     if (const std::optional<std::string> why = why_unreadable(path))
         throw Error("cannot read " + what + ": " + *why);
     if (is_ppm(path))
-        return read_ppm(path);
+        if (std::optional<ImageData> ppm = read_ppm(path))
+            return std::move(*ppm);
     if (is_png(path)) {
         std::ifstream in(path, std::ios::binary);
         const std::vector<uint8_t> bytes{std::istreambuf_iterator<char>(in), {}};

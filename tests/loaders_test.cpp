@@ -324,6 +324,25 @@ TEST(ImageLoader, HugeImagesAreRefusedFromTheirHeader) {
     }
 }
 
+// The suite's own PPM (binary, 8-bit) is read directly; the other kinds (ASCII, a comment in the
+// header, 16-bit) by OpenImageIO, the same red pixel each.
+TEST(ImageLoader, EveryKindOfPpmIsRead) {
+    for (const auto& [name, bytes] :
+         {std::pair{"p6.ppm", std::string("P6 1 1 255\n\xff\0\0", 14)},
+          std::pair{"ascii.ppm", std::string("P3\n1 1\n255\n255 0 0\n")},
+          std::pair{"comment.ppm", std::string("P6\n# by hand\n1 1\n255\n\xff\0\0", 24)},
+          std::pair{"deep.ppm", std::string("P6 1 1 65535\n\xff\xff\0\0\0\0", 19)}}) {
+        const fs::path path = scratch(name);
+        write_file(path, bytes);
+        ImageData image;
+        EXPECT_EQ(error_of([&] { image = read_image(path); }), "") << name;
+        EXPECT_EQ(image.rgba, (std::vector<uint8_t>{255, 0, 0, 255})) << name;
+    }
+    const fs::path empty = scratch("none.ppm");
+    write_file(empty, "P6 0 0 255\n");
+    EXPECT_TRUE(error_of([&] { read_image(empty); }).ends_with("none.ppm: it has no pixels"));
+}
+
 TEST(ImageLoader, DecodesFromMemory) {
     const std::string png = read_file(kAssets / "textures" / "uv_checker.png");
     const ImageData a =
