@@ -147,20 +147,29 @@ int lit_oiio_read(const char* name, const uint8_t* bytes, size_t size, LitPixels
     config.attribute("oiio:UnassociatedAlpha", 1);
     if (bytes)
         config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
-    // Only the reader of the file's extension: OpenImageIO, given a file that reader refuses or
-    // an extension it has no reader for, tries every reader in turn, and some read the whole
-    // file to refuse it (PNM's takes minutes over a large file of zeros).
-    const std::string format = reader_format(name);
-    if (format.empty())
-        return fail(err, err_size, "no image format for its extension");
-    auto in = OIIO::ImageInput::create(format, false, &config, bytes ? proxy : nullptr);
-    OIIO::ImageSpec spec;
-    if (!in)
-        return fail(err, err_size, OIIO::geterror());
-    if (!in->open(name, spec, config)) {
-        const std::string why = in->geterror();
-        return fail(err, err_size,
-                    why.empty() ? "not a " + format + " file its reader can read" : why);
+    // Bytes in memory (a glTF's image) may be of any format OpenImageIO reads, whatever name
+    // they came with. A file is tried by the reader of its extension alone: given a file that
+    // reader refuses, or an extension it has no reader for, OpenImageIO tries every reader in
+    // turn, and some read the whole file to refuse it (PNM's takes minutes over a large file
+    // of zeros).
+    std::unique_ptr<OIIO::ImageInput> in;
+    if (bytes) {
+        in = OIIO::ImageInput::open(name, &config, proxy);
+        if (!in)
+            return fail(err, err_size, OIIO::geterror());
+    } else {
+        const std::string format = reader_format(name);
+        if (format.empty())
+            return fail(err, err_size, "no image format for its extension");
+        in = OIIO::ImageInput::create(format, false, &config);
+        OIIO::ImageSpec spec;
+        if (!in)
+            return fail(err, err_size, OIIO::geterror());
+        if (!in->open(name, spec, config)) {
+            const std::string why = in->geterror();
+            return fail(err, err_size,
+                        why.empty() ? "not a " + format + " file its reader can read" : why);
+        }
     }
     return read_open(*in, out, err, err_size);
 }
