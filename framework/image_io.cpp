@@ -268,7 +268,7 @@ void check_place(const fs::path& path, uint32_t width, uint32_t height) {
     const fs::path ext = path.extension();
     if (ext == ".pgm" || ext == ".pbm")
         throw Error("cannot write " + path.string() + ": " + ext.string() +
-                    " holds grey levels, and the frame is in colour: write .ppm");
+                    " holds grey levels, and the image is in colour: write .ppm");
     char err[512];
     if (!is_ppm(path) && !is_png(path) &&
         oiio().can_write(path.c_str(), width, height, err, sizeof err))

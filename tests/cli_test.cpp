@@ -268,10 +268,10 @@ TEST(RuntimeErrors, OutputPathProblemsFailBeforeRendering) {
              std::pair{dir / "x.zfile", std::string("Zfile only supports 1 channel, not 3")},
              // OpenImageIO's PNM writer would put P6 colour data under these names.
              std::pair{dir / "x.pgm",
-                       std::string(".pgm holds grey levels, and the frame is in colour: write "
+                       std::string(".pgm holds grey levels, and the image is in colour: write "
                                    ".ppm")},
              std::pair{dir / "x.pbm",
-                       std::string(".pbm holds grey levels, and the frame is in colour: write "
+                       std::string(".pbm holds grey levels, and the image is in colour: write "
                                    ".ppm")},
          }) {
         const RunResult r = run(kSample, {"--headless", "--output", bad.string()},
