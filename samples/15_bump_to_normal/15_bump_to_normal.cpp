@@ -30,7 +30,8 @@ public:
         params.add("strength", strength_, 0.0f, 64.0f,
                    "how steep a height step of 1 per texel makes the surface");
         params.option("--height-map", "PATH", height_path_,
-                      "height map to convert (any format OpenImageIO reads; red channel)");
+                      "height map to convert (any format OpenImageIO reads, by its extension; red "
+                      "channel)");
         params.option("--output-normal-map", "PATH", output_path_,
                       "write the normal map there after the last frame");
     }
