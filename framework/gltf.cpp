@@ -604,6 +604,10 @@ ModelData load_gltf(const fs::path& path, bool images) {
         for (size_t at; (at = why.find(not_found)) != std::string::npos;) {
             const size_t end = std::min(why.size(), why.find('\n', at));
             const std::string uri = why.substr(at + not_found.size(), end - at - not_found.size());
+            if (uri.empty()) { // a buffer without a uri, which tinygltf has said already
+                why.erase(at, end - at);
+                continue;
+            }
             why.replace(
                 at, end - at,
                 "cannot read " + uri + ": " +
@@ -614,9 +618,10 @@ ModelData load_gltf(const fs::path& path, bool images) {
         }
         while (!why.empty() && (why.back() == '\n' || why.back() == ' '))
             why.pop_back();
-        for (char& c : why)
-            if (c == '\n')
-                c = ';';
+        for (size_t at; (at = why.find('\n')) != std::string::npos;)
+            why.replace(at, 1, "; ");
+        for (size_t at; (at = why.find("; ; ")) != std::string::npos;)
+            why.replace(at, 4, "; ");
         if (why.empty() || why == "JSON string too short.") // "{}", say: no asset, no scene
             why = "not glTF: too short to hold a glTF document";
         throw invalid(why);

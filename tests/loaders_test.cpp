@@ -799,6 +799,11 @@ TEST(GltfLoader, BadFilesAreNamed) {
     why = error_of([&] { load_gltf(no_bin); });
     EXPECT_NE(why.find("no_bin.gltf: cannot read absent.bin: no such file"), std::string::npos)
         << why;
+    // A buffer without a uri: said once, and no file of no name.
+    write_file(no_bin, R"({"asset": {"version": "2.0"}, "buffers": [{"byteLength": 36}]})");
+    why = error_of([&] { load_gltf(no_bin); });
+    EXPECT_TRUE(why.ends_with("no_bin.gltf: 'uri' is missing from non binary glTF file buffer."))
+        << why;
     // A buffer's file that is there but no file: what it is.
     for (const auto& [uri, what] : {std::pair{".", "it is a directory"},
                                     std::pair{"/dev/zero", "it is not a regular file"}}) {
