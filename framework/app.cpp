@@ -83,22 +83,55 @@ void Frame::push(const Pipeline& pipeline, const glm::mat4& model, float viewpor
                        &draw);
 }
 
+namespace {
+
+// The length of the well-formed UTF-8 sequence at the start of `text` (1 to 4), or 0.
+size_t utf8_length(std::string_view text) {
+    const auto byte = [&](size_t i) { return static_cast<unsigned char>(text[i]); };
+    const unsigned char lead = byte(0);
+    const size_t n = lead < 0x80                    ? 1
+                     : lead >= 0xC2 && lead <= 0xDF ? 2
+                     : lead >= 0xE0 && lead <= 0xEF ? 3
+                     : lead >= 0xF0 && lead <= 0xF4 ? 4
+                                                    : 0;
+    if (n == 0 || n > text.size())
+        return 0;
+    for (size_t i = 1; i < n; ++i)
+        if ((byte(i) & 0xC0) != 0x80)
+            return 0;
+    // Overlong forms, surrogates and code points past U+10FFFF.
+    if ((lead == 0xE0 && byte(1) < 0xA0) || (lead == 0xED && byte(1) > 0x9F) ||
+        (lead == 0xF0 && byte(1) < 0x90) || (lead == 0xF4 && byte(1) > 0x8F))
+        return 0;
+    return n;
+}
+
+} // namespace
+
 std::string one_line(std::string_view text) {
     std::string out;
-    for (const char c : text) {
+    for (size_t i = 0; i < text.size();) {
+        const char c = text[i];
+        const size_t n = utf8_length(text.substr(i));
         if (c == '\n')
             out += "\\n";
         else if (c == '\r')
             out += "\\r";
         else if (c == '\t')
             out += "\\t";
-        else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+        else if (n == 0 || static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+            // A control character, or a byte that is no UTF-8 (a terminal would show it as it
+            // pleases): its value.
             char escaped[8];
             std::snprintf(escaped, sizeof escaped, "\\x%02x",
                           unsigned(static_cast<unsigned char>(c)));
             out += escaped;
-        } else
-            out += c;
+        } else {
+            out.append(text.substr(i, n));
+            i += n;
+            continue;
+        }
+        ++i;
     }
     return out;
 }

@@ -91,6 +91,9 @@ TEST(CommandLine, BadOptionsAreUsageErrors) {
     expect_usage_error({"--set", "color=1,x,1"}, "--set color=1,x,1: 'x' is not a number");
     // A newline in a value is written as an escape: the message stays one line.
     expect_usage_error({"--set", "spin=1\n2"}, "--set spin=1\\n2: not a number");
+    // And so is a byte that is no UTF-8 (a terminal would show it as it pleases); UTF-8 is kept.
+    expect_usage_error({"--set", "sp\xff\xc3in=1"}, "unknown parameter 'sp\\xff\\xc3in'");
+    expect_usage_error({"--set", "sp\xc3\xa9=1"}, "unknown parameter 'sp\xc3\xa9'");
     expect_usage_error({"--script", " ; "}, "--script ' ; ': no steps");
     // Numbers as --set takes them: no sign "+", spaces or hexadecimal.
     for (const char* odd : {"+1", " 1", "0x1"})
