@@ -36,9 +36,12 @@ std::optional<T> number(std::string_view text) {
     return value;
 }
 
-// `text` is a number, but one too large for T.
+// `text` is a number, but one too large for T (or, for a float, an infinity).
 template <typename T>
 bool out_of_range(std::string_view text) {
+    if constexpr (std::is_floating_point_v<T>)
+        if (const std::optional<T> v = number<T>(text); v && std::isinf(*v))
+            return true;
     T value{};
     const auto [end, err] = std::from_chars(text.data(), text.data() + text.size(), value);
     return err == std::errc::result_out_of_range && end == text.data() + text.size() &&

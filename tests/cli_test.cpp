@@ -87,6 +87,8 @@ TEST(CommandLine, BadOptionsAreUsageErrors) {
     expect_usage_error({"--size", "99999999999999999999x1"},
                        "--size 99999999999999999999x1: each side must be 1..16384");
     expect_usage_error({"--set", "spin=1e39"}, "--set spin=1e39: out of range -5..5");
+    expect_usage_error({"--set", "spin=-inf"}, "--set spin=-inf: out of range -5..5");
+    expect_usage_error({"--set", "spin=nan"}, "--set spin=nan: not a number");
     expect_usage_error({"--set", "color=1,1"}, "--set color=1,1: expected three numbers r,g,b");
     expect_usage_error({"--set", "color=1,x,1"}, "--set color=1,x,1: 'x' is not a number");
     // A newline in a value is written as an escape: the message stays one line.
