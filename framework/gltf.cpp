@@ -47,9 +47,11 @@ std::string decode_uri(const std::string& uri) {
 // Decodes each image with OpenImageIO, so a glTF can reference any format it reads.
 bool decode(tinygltf::Image* image, const int index, std::string* err, std::string*, int, int,
             const unsigned char* bytes, int size, void*) {
+    // An image embedded in the file (a buffer view, a data uri) has no name of its own: it is
+    // named for what it says it is, as OpenImageIO picks its first reader by the extension.
     const std::string name = !image->uri.empty()               ? image->uri
-                             : image->mimeType == "image/jpeg" ? "image.jpg"
-                                                               : "image.png";
+                             : image->mimeType == "image/jpeg" ? "embedded image.jpg"
+                                                               : "embedded image.png";
     try {
         ImageData pixels = decode_image({bytes, size_t(size)}, name);
         image->width = int(pixels.width);
