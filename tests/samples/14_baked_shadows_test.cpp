@@ -77,6 +77,7 @@ Case check(const std::string& tag, const std::vector<std::string>& args, float d
         if (p.object != kSphere)
             p.object = -1;
     oracle::expect_agreement(c.frame, sphere_only, tag + "-sphere", artifact_dir(LIT_SAMPLE_ID));
+    expect_exact_agreement(c.frame, sphere_only, tag + "-sphere");
     return c;
 }
 
