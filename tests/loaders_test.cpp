@@ -600,6 +600,13 @@ TEST(GltfLoader, EmbeddedAndExternalTexturesLoad) {
         EXPECT_EQ(model.materials[0].base_color_texture, 0);
         EXPECT_FALSE(model.parts[0].mesh.vertices[0].tangent == glm::vec4(0));
     }
+    // An embedded image that does not decode is named as embedded, no file's name made up.
+    const fs::path path = scratch("textured.gltf");
+    write_file(path, textured_triangle("data:image/png;base64," + base64("not a png at all")));
+    const std::string why = error_of([&] { load_gltf(path); });
+    EXPECT_NE(why.find("textured.gltf: image 0: cannot read embedded image.png: "),
+              std::string::npos)
+        << why;
 }
 
 // A glTF whose counts, offsets and node graph are made to break a loader that trusts them: each
