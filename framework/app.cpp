@@ -240,13 +240,14 @@ std::string window_controls(const Sample& sample) {
            kWindowKeys;
 }
 
+// A count (of frames): an integer, written in digits.
 template <typename T>
 T parse_number(const std::string& option, const std::string& text) {
     if (const std::optional<T> value = number<T>(text))
         return *value;
     if (out_of_range<T>(text))
         throw UsageError(option + " " + text + ": out of range");
-    throw UsageError(option + " " + text + ": not a valid number");
+    throw UsageError(option + " " + text + ": not a whole number, in digits");
 }
 
 // Seconds: a finite number, in the type the option keeps it in.

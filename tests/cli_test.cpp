@@ -110,6 +110,9 @@ TEST(CommandLine, BadOptionsAreUsageErrors) {
     expect_usage_error({"--present-mode"}, "--present-mode");
     expect_usage_error({"--screenshot-at", "0"}, "--screenshot-at 0");
     expect_usage_error({"--screenshot-at", "soon"}, "soon");
+    expect_usage_error({"--screenshot-at", "1e9"},
+                       "--screenshot-at 1e9: not a whole number, in digits");
+    expect_usage_error({"--frames", "2.5"}, "--frames 2.5: not a whole number, in digits");
     expect_usage_error({"--screenshot-at", "-3"}, "-3");
     expect_usage_error({"--screenshot-at", "5", "--frames", "3"}, "--screenshot-at 5");
     expect_usage_error({"--frames", "3", "--screenshot-at", "5"}, "--frames 3");
