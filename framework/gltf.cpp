@@ -334,7 +334,8 @@ struct Loader {
             return;
         }
         const int position = attribute(p, "POSITION");
-        if (p.material >= int(model.materials.size()))
+        // -1: none given (the default material); below, no index at all.
+        if (p.material < -1 || p.material >= int(model.materials.size()))
             throw Error("a primitive's material is " + std::to_string(p.material) +
                         ", and the file has " + std::to_string(model.materials.size()));
         const std::vector<float> pos = read_floats(model, position, 3);

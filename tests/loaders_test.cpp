@@ -650,6 +650,9 @@ TEST(GltfLoader, HostileFilesAreNamed) {
                    R"("POSITION": 0)")
                   .find("accessor 0 is sparse, which the suite does not read"),
               std::string::npos);
+    // A material index that is none.
+    EXPECT_TRUE(gltf(positions, R"("POSITION": 0}, "material": -5, "extras": {)")
+                    .ends_with("a primitive's material is -5, and the file has 0"));
     // A model of nothing but what the loader skips says what that was.
     EXPECT_TRUE(gltf(positions, R"("POSITION": 0}, "mode": 5, "extras": {)")
                     .ends_with("it has no triangles (a primitive of a triangle strip was "
