@@ -883,11 +883,16 @@ void set_up(Sample& sample, Renderer& renderer) {
     renderer.context().wait_submitted();
 }
 
-// Each --set of a parameter this run ignores (Params::ignored_when), on stderr.
+// A warning on stderr, one line: the run goes on.
+void warn(const SampleInfo& info, const std::string& what) {
+    std::fprintf(stderr, "%s: warning: %s\n", info.id, one_line(what).c_str());
+}
+
+// Each --set of a parameter this run ignores (Params::ignored_when).
 void warn_ignored_sets(const SampleInfo& info, const Params& params,
                        const std::vector<std::string>& sets) {
     for (const std::string& warning : params.ignored_sets(sets))
-        std::fprintf(stderr, "%s: warning: %s\n", info.id, one_line(warning).c_str());
+        warn(info, warning);
 }
 
 Instance instantiate(SampleFactory make, const Options& o, const SampleInfo& info) {
@@ -1643,7 +1648,7 @@ void show_window(const Options& o, const SampleInfo& info, SampleFactory make, W
                     // A screenshot asked for from the window fails alone: the session goes on.
                     if (to_wanted && !o.output)
                         throw;
-                    std::fprintf(stderr, "%s: warning: %s\n", info.id, one_line(e.what()).c_str());
+                    warn(info, e.what());
                 }
                 wrote_wanted = wrote_wanted || to_wanted;
             }
