@@ -54,11 +54,11 @@ public:
     void setup(lit::Renderer& renderer) override {
         const lit::Context& ctx = renderer.context();
         // docs:begin load
-        const lit::ModelData data =
-            lit::load_gltf(model_path_.empty() ? lit::asset_dir() / model::kModel
-                                               : std::filesystem::path(model_path_));
+        const std::filesystem::path path = model_path_.empty() ? lit::asset_dir() / model::kModel
+                                                               : std::filesystem::path(model_path_);
+        const lit::ModelData data = lit::load_gltf(path);
         if (data.parts.size() > model::kMaxParts)
-            throw lit::Error("cannot draw model " + model_path_ + ": it has " +
+            throw lit::Error("cannot draw model " + path.string() + ": it has " +
                              std::to_string(data.parts.size()) + " parts, more than the " +
                              std::to_string(model::kMaxParts) + " this sample draws");
         // What the file lacked and the loader made up (flat normals, tangents, a map replaced
