@@ -162,9 +162,9 @@ int lit_oiio_read(const char* name, const uint8_t* bytes, size_t size, LitPixels
         if (format.empty())
             return fail(err, err_size, "no image format for its extension");
         in = OIIO::ImageInput::create(format, false, &config);
-        OIIO::ImageSpec spec;
         if (!in)
             return fail(err, err_size, OIIO::geterror());
+        OIIO::ImageSpec spec;
         if (!in->open(name, spec, config)) {
             const std::string why = in->geterror();
             return fail(err, err_size,
