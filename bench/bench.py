@@ -10,9 +10,9 @@ resolution (10_full_lighting, 256x256 to 2048x2048); glmark2 on llvmpipe (OpenGL
 suite on the same horse model, both frames with an unlit fragment shader (the floor under the
 per-pixel comparison), the suite's per-pixel shader taken apart step by step down to glmark2's
 ported and the unlit one, glmark2's shader in the suite's frame at one and two rasterizer
-threads; 10_full_lighting built with one, two and three frames in flight; the start-up levers (ICD selection, Mesa's device-selection layer, huge pages for
-malloc, Mesa's shader cache, readback and image encoding); the whole ctest suite; a clean build
-and a one-shader rebuild.
+threads; 10_full_lighting built with one, two and three frames in flight; the start-up levers
+(ICD selection, Mesa's device-selection layer, huge pages for malloc, Mesa's shader cache,
+readback and image encoding); the whole ctest suite; a clean build and a one-shader rebuild.
 Progress goes to stderr; the report replaces docs/performance.md and docs/images/performance/.
 """
 
@@ -368,18 +368,22 @@ void main() {
         ("unlit", "one constant colour", "#version 460\nlayout(location = 0) out vec4 "
          "out_color;\nvoid main() { out_color = vec4(0.8, 0.3, 0.1, 1.0); }\n"),
     ]
+    # The median fps of three runs of 10_full_lighting on the horse from each of `bins` (key ->
+    # bin directory), taken in turns, so the machine's drift falls on all of them alike.
+    def horse_fps_in_turns(bins, what):
+        runs = {key: [] for key in bins}
+        for rep in range(3):
+            for key, directory in bins.items():
+                progress(f"[{rep + 1}/3] 10_full_lighting on the horse, {what(key)}")
+                runs[key].append(
+                    benchmark(directory, "10_full_lighting", horse_args, long_s)["fps"])
+        return {key: statistics.median(r) for key, r in runs.items()}
     trees = {}
     for name, _, source in ladder:
         progress(f"10_full_lighting on the horse, {name} fragment shader: compiled")
         trees[name] = variant_tree(name, source)
-    # Three runs of each, in turns, so the machine's drift falls on all of them alike.
-    variant_runs = {name: [] for name in trees}
-    for rep in range(3):
-        for name, tree in trees.items():
-            progress(f"[{rep + 1}/3] 10_full_lighting on the horse, {name} fragment shader")
-            variant_runs[name].append(
-                benchmark(tree / "bin", "10_full_lighting", horse_args, long_s)["fps"])
-    variant_fps = {name: statistics.median(runs) for name, runs in variant_runs.items()}
+    variant_fps = horse_fps_in_turns({name: tree / "bin" for name, tree in trees.items()},
+                                     lambda name: f"{name} fragment shader")
     for name, fps in variant_fps.items():
         print(f"{name}: {fps:.0f} fps, {fps / peers[0][2]['fps']:.2f}x glmark2's lit frame",
               flush=True)
@@ -428,7 +432,7 @@ void main() {
         src = work / f"in-flight-{n}"
         # The sources without the repository and the build trees at the top.
         shutil.copytree(ROOT, src, ignore=lambda d, names: [
-            n for n in names if Path(d) == ROOT and (n == ".git" or n.startswith("build"))])
+            e for e in names if Path(d) == ROOT and (e == ".git" or e.startswith("build"))])
         header = src / "framework" / "descriptors.hpp"
         header.write_text(header.read_text().replace(declared.group(0),
                                                      f"kFramesInFlight = {n};"))
@@ -438,13 +442,8 @@ void main() {
                        capture_output=True, check=True)
         in_flight_bins[n] = src / "build" / "bin"
         benchmark(in_flight_bins[n], "10_full_lighting", horse_args, 0.1)
-    in_flight_runs = {n: [] for n in in_flight_bins}
-    for rep in range(3):
-        for n, bins in sorted(in_flight_bins.items()):
-            progress(f"[{rep + 1}/3] 10_full_lighting on the horse, {n} in flight")
-            in_flight_runs[n].append(
-                benchmark(bins, "10_full_lighting", horse_args, long_s)["fps"])
-    in_flight = {n: statistics.median(runs) for n, runs in in_flight_runs.items()}
+    in_flight = horse_fps_in_turns(dict(sorted(in_flight_bins.items())),
+                                   lambda n: f"{n} in flight")
 
     # --- start-up levers ----------------------------------------------------------------------
     progress("start-up levers")
