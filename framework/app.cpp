@@ -1249,20 +1249,22 @@ struct WindowInput {
                 return;
             }
         }
+        if (const KeyBinding* binding = binding_for(key, repeat))
+            params.press(*binding);
+    }
+
+    // The sample's binding `key` acts on, pressed or (held down) repeated; none is nullptr.
+    const KeyBinding* binding_for(int key, bool repeat) const {
         for (const KeyBinding& binding : params.key_bindings())
             if (binding.key == key && (!repeat || binding.repeats))
-                return params.press(binding);
+                return &binding;
+        return nullptr;
     }
 
     // Whether a repeat of `key`, held down, can change anything: a field open for typing takes
     // it, and a sample's moving key acts again; every other key acts once per press.
     bool acts_on_repeat(int key) const {
-        if (overlay.wants_keyboard())
-            return true;
-        for (const KeyBinding& binding : params.key_bindings())
-            if (binding.key == key && binding.repeats)
-                return true;
-        return false;
+        return overlay.wants_keyboard() || binding_for(key, true) != nullptr;
     }
 };
 
