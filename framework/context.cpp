@@ -265,19 +265,26 @@ void Context::submit(const std::function<void(VkCommandBuffer)>& record,
                                       .commandBufferCount = 1};
     VkCommandBuffer cmd;
     check(vkAllocateCommandBuffers(device_, &alloc, &cmd), "vkAllocateCommandBuffers");
-    VkCommandBufferBeginInfo begin{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO,
-                                   .flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT};
-    vkBeginCommandBuffer(cmd, &begin);
-    record(cmd);
-    vkEndCommandBuffer(cmd);
-    UniqueFence fence = make_fence(false);
-    VkSubmitInfo submit{
-        .sType = VK_STRUCTURE_TYPE_SUBMIT_INFO, .commandBufferCount = 1, .pCommandBuffers = &cmd};
-    const VkResult result = vkQueueSubmit(queue_, 1, &submit, fence);
-    if (result != VK_SUCCESS)
+    try {
+        VkCommandBufferBeginInfo begin{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO,
+                                       .flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT};
+        vkBeginCommandBuffer(cmd, &begin);
+        record(cmd);
+        vkEndCommandBuffer(cmd);
+        UniqueFence fence = make_fence(false);
+        submitted_.reserve(submitted_.size() + 1); // nothing after the submit may throw
+        VkSubmitInfo submit{.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO,
+                            .commandBufferCount = 1,
+                            .pCommandBuffers = &cmd};
+        check(vkQueueSubmit(queue_, 1, &submit, fence), "one-off submit");
+        submitted_.push_back({cmd, std::move(fence), std::move(keep)});
+    } catch (...) {
+        // Not submitted. What `keep` holds, and what the caller unwinds, may still be in use by
+        // the submits before this one: they end before it goes.
         vkFreeCommandBuffers(device_, upload_pool_, 1, &cmd);
-    check(result, "one-off submit");
-    submitted_.push_back({cmd, std::move(fence), std::move(keep)});
+        vkQueueWaitIdle(queue_);
+        throw;
+    }
 }
 
 void Context::wait_submitted() const {

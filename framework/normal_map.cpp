@@ -1,6 +1,7 @@
 #include "normal_map.hpp"
 
 #include "descriptors.hpp"
+#include "maps.h"
 #include "paths.hpp"
 #include "pipeline.hpp"
 #include "texture.hpp"
@@ -15,8 +16,8 @@ Image make_normal_map(const Context& ctx, const ImageData& heights, float streng
         DescriptorSets sets;
         Pipeline compute;
     };
-    // The shader reads exact texels with texelFetch, so neither mip levels nor filtering matter.
-    Image height = make_texture(ctx, heights, {.mipmaps = false});
+    // Everything that can fail is made before the height map's upload: from then on the upload
+    // may be running, and its image must outlive it.
     Image normal =
         make_image(ctx, {.extent = {heights.width, heights.height},
                          .format = kNormalMapFormat,
@@ -26,14 +27,16 @@ Image make_normal_map(const Context& ctx, const ImageData& heights, float streng
     DescriptorSets sets(
         ctx, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT},
               {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}});
-    sets.write_image(0, height.view, sampler, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
     sets.write_image(1, normal.view, VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL);
     Pipeline compute = make_compute_pipeline(ctx, {.shader = "15_bump_to_normal.comp",
                                                    .sets = {sets.layout()},
                                                    .push_constant_size = sizeof(float)});
+    // The shader reads exact texels with texelFetch, so neither mip levels nor filtering matter.
+    Image height = make_texture(ctx, heights, {.mipmaps = false});
+    sets.write_image(0, height.view, sampler, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
     const auto in = std::make_shared<const Inputs>(
         Inputs{std::move(height), std::move(sampler), std::move(sets), std::move(compute)});
-    const uint32_t group = 8; // the shader's local_size_x and local_size_y
+    const uint32_t group = LIT_NORMAL_MAP_GROUP;
     ctx.submit(
         [&](VkCommandBuffer cmd) {
             barrier(cmd, {.image = normal,
@@ -63,18 +66,21 @@ Image make_normal_map(const Context& ctx, const ImageData& heights, float streng
 
 void NormalMapOptions::declare(Params& params) {
     params.option("--height-map", "PATH", height_path_,
-                  "height map the normal map is computed from (red channel)");
+                  "height map to compute the normal map from (any format OpenImageIO reads, by "
+                  "its extension; red channel)");
     params.option("--output-normal-map", "PATH", output_path_,
-                  "write the normal map the sample lights with there");
+                  "write the normal map there after the last frame");
+}
+
+ImageData NormalMapOptions::heights() const {
+    if (!output_path_.empty())
+        check_writable(output_path_);
+    return read_image(height_path_.empty() ? asset_dir() / default_heights_
+                                           : std::filesystem::path(height_path_));
 }
 
 Image NormalMapOptions::make(const Context& ctx, float strength) const {
-    if (!output_path_.empty())
-        check_writable(output_path_);
-    const ImageData heights =
-        read_image(height_path_.empty() ? asset_dir() / default_heights_
-                                        : std::filesystem::path(height_path_));
-    return make_normal_map(ctx, heights, strength);
+    return make_normal_map(ctx, heights(), strength);
 }
 
 void NormalMapOptions::write(const Context& ctx, const Image& normals) const {

@@ -22,7 +22,7 @@ inline constexpr VkFormat kNormalMapFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
 // not waited for, as make_texture. lit::download reads it back as 8-bit RGBA.
 Image make_normal_map(const Context& ctx, const ImageData& heights, float strength);
 
-// The options of a sample that lights with a computed normal map: --height-map, the height map
+// The options of a sample that computes a normal map: --height-map, the height map
 // to compute it from (by default `default_heights` under asset_dir()), and --output-normal-map,
 // where to write the map after the last frame (8-bit, n / 2 + 0.5).
 class NormalMapOptions {
@@ -31,8 +31,9 @@ public:
         : default_heights_(std::move(default_heights)) {}
 
     void declare(Params& params);
-    // Checks that the output can be written (before any frame), reads the height map and
-    // computes its normal map with make_normal_map.
+    // Checks that the output can be written (before any frame) and reads the height map.
+    ImageData heights() const;
+    // Its normal map, computed with make_normal_map.
     Image make(const Context& ctx, float strength) const;
     // Writes `normals` out, if --output-normal-map was given.
     void write(const Context& ctx, const Image& normals) const;

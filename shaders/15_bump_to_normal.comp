@@ -3,7 +3,10 @@
 // image's edges, encoded as n / 2 + 0.5 (in 16-bit floats, lit::kNormalMapFormat, so that 0.5
 // is exact).
 
-layout(local_size_x = 8, local_size_y = 8) in; // bump_to_normal::kGroup
+#extension GL_GOOGLE_include_directive : require
+#include "maps.h"
+
+layout(local_size_x = LIT_NORMAL_MAP_GROUP, local_size_y = LIT_NORMAL_MAP_GROUP) in;
 layout(set = 0, binding = 0) uniform sampler2D height_map;
 layout(set = 0, binding = 1, rgba16f) uniform writeonly image2D normal_map;
 layout(push_constant) uniform Push { float strength; };

@@ -592,3 +592,23 @@ TEST(RuntimeErrors, MissingOrDamagedShaderIsNamed) {
     fs::create_directory(vert);
     expect_named("cannot be read (it is a directory)");
 }
+
+// A shader of the framework's is named as a sample's own: 16's normal map is computed by 15's
+// compute shader, after the height map's upload was submitted. The run waits for that upload
+// before destroying its image (the validation layer would report it in use otherwise).
+TEST(RuntimeErrors, MissingNormalMapShaderIsNamed) {
+    const std::string sample = "16_normal_mapping";
+    const fs::path root = fresh_dir("no-compute-shader");
+    const fs::path build = sample_path(sample).parent_path().parent_path();
+    fs::create_directories(root / "bin");
+    fs::copy_file(sample_path(sample), root / "bin" / sample);
+    fs::copy(build / "shaders", root / "shaders");
+    ASSERT_TRUE(fs::remove(root / "shaders" / "15_bump_to_normal.comp.spv"));
+    fs::create_directory_symlink(build / "assets", root / "assets");
+    const RunResult r = run_command(
+        (root / "bin" / sample).string(),
+        {"--headless", "--validation", "--size", "64x48", "--output", (root / "x.ppm").string()});
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_NE(r.err.find("15_bump_to_normal.comp.spv not found"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
+}

@@ -12,7 +12,7 @@
 //   15_bump_to_normal --height-map my_height.png --output-normal-map my_normals.png
 // converts a height map of your own.
 #include "app.hpp"
-#include "image_io.hpp"
+#include "maps.h"
 #include "normal_map.hpp"
 #include "scene.hpp"
 #include "texture.hpp"
@@ -29,20 +29,12 @@ public:
     void declare(lit::Params& params) override {
         params.add("strength", strength_, 0.0f, 64.0f,
                    "how steep a height step of 1 per texel makes the surface");
-        params.option("--height-map", "PATH", height_path_,
-                      "height map to convert (any format OpenImageIO reads, by its extension; red "
-                      "channel)");
-        params.option("--output-normal-map", "PATH", output_path_,
-                      "write the normal map there after the last frame");
+        options_.declare(params);
     }
 
     void setup(lit::Renderer& renderer) override {
         const lit::Context& ctx = renderer.context();
-        if (!output_path_.empty())
-            lit::check_writable(output_path_);
-        const lit::ImageData heights = lit::read_image(
-            height_path_.empty() ? lit::asset_dir() / bump_to_normal::kDefaultHeightMap
-                                 : std::filesystem::path(height_path_));
+        const lit::ImageData heights = options_.heights();
         // Exact texels for the compute shader: no mip levels, read with texelFetch.
         height_ = lit::make_texture(ctx, heights, {.mipmaps = false});
         // The format make_normal_map uses for 16-18: 16-bit floats store a flat 0.5 exactly.
@@ -98,7 +90,7 @@ public:
         vkCmdPushConstants(frame.cmd, compute_.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0,
                            sizeof(float), &strength_);
         const VkExtent2D extent = normal_.desc.extent;
-        const uint32_t group = bump_to_normal::kGroup;
+        const uint32_t group = LIT_NORMAL_MAP_GROUP;
         vkCmdDispatch(frame.cmd, (extent.width + group - 1) / group,
                       (extent.height + group - 1) / group, 1);
         // The compute shader's writes must be finished and visible before the fragment shader
@@ -123,18 +115,11 @@ public:
         }
     }
 
-    void finish(const lit::Context& ctx) override {
-        if (output_path_.empty())
-            return;
-        const lit::ImageData normals =
-            lit::download(ctx, normal_, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
-        lit::write_image(output_path_, normals.width, normals.height, normals.rgba);
-        lit::say_written(output_path_, normals.width, normals.height, "normal map");
-    }
+    void finish(const lit::Context& ctx) override { options_.write(ctx, normal_); }
 
 private:
     float strength_ = bump_to_normal::kDefaultStrength;
-    std::string height_path_, output_path_;
+    lit::NormalMapOptions options_{bump_to_normal::kDefaultHeightMap};
     lit::Image height_, normal_;
     lit::UniqueSampler sampler_;
     lit::DescriptorSets compute_sets_, show_height_, show_normal_;

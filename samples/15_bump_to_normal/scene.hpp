@@ -7,6 +7,5 @@ namespace bump_to_normal {
 
 inline const std::string kDefaultHeightMap = "textures/tiles_height.png"; // under asset_dir()
 inline constexpr float kDefaultStrength = 4.0f;
-inline constexpr unsigned kGroup = 8; // compute workgroup side, as in the shader
 
 } // namespace bump_to_normal
