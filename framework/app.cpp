@@ -456,6 +456,21 @@ extern "C" void on_signal(int signal) {
     std::signal(signal, SIG_DFL);
 }
 
+// Hands those three signals to on_signal, each but one the run was started with ignored, which
+// stays ignored: SIGHUP under nohup, SIGINT in a script's background job (a Ctrl-C meant for the
+// script's foreground). `restart`: a system call the signal interrupts carries on (SA_RESTART);
+// otherwise it fails, which ends a wait for input too.
+void catch_stop_signals(bool restart) {
+    struct sigaction stop {};
+    stop.sa_handler = on_signal;
+    stop.sa_flags = restart ? SA_RESTART : 0;
+    for (int signal : {SIGINT, SIGTERM, SIGHUP}) {
+        struct sigaction was {};
+        if (sigaction(signal, nullptr, &was) == 0 && was.sa_handler != SIG_IGN)
+            sigaction(signal, &stop, nullptr);
+    }
+}
+
 // ---------------------------------------------------------------------------------------------
 // Frame recording shared by both targets
 
@@ -928,18 +943,24 @@ struct Offscreen {
 
 // Renders `frames` frames back to back, frames in flight, and copies the `kept`-th of them
 // (counted from 1) into the readback buffer; `each(i)` runs before the i-th frame (from 0).
-// Returns with the device idle: true once the kept frame is there, false when a signal ended
-// the run first.
+// Returns, or throws, with the device idle: true once the kept frame is there, false when a
+// signal ended the run first.
 bool render_frames(const Context& ctx, Loop& loop, const Offscreen& offscreen, uint64_t frames,
                    uint64_t kept, const std::function<void(uint64_t)>& each = {}) {
     const Target target = offscreen.target();
     uint64_t i = 0;
-    for (; i < frames && !g_stop; ++i) {
-        if (each)
-            each(i);
-        FrameSlot& slot = loop.begin_slot();
-        loop.record(slot, target, i + 1 == kept ? &offscreen.readback : nullptr, false);
-        loop.submit(slot, VK_NULL_HANDLE, VK_NULL_HANDLE);
+    try {
+        for (; i < frames && !g_stop; ++i) {
+            if (each)
+                each(i);
+            FrameSlot& slot = loop.begin_slot();
+            loop.record(slot, target, i + 1 == kept ? &offscreen.readback : nullptr, false);
+            loop.submit(slot, VK_NULL_HANDLE, VK_NULL_HANDLE);
+        }
+    } catch (...) {
+        // A batch goes on to its next request, which may replace `offscreen`.
+        vkDeviceWaitIdle(ctx.device());
+        throw;
     }
     check(vkDeviceWaitIdle(ctx.device()), "vkDeviceWaitIdle");
     return i >= kept;
@@ -973,15 +994,7 @@ std::optional<std::string> read_line() {
 void serve_batch(const Options& o, const SampleInfo& info, Context& ctx, Instance& instance,
                  Loop& loop) {
     say_written_on_stderr();
-    // Without SA_RESTART (which std::signal sets), the signals also end a wait for the next
-    // request.
-    struct sigaction stop {};
-    stop.sa_handler = on_signal;
-    for (int signal : {SIGINT, SIGTERM, SIGHUP}) {
-        struct sigaction was {};
-        if (sigaction(signal, nullptr, &was) == 0 && was.sa_handler != SIG_IGN) // nohup
-            sigaction(signal, &stop, nullptr);
-    }
+    catch_stop_signals(false); // a signal also ends the wait for the next request
 
     Sample& sample = *instance.sample;
     const OrbitCamera initial_camera = sample.camera; // as setup() left it
@@ -1106,10 +1119,12 @@ void run_headless(const Options& o, const SampleInfo& info, SampleFactory make) 
     Sample* sample = instance.sample.get();
     set_up(*sample, renderer);
 
-    Loop loop(ctx, renderer, *sample, o.time.value_or(0.0f));
-    if (o.batch)
+    if (o.batch) {
+        Loop loop(ctx, renderer, *sample, o.time.value_or(0.0f));
         return serve_batch(o, info, ctx, instance, loop);
-    const Offscreen offscreen(ctx, o.size);
+    }
+    const Offscreen offscreen(ctx, o.size); // before the loop, whose end waits for its frames
+    Loop loop(ctx, renderer, *sample, o.time.value_or(0.0f));
     const Target target = offscreen.target();
     if (o.benchmark) {
         Benchmark bench(o.duration.value_or(kDefaultDuration));
@@ -1724,14 +1739,11 @@ int run(int argc, char** argv, const SampleInfo& info, SampleFactory make) {
     mallopt(M_MMAP_THRESHOLD, 32 << 20);
     mallopt(M_TRIM_THRESHOLD, 256 << 20);
     // First, so a signal at any point of the run ends it through its destructors.
-    std::signal(SIGINT, on_signal);
-    std::signal(SIGTERM, on_signal);
+    catch_stop_signals(true);
     // A reader of standard output that went away (a `| head`), or an X server's connection
     // that broke, makes a write fail instead of ending the process without a word: the run
     // says so at its end, as for a full disk, and a window's X error handler says the other.
     std::signal(SIGPIPE, SIG_IGN);
-    if (std::signal(SIGHUP, on_signal) == SIG_IGN) // nohup: the run is to outlive the terminal
-        std::signal(SIGHUP, SIG_IGN);
     Params params;
     std::unique_ptr<Sample> probe = make();
     try {

@@ -359,19 +359,21 @@ TEST(RuntimeErrors, SignalBeforeTheFrameIsWrittenIsSaid) {
     EXPECT_FALSE(fs::exists(out));
 }
 
-// Started with SIGHUP ignored (nohup), a run outlives the terminal: SIGHUP does not stop it,
-// SIGTERM still does.
-TEST(RuntimeErrors, IgnoredHangupStaysIgnored) {
+// Started with SIGHUP ignored (nohup), a run outlives the terminal; with SIGINT ignored (as a
+// script's background job is: `sh` ignores it there), a Ctrl-C meant for the script. Neither
+// stops it; SIGTERM still does.
+TEST(RuntimeErrors, IgnoredSignalsStayIgnored) {
     const fs::path out = fresh_dir("nohup") / "x.ppm";
-    const RunResult r = run(
-        kSample,
-        {"--headless", "--size", "16x16", "--frames", "100000000", "--output", out.string()},
-        {.wrapper = {"sh", "-c",
-                     "trap '' HUP; \"$@\" & p=$!; sleep 0.3; kill -HUP $p; sleep 0.3; "
-                     "kill -0 $p 2>/dev/null && echo alive after SIGHUP; kill -TERM $p; wait $p",
-                     "sh"}});
+    const RunResult r =
+        run(kSample,
+            {"--headless", "--size", "16x16", "--frames", "100000000", "--output", out.string()},
+            {.wrapper = {"sh", "-c",
+                         "trap '' HUP; \"$@\" & p=$!; sleep 0.3; kill -HUP $p; kill -INT $p; "
+                         "sleep 0.3; kill -0 $p 2>/dev/null && echo alive after SIGHUP and SIGINT; "
+                         "kill -TERM $p; wait $p",
+                         "sh"}});
     EXPECT_EQ(r.exit_code, 0) << r.err;
-    EXPECT_NE(r.out.find("alive after SIGHUP"), std::string::npos) << r.out << r.err;
+    EXPECT_NE(r.out.find("alive after SIGHUP and SIGINT"), std::string::npos) << r.out << r.err;
 }
 
 TEST(RuntimeErrors, HelpThatCannotBeWrittenFails) {
@@ -533,12 +535,12 @@ TEST(Batch, SignalDuringARequestIsAnswered) {
         dir,
         {{"--output", (dir / "first.ppm").string(), "--size", "16x16"},
          {"--output", (dir / "long.ppm").string(), "--size", "16x16", "--frames", "100000000"}},
-        // SIGINT once the first is done and the second under way (given its standard input
-        // explicitly, as an asynchronous command's would be /dev/null)
+        // SIGTERM once the first is done and the second under way (given its standard input
+        // explicitly, as an asynchronous command's would be /dev/null; its SIGINT is ignored)
         {"sh", "-c",
          "exec 3<&0; \"$@\" <&3 > \"$0\" & p=$!; n=0; "
          "until grep -q done \"$0\" || [ $n -ge 600 ]; do sleep 0.05; n=$((n+1)); done; "
-         "sleep 0.3; kill -INT $p; wait $p; s=$?; cat \"$0\"; exit $s",
+         "sleep 0.3; kill -TERM $p; wait $p; s=$?; cat \"$0\"; exit $s",
          (dir / "replies.txt").string()});
     EXPECT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(r.out, "done " + (dir / "first.ppm").string() +
