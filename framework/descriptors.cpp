@@ -74,10 +74,15 @@ void DescriptorSets::write_image(uint32_t binding, VkImageView view, VkSampler s
             }
 }
 
-void* DescriptorSets::uniform(uint32_t binding, uint32_t frame) {
+void* DescriptorSets::uniform(uint32_t binding, uint32_t frame, size_t size) {
     for (size_t i = 0; i < bindings_.size(); ++i)
-        if (bindings_[i].binding == binding && uniforms_[i * kFramesInFlight + frame].mapped)
+        if (bindings_[i].binding == binding && uniforms_[i * kFramesInFlight + frame].mapped) {
+            if (size > bindings_[i].uniform_size)
+                throw Error("a block of " + std::to_string(size) + " bytes written to binding " +
+                            std::to_string(binding) + ", a uniform buffer of " +
+                            std::to_string(bindings_[i].uniform_size));
             return uniforms_[i * kFramesInFlight + frame].mapped;
+        }
     throw Error("binding " + std::to_string(binding) + " is not a uniform buffer");
 }
 

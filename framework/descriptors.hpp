@@ -29,14 +29,15 @@ public:
     // Writes the uniform block at `binding` for the frame in flight `frame`.
     template <typename T>
     void update(uint32_t binding, uint32_t frame, const T& value) {
-        std::memcpy(uniform(binding, frame), &value, sizeof(T));
+        std::memcpy(uniform(binding, frame, sizeof(T)), &value, sizeof(T));
     }
 
     // Points `binding` at an image (for every frame in flight).
     void write_image(uint32_t binding, VkImageView view, VkSampler sampler, VkImageLayout layout);
 
 private:
-    void* uniform(uint32_t binding, uint32_t frame);
+    // The mapped buffer at `binding` for `frame`, checked to hold `size` bytes.
+    void* uniform(uint32_t binding, uint32_t frame, size_t size);
 
     VkDevice device_ = VK_NULL_HANDLE;
     std::vector<BindingDesc> bindings_;

@@ -190,6 +190,16 @@ bool Swapchain::resize(VkExtent2D size) {
     if (caps.maxImageCount)
         image_count = std::min(image_count, caps.maxImageCount);
     readable_ = caps.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+    // The frame is opaque: shown as it is where the surface allows, else as the compositor does
+    // (some Wayland compositors offer only the alpha modes or inherit).
+    VkCompositeAlphaFlagBitsKHR alpha = VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR;
+    for (VkCompositeAlphaFlagBitsKHR bit :
+         {VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR, VK_COMPOSITE_ALPHA_INHERIT_BIT_KHR,
+          VK_COMPOSITE_ALPHA_PRE_MULTIPLIED_BIT_KHR, VK_COMPOSITE_ALPHA_POST_MULTIPLIED_BIT_KHR})
+        if (caps.supportedCompositeAlpha & bit) {
+            alpha = bit;
+            break;
+        }
     VkSwapchainKHR old = swapchain_;
     VkSwapchainCreateInfoKHR info{
         .sType = VK_STRUCTURE_TYPE_SWAPCHAIN_CREATE_INFO_KHR,
@@ -203,7 +213,7 @@ bool Swapchain::resize(VkExtent2D size) {
                       (readable_ ? VkImageUsageFlags(VK_IMAGE_USAGE_TRANSFER_SRC_BIT) : 0u),
         .imageSharingMode = VK_SHARING_MODE_EXCLUSIVE,
         .preTransform = caps.currentTransform,
-        .compositeAlpha = VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR,
+        .compositeAlpha = alpha,
         .presentMode = mode_,
         .clipped = VK_TRUE,
         .oldSwapchain = old};

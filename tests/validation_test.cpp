@@ -1,6 +1,7 @@
 // The validation-message counter that makes every sample run fail on any message: a deliberate
 // misuse must be counted, and a correct use must not.
 #include "context.hpp"
+#include "descriptors.hpp"
 #include "resources.hpp"
 #include "texture.hpp"
 
@@ -68,5 +69,17 @@ TEST(Validation, TextureUploadWithMipsIsSilent) {
         EXPECT_EQ(texture.desc.mip_levels, 6u); // 37x20, 18x10, 9x5, 4x2, 2x1, 1x1
         ctx.wait_submitted();                   // the upload has run: the texture may go
     }
+    EXPECT_EQ(lit::Context::validation_messages(), before);
+}
+
+// A uniform block is written into a buffer sized for it: a larger one is refused rather than
+// written past the buffer's end.
+TEST(Validation, AUniformBlockLargerThanItsBufferIsRefused) {
+    lit::Context ctx({.validation = true});
+    lit::DescriptorSets sets(
+        ctx, {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT, 16}});
+    const int before = lit::Context::validation_messages();
+    EXPECT_NO_THROW(sets.update(0, 0, glm::vec4(1.0f)));
+    EXPECT_THROW(sets.update(0, 1, glm::mat4(1.0f)), lit::Error);
     EXPECT_EQ(lit::Context::validation_messages(), before);
 }
