@@ -59,9 +59,11 @@ inline glm::mat4 light_view_proj(glm::vec3 light) {
     const float radius = kFloorHalf * std::sqrt(2.0f) + 0.5f;
     const float d = glm::length(light);
     const float half_angle = d > radius ? std::asin(radius / d) : 1.4f;
+    // A light at the centre itself has no direction towards it: it looks straight down.
+    const glm::vec3 at = d > 1e-4f ? glm::vec3(0.0f) : light - glm::vec3(0, 1, 0);
     const glm::vec3 up =
-        std::abs(glm::normalize(light).y) > 0.99f ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
-    const glm::mat4 view = glm::lookAt(light, glm::vec3(0.0f), up);
+        std::abs(glm::normalize(light - at).y) > 0.99f ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
+    const glm::mat4 view = glm::lookAt(light, at, up);
     const glm::mat4 proj =
         glm::perspective(2.0f * half_angle, 1.0f, std::max(d - radius, 0.1f), d + radius);
     return proj * view;

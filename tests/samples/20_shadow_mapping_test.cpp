@@ -144,7 +144,9 @@ Count count(const img::Image& frame, const Shadowed& s, State state, int object 
     return c;
 }
 
-void check(const std::string& tag, const std::vector<std::string>& args, const PointLight& l) {
+// At least `min_lit` lit pixels compared, and 300 occluded ones.
+void check(const std::string& tag, const std::vector<std::string>& args, const PointLight& l,
+           size_t min_lit = 5000) {
     const img::Image frame = render(LIT_SAMPLE_ID, tag, args, kSize);
     ASSERT_FALSE(frame.empty());
     const Shadowed s = classify(frame, l, shadows::material());
@@ -154,7 +156,7 @@ void check(const std::string& tag, const std::vector<std::string>& args, const P
                 "off the equation\n",
                 tag.c_str(), occluded.wrong, occluded.pixels, lit.wrong, lit.pixels);
     EXPECT_GT(occluded.pixels, 300u) << tag << ": the view should show shadows";
-    EXPECT_GT(lit.pixels, 5000u) << tag << ": and lit surfaces";
+    EXPECT_GT(lit.pixels, min_lit) << tag << ": and lit surfaces";
     EXPECT_LE(occluded.wrong, occluded.pixels / 200) << tag << ": occluded pixels are lit";
     EXPECT_LE(lit.wrong, lit.pixels / 200) << tag << ": lit pixels are shadowed";
 }
@@ -203,6 +205,15 @@ TEST(ShadowMapping, WhatTheLightsFrustumLeavesOutIsLit) {
     PointLight light = shadows::light();
     light.position = {2.0f, 1.0f, 0.0f};
     check("low", set("light_position", light.position) + set("shadow_map_size", 2048.0f), light);
+}
+
+// A light at the floor's centre, where the light's view has no direction to look in: the floor
+// sees it edge-on, so only the faces of the objects turned to it are lit (a few hundred pixels at
+// this size), as the equation has them.
+TEST(ShadowMapping, ALightAtTheFloorsCentreLightsWhatFacesIt) {
+    PointLight light = shadows::light();
+    light.position = glm::vec3(0.0f);
+    check("centre", set("light_position", light.position), light, 50);
 }
 
 // Acne: with no bias half the comparisons on the lit floor fail; with the plane's bound, slope
