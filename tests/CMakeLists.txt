@@ -1,19 +1,5 @@
 # The harness: image checks, the CPU ray caster, and running samples as a user would.
 
-# Tests run on Mesa's lavapipe when it is installed: its frames are bit-identical across runs
-# and thread counts, and selecting the driver directly skips probing every installed ICD. The
-# test presets also set NODEVICE_SELECT=1 (CMakePresets.json): Mesa's device-selection layer,
-# an implicit layer that only orders the devices found, is one library less per sample process;
-# and GLIBC_TUNABLES=glibc.malloc.hugetlb=1: malloc's heap in transparent huge pages, a third
-# fewer page faults per process (on this VM a fault is ~10 us, and faults were half its start).
-set(LIT_TEST_DRIVER "/usr/share/vulkan/icd.d/lvp_icd.x86_64.json" CACHE FILEPATH
-    "Vulkan ICD manifest the tests run on (empty: the loader's choice)")
-set(LIT_TEST_ENVIRONMENT "")
-if(LIT_TEST_DRIVER AND EXISTS "${LIT_TEST_DRIVER}")
-    set(LIT_TEST_ENVIRONMENT "VK_DRIVER_FILES=${LIT_TEST_DRIVER}")
-endif()
-set(LIT_TEST_ENVIRONMENT "${LIT_TEST_ENVIRONMENT}" PARENT_SCOPE)
-
 # Test executables live in <build dir>/tests; bin/ holds only the samples.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 

@@ -305,6 +305,7 @@ TEST(Overlay, IsDrawnOnlyInsideItsPanel) {
     const img::DiffReport outside =
         img::diff(shown, headless, 1, [&](int px, int py) { return !rect->covers(px, py); });
     EXPECT_EQ(outside.over_tolerance, 0u) << outside.describe();
+    EXPECT_GT(outside.compared, size_t(shown.width * shown.height / 4)) << outside.describe();
     const img::DiffReport panel =
         img::diff(shown, headless, 1, [&](int px, int py) { return rect->covers(px, py); });
     EXPECT_GT(panel.over_tolerance, panel.compared / 4) << "the panel should cover its rectangle";
@@ -908,8 +909,9 @@ TEST(Overlay, AScrollOverThePanelLeavesTheCameraAlone) {
     const img::Image before = img::load(dir / "01_unlit-1.png");
     const img::Image over_panel = img::load(dir / "01_unlit-2.png");
     const img::Image elsewhere = img::load(dir / "01_unlit-3.png");
-    EXPECT_EQ(img::diff(over_panel, before, 0, scene).over_tolerance, 0u)
-        << "a scroll over the panel zoomed the camera";
+    const img::DiffReport still = img::diff(over_panel, before, 0, scene);
+    EXPECT_EQ(still.over_tolerance, 0u) << "a scroll over the panel zoomed the camera";
+    EXPECT_GT(still.compared, size_t(before.width * before.height / 4)) << still.describe();
     EXPECT_GT(img::diff(elsewhere, before, 1, scene).over_tolerance, 500u)
         << "a scroll away from the panel should zoom";
 }

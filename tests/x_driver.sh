@@ -36,7 +36,9 @@
 set -u
 action=$1
 shift
-"$@" &
+# With SIGINT as a terminal's foreground process has it: sh ignores it in an asynchronous
+# command, and the sample would keep it ignored.
+env --default-signal=INT "$@" &
 pid=$!
 # The watchdog exits within a second of the sample, and holds none of its output pipes open.
 (

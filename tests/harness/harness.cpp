@@ -402,8 +402,12 @@ img::Image render_alone(const std::string& id, const std::string& tag,
     const RunResult r = run(id, headless_args(size, output, args));
     EXPECT_EQ(r.exit_code, 0) << r.command << "\n" << r.err;
     EXPECT_EQ(r.err.find("validation"), std::string::npos) << r.command << "\n" << r.err;
-    if (r.exit_code != 0 || !fs::exists(output))
+    if (r.exit_code != 0)
         return {};
+    if (!fs::exists(output)) {
+        ADD_FAILURE() << r.command << "\nsucceeded and wrote no " << output;
+        return {};
+    }
     return img::load(output);
 }
 
@@ -419,7 +423,11 @@ img::Image render(const std::string& id, const std::string& tag,
         g_batch.pop_front(); // reported; the next render starts it again
         return {};
     }
-    return fs::exists(output) ? img::load(output) : img::Image{};
+    if (!fs::exists(output)) {
+        ADD_FAILURE() << command << "\nanswered done and wrote no " << output;
+        return {};
+    }
+    return img::load(output);
 }
 
 } // namespace lit::test
