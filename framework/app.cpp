@@ -18,6 +18,7 @@
 #include <ctime>
 #include <functional>
 #include <glm/gtc/matrix_transform.hpp>
+#include <limits>
 #include <malloc.h>
 #include <new>
 #include <optional>
@@ -194,9 +195,10 @@ const char* kUsage = R"(Options:
                       the samples trip some of them by choice (tests/best_practices_allowed.txt
                       says which and why), so expect status 3
   --stats             headless: after the last frame, print resident memory and the heap in
-                      use after warm-up (a tenth of the frames), at each further tenth and at
-                      the end (with --benchmark: after the first frame and at the end), and
-                      live Vulkan objects after warm-up and at the end
+                      use after warm-up (a tenth of the frames) and the lowest of each further
+                      tenth, sampled ten times in it with the device idle (with --benchmark:
+                      after the first frame and at the end), and live Vulkan objects after
+                      warm-up and at the end
   --benchmark         render frames back to back (frames in flight, nothing read back or
                       written) for --duration seconds after the first frame and half a second
                       of warm-up (at most the duration), headless or in a window, then print
@@ -716,11 +718,14 @@ int64_t heap_bytes() {
 #endif
 }
 
-// --stats: resident memory and the heap in use after warm-up, at each further tenth of the run
+// --stats: resident memory and the heap in use after warm-up, over each further tenth of the run
 // and at the end, and live Vulkan objects after warm-up and at the end. A soak test reads growth
 // that goes on from tenth to tenth as a leak, and tells it from a step (in some runs lavapipe
 // takes a new MiB of pages every ~4100 frames, once or twice, then holds). The heap sees what
 // resident memory cannot: a leak first fills the megabytes malloc keeps free (see lit::run).
+// Some of what rendering holds comes and goes even with the device idle (lavapipe keeps a block
+// of 192 KiB one time and not the next): a tenth's figures are the lowest of the samples taken
+// in it, the floor a leak raises.
 class Stats {
 public:
     Stats() { warm(); }
@@ -731,8 +736,15 @@ public:
                 resident = 0;
             std::fclose(f);
         }
-        rss_kib_.push_back(resident * (sysconf(_SC_PAGESIZE) / 1024));
-        heap_kib_.push_back(heap_bytes() / 1024);
+        low_rss_kib_ = std::min(low_rss_kib_, int64_t(resident) * (sysconf(_SC_PAGESIZE) / 1024));
+        low_heap_kib_ = std::min(low_heap_kib_, heap_bytes() / 1024);
+    }
+    // Ends a tenth: its figures are the lowest sampled since the last mark.
+    void mark() {
+        if (low_heap_kib_ == kNone)
+            return;
+        rss_kib_.push_back(std::exchange(low_rss_kib_, kNone));
+        heap_kib_.push_back(std::exchange(low_heap_kib_, kNone));
     }
     // Starts over: what came before was warm-up.
     void warm() {
@@ -740,9 +752,11 @@ public:
         heap_kib_.clear();
         objects_warm_ = g_live_objects.load();
         sample();
+        mark();
     }
+    // After a last sample().
     void print(uint64_t frames) {
-        sample();
+        mark();
         const auto list = [](const std::vector<int64_t>& values) {
             std::string text;
             for (int64_t v : values)
@@ -756,6 +770,8 @@ public:
     }
 
 private:
+    static constexpr int64_t kNone = std::numeric_limits<int64_t>::max();
+    int64_t low_rss_kib_ = kNone, low_heap_kib_ = kNone;
     std::vector<int64_t> rss_kib_, heap_kib_;
     int64_t objects_warm_ = 0;
 };
@@ -1145,22 +1161,33 @@ void run_headless(const Options& o, const SampleInfo& info, SampleFactory make) 
         }
         check(vkDeviceWaitIdle(ctx.device()), "vkDeviceWaitIdle");
         bench.print(info);
-        if (o.stats)
+        if (o.stats) {
+            stats.sample();
             stats.print(loop.frames());
+        }
         return;
     }
     const uint64_t frames = o.frames.value_or(o.screenshot_at.value_or(1));
     const uint64_t kept = o.screenshot_at.value_or(frames); // the frame written
     Stats stats;
-    uint64_t tenth = 1; // the next tenth of the frames to sample at; the first ends warm-up
-    if (render_frames(ctx, loop, offscreen, frames, kept, [&](uint64_t i) {
-            for (; tenth < 10 && i == frames * tenth / 10; ++tenth) {
-                if (tenth == 1)
-                    stats.warm();
-                else
-                    stats.sample();
-            }
-        })) {
+    // Sampled ten times a tenth, with the device idle, from the end of warm-up (the first tenth).
+    uint64_t tenth = 1, hundredth = 10; // the next of each to sample at
+    const bool sampled = render_frames(ctx, loop, offscreen, frames, kept, [&](uint64_t i) {
+        if (!o.stats)
+            return;
+        bool sample = false;
+        for (; hundredth < 100 && i == frames * hundredth / 100; ++hundredth)
+            sample = true;
+        if (!sample)
+            return;
+        check(vkDeviceWaitIdle(ctx.device()), "vkDeviceWaitIdle");
+        for (; tenth < 10 && i == frames * tenth / 10; ++tenth)
+            tenth == 1 ? stats.warm() : stats.mark();
+        stats.sample();
+    });
+    if (o.stats)
+        stats.sample(); // before the frame is written, whose buffers stay
+    if (sampled) {
         save(*o.output, offscreen.readback, o.size, Offscreen::kColorFormat);
         sample->finish(ctx);
     } else {
@@ -1228,7 +1255,9 @@ struct WindowInput {
             // 2 tan(fov / 2) distances high, spread over the window's height in pixels.
             int width = 0, height = 0;
             glfwGetWindowSize(window.handle(), &width, &height);
-            const float per_pixel = 2.0f * std::tan(camera.fov_y / 2) / float(std::max(height, 1));
+            height = std::max(height, 1);
+            const float fov = camera.vertical_fov(float(width) / float(height));
+            const float per_pixel = 2.0f * std::tan(fov / 2) / float(height);
             camera.pan(-dx * per_pixel, dy * per_pixel);
         }
     }

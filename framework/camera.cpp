@@ -1,6 +1,7 @@
 #include "camera.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 
 namespace lit {
@@ -36,14 +37,18 @@ glm::mat4 OrbitCamera::view() const {
     return glm::lookAt(eye(), looked_at(), {0, 1, 0});
 }
 
+float OrbitCamera::vertical_fov(float aspect) const {
+    return aspect >= 1.0f ? fov_y : 2.0f * std::atan(std::tan(fov_y / 2) / aspect);
+}
+
 glm::mat4 OrbitCamera::projection(float aspect) const {
-    return glm::perspective(fov_y, aspect, near_plane, far_plane);
+    return glm::perspective(vertical_fov(aspect), aspect, near_plane, far_plane);
 }
 
 void OrbitCamera::orbit(float d_yaw, float d_pitch) {
     yaw += d_yaw;
     // Stop short of the poles, where lookAt's up vector would be parallel to the view.
-    pitch = std::clamp(pitch + d_pitch, -1.55f, 1.55f);
+    pitch = std::clamp(pitch + d_pitch, std::min(min_pitch, 1.55f), 1.55f);
 }
 
 void OrbitCamera::zoom(float factor) {

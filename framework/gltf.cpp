@@ -786,6 +786,7 @@ MeshData fitted_mesh(const ModelData& model, float radius) {
 OrbitCamera unit_sphere_view(OrbitCamera camera) {
     camera.target = glm::vec3(0.0f);
     camera.distance = 1.0f / std::tan(camera.fov_y * 0.5f);
+    camera.min_pitch = OrbitCamera{}.min_pitch; // a model has no floor under it
     return camera;
 }
 

@@ -62,8 +62,9 @@ ModelData load_gltf(const std::filesystem::path& path, bool images = true);
 MeshData fitted_mesh(const ModelData& model, float radius = 1.0f);
 
 // `camera`'s direction and field of view, turned on the unit sphere at the origin from the
-// distance where the sphere just fills the frame's height (tan(fov_y / 2) = 1 / distance), as
-// glmark2 frames its models: the view of a fitted --model.
+// distance where the sphere just fills the frame's height, or its width if narrower
+// (tan(fov_y / 2) = 1 / distance), as glmark2 frames its models: the view of a fitted --model,
+// free to orbit below it.
 OrbitCamera unit_sphere_view(OrbitCamera camera);
 
 // A material to save with a mesh: its factors (texture indices ignored) and its maps as image

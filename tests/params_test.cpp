@@ -154,6 +154,21 @@ TEST(Camera, NoPanOrbitOrZoomTakesTheEyeInsideTheObject) {
     }
 }
 
+// A scene on a floor sets min_pitch: however far a learner drags the view down, the eye stays
+// above the floor's plane (here y = 0, the target on it), and can still go up to the pole.
+TEST(Camera, OrbitingStopsAtTheLowestPitch) {
+    OrbitCamera camera{.pitch = 0.5f, .distance = 6.0f, .min_pitch = kAboveTheFloor};
+    for (int i = 0; i < 50; ++i)
+        camera.orbit(0.3f, -0.2f);
+    EXPECT_FLOAT_EQ(camera.pitch, kAboveTheFloor);
+    EXPECT_NEAR(camera.eye().y, 6.0f * std::sin(kAboveTheFloor), 1e-4f);
+    camera.orbit(0.0f, 10.0f);
+    EXPECT_FLOAT_EQ(camera.pitch, 1.55f);
+    OrbitCamera free{.distance = 6.0f}; // no floor: below the horizontal too
+    free.orbit(0.0f, -10.0f);
+    EXPECT_FLOAT_EQ(free.pitch, -1.55f);
+}
+
 // Kept out of the object, the eye comes back: an orbit that swings it past the object and back,
 // or a zoom out and in again, returns it to where it was (the distance asked for is kept, not
 // the one the object pushed it to).

@@ -9,7 +9,7 @@
 namespace floor_light {
 
 inline lit::OrbitCamera camera() {
-    return {.yaw = 0.5f, .pitch = 0.75f, .distance = 7.5f};
+    return {.yaw = 0.5f, .pitch = 0.75f, .distance = 7.5f, .min_pitch = lit::kAboveTheFloor};
 }
 
 // The XZ plane, normal +Y, 8 x 8 units.

@@ -9,7 +9,11 @@
 namespace together {
 
 inline lit::OrbitCamera camera() {
-    return {.target = {0.0f, -0.4f, 0.0f}, .yaw = 0.5f, .pitch = 0.4f, .distance = 6.0f};
+    return {.target = {0.0f, -0.4f, 0.0f},
+            .yaw = 0.5f,
+            .pitch = 0.4f,
+            .distance = 6.0f,
+            .min_pitch = lit::kAboveTheFloor};
 }
 
 using lighting::sphere;

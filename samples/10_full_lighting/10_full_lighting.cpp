@@ -33,7 +33,7 @@ public:
                    "everywhere, no attenuation");
         params.option("--model", "PATH", model_path_,
                       "a glTF 2.0 model (.gltf or .glb) to light instead of sphere and floor, "
-                      "fitted into the unit sphere, which fills the frame's height: its "
+                      "fitted into the unit sphere, which fills the frame's shorter side: its "
                       "geometry alone, in this sample's material");
     }
 

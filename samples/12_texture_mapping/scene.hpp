@@ -20,7 +20,11 @@ inline constexpr float kRepeat = 4.0f; // the texture repeats this often along e
 // Low over the floor: near the camera a texel covers several pixels, near the far edge many
 // texels fall into one pixel.
 inline lit::OrbitCamera camera() {
-    return {.target = {0.0f, 0.0f, 0.5f}, .yaw = 0.3f, .pitch = 0.28f, .distance = 3.8f};
+    return {.target = {0.0f, 0.0f, 0.5f},
+            .yaw = 0.3f,
+            .pitch = 0.28f,
+            .distance = 3.8f,
+            .min_pitch = lit::kAboveTheFloor};
 }
 
 // UVs beyond 1 repeat the texture (the sampler's REPEAT address mode).

@@ -45,7 +45,7 @@ public:
                    "everywhere, no attenuation");
         params.option("--model", "PATH", model_path_,
                       "a glTF 2.0 model (.gltf or .glb) lit per vertex in place of the spheres, "
-                      "fitted into the unit sphere, which fills the frame's height: its "
+                      "fitted into the unit sphere, which fills the frame's shorter side: its "
                       "geometry alone, in this sample's material");
         lit::bind_light_keys(params, light_.position);
     }

@@ -16,7 +16,11 @@ namespace baked_shadows {
 inline const std::string kFloorTexture = "textures/floor_baked_shadow.png"; // under asset_dir()
 
 inline lit::OrbitCamera camera() {
-    return {.target = {0.0f, 0.3f, 0.0f}, .yaw = 0.35f, .pitch = 0.75f, .distance = 5.2f};
+    return {.target = {0.0f, 0.3f, 0.0f},
+            .yaw = 0.35f,
+            .pitch = 0.75f,
+            .distance = 5.2f,
+            .min_pitch = lit::kAboveTheFloor};
 }
 
 // The floor's UVs run from 0 to 1 along +X and +Z, as the texture was painted.

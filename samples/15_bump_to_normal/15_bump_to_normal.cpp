@@ -109,7 +109,7 @@ public:
         frame.bind(quad_);
         const lit::DescriptorSets* panels[2] = {&show_height_, &show_normal_};
         for (uint32_t i = 0; i < 2; ++i) {
-            frame.viewport(frame.column(i, 2));
+            frame.viewport(fitted(frame.column(i, 2)));
             frame.bind_sample_set(quad_, *panels[i]);
             vkCmdDraw(frame.cmd, 6, 1, 0, 0);
         }
@@ -118,6 +118,20 @@ public:
     void finish(const lit::Context& ctx) override { options_.write(ctx, normal_); }
 
 private:
+    // The largest area of the maps' shape centred in `panel`: a map is shown unstretched.
+    VkRect2D fitted(VkRect2D panel) const {
+        const VkExtent2D map = normal_.desc.extent;
+        const uint64_t w = panel.extent.width, h = panel.extent.height;
+        VkExtent2D e{uint32_t(w), uint32_t(h)};
+        if (w * map.height > h * map.width) // the panel is wider than the map
+            e.width = uint32_t(h * map.width / map.height);
+        else
+            e.height = uint32_t(w * map.height / map.width);
+        return {{panel.offset.x + int32_t((w - e.width) / 2),
+                 panel.offset.y + int32_t((h - e.height) / 2)},
+                e};
+    }
+
     float strength_ = bump_to_normal::kDefaultStrength;
     lit::NormalMapOptions options_{bump_to_normal::kDefaultHeightMap};
     lit::Image height_, normal_;

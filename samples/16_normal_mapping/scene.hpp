@@ -13,7 +13,7 @@
 namespace maps {
 
 inline lit::OrbitCamera camera() {
-    return {.yaw = 0.3f, .pitch = 0.85f, .distance = 3.4f};
+    return {.yaw = 0.3f, .pitch = 0.85f, .distance = 3.4f, .min_pitch = lit::kAboveTheFloor};
 }
 
 // A square of two quads in the XZ plane (normal +Y, side 2), v running along +z. The left

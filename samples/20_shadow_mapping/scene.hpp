@@ -19,7 +19,8 @@ inline lit::OrbitCamera camera() {
             .yaw = 0.35f,
             .pitch = 0.55f,
             .distance = 8.5f,
-            .min_distance = 2.2f};
+            .min_distance = 2.2f,
+            .min_pitch = lit::kAboveTheFloor};
 }
 
 inline constexpr float kFloorHalf = 3.0f;

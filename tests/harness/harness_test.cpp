@@ -30,6 +30,29 @@ TEST(Raycast, TopRowRayPointsUpByHalfTheFieldOfView) {
     EXPECT_NEAR(std::atan2(ray.direction.y, -ray.direction.z), camera.fov_y / 2, 1e-4f);
 }
 
+// A frame taller than wide (a panel of a side-by-side sample in a tall window): fov_y spans its
+// width, so what fits a square frame still fits, and its height sees more.
+TEST(Raycast, ATallFramesEdgeRayPointsSidewaysByHalfTheFieldOfView) {
+    const OrbitCamera camera = front_camera();
+    const Viewport tall{0, 0, 50, 100};
+    const Ray left = camera_ray(camera, tall, 0, 50);
+    EXPECT_NEAR(std::atan2(-left.direction.x, -left.direction.z), camera.fov_y / 2, 1e-4f);
+    const Ray top = camera_ray(camera, tall, 25, 0);
+    EXPECT_NEAR(top.direction.y / -top.direction.z, 2.0f * std::tan(camera.fov_y / 2), 1e-4f);
+}
+
+// The eye orbits the target at `distance`: yaw turns it around +Y from +Z towards +X, pitch lifts
+// it above the horizontal.
+TEST(Raycast, TheEyeIsWhereYawAndPitchPutIt) {
+    const OrbitCamera camera{.target = {1, 2, 3}, .yaw = 0.5f, .pitch = 0.3f, .distance = 5.0f};
+    const Ray centre = camera_ray(camera, kSquare, 50, 50);
+    const glm::vec3 expected =
+        glm::vec3(1, 2, 3) + 5.0f * glm::vec3(std::cos(0.3f) * std::sin(0.5f), std::sin(0.3f),
+                                              std::cos(0.3f) * std::cos(0.5f));
+    EXPECT_LT(glm::length(centre.origin - expected), 1e-4f);
+    EXPECT_LT(glm::length(centre.direction - glm::normalize(glm::vec3(1, 2, 3) - expected)), 1e-4f);
+}
+
 TEST(Raycast, HitsTheCubeFrontFaceAtDistanceFour) {
     const MeshData cube = make_cube(1.0f);
     const auto hit = intersect(cube, glm::mat4(1), camera_ray(front_camera(), kSquare, 50, 50));
