@@ -83,6 +83,37 @@ fs::path write_height_map(const std::string& name, int w, int h,
     return path;
 }
 
+bool same(img::Rgba a, img::Rgba b) {
+    return a.r == b.r && a.g == b.g && a.b == b.b;
+}
+
+// Panel i shows its 256x256 texture on a 256x256 viewport: texel (x, y) at pixel (x, y + top),
+// in every colour channel, row 0 at the top. In a frame taller than that, the maps are centred
+// unstretched, the background above and below them.
+void expect_maps_at(const img::Image& frame, int top) {
+    const img::Image heights = img::load(kHeightMap);
+    const img::Image normals = reference(heights, bump_to_normal::kDefaultStrength);
+    size_t wrong = 0;
+    for (int y = 0; y < 256; ++y)
+        for (int x = 0; x < 256; ++x)
+            for (const auto& [panel, texture] : {std::pair{0, &heights}, std::pair{1, &normals}}) {
+                const img::Rgba got = frame.at(256 * panel + x, y + top), want = texture->at(x, y);
+                if (std::max({std::abs(got.r - want.r), std::abs(got.g - want.g),
+                              std::abs(got.b - want.b)}) > 1 &&
+                    ++wrong <= 5)
+                    ADD_FAILURE() << "panel " << panel << " pixel " << x << "," << y + top << " is "
+                                  << img::to_string(got) << ", its texel is "
+                                  << img::to_string(want);
+            }
+    EXPECT_EQ(wrong, 0u) << "pixels unlike their texel";
+    size_t not_background = 0;
+    for (int y = 0; y < frame.height; ++y)
+        for (int x = 0; x < frame.width; ++x)
+            if ((y < top || y >= top + 256) && !same(frame.at(x, y), frame.at(0, 0)))
+                ++not_background;
+    EXPECT_EQ(not_background, 0u) << "pixels drawn outside the maps";
+}
+
 } // namespace
 
 TEST(BumpToNormal, BundledHeightMapMatchesTheReference) {
@@ -115,23 +146,11 @@ TEST(BumpToNormal, ConstantHeightGivesStraightUpNormals) {
 TEST(BumpToNormal, ThePanelsShowTheHeightAndTheNormalMap) {
     const img::Image frame = render(LIT_SAMPLE_ID, "panels", {}, "512x256");
     ASSERT_FALSE(frame.empty());
-    const img::Image heights = img::load(kHeightMap);
-    const img::Image normals = reference(heights, bump_to_normal::kDefaultStrength);
-    // Panel i shows its 256x256 texture on a 256x256 viewport: texel (x, y) at pixel (x, y),
-    // in every colour channel, row 0 at the top.
-    size_t wrong = 0;
-    for (int y = 0; y < 256; ++y)
-        for (int x = 0; x < 256; ++x)
-            for (const auto& [panel, texture] : {std::pair{0, &heights}, std::pair{1, &normals}}) {
-                const img::Rgba got = frame.at(256 * panel + x, y), want = texture->at(x, y);
-                if (std::max({std::abs(got.r - want.r), std::abs(got.g - want.g),
-                              std::abs(got.b - want.b)}) > 1 &&
-                    ++wrong <= 5)
-                    ADD_FAILURE() << "panel " << panel << " pixel " << x << "," << y << " is "
-                                  << img::to_string(got) << ", its texel is "
-                                  << img::to_string(want);
-            }
-    EXPECT_EQ(wrong, 0u) << "pixels unlike their texel";
+    expect_maps_at(frame, 0);
+    const img::Image tall = render(LIT_SAMPLE_ID, "panels-tall", {}, "512x400");
+    ASSERT_FALSE(tall.empty());
+    expect_maps_at(tall, 72);
+    EXPECT_FALSE(same(tall.at(0, 0), tall.at(0, 72))) << "the background is the map's colour";
 }
 
 // Two flat images have no camera to orbit, pan, zoom or reset: --help, which the window prints
