@@ -253,8 +253,13 @@ void Overlay::panel(float frame_ms, Requests& requests) {
     const ImVec2 pos = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
     rect_[0] = pos.x, rect_[1] = pos.y, rect_[2] = size.x, rect_[3] = size.y;
     if (open) {
+        // The line is there before the first frame time too: the panel, sized to what it held
+        // the frame before, would cut its bottom off for a frame when the line came, the only
+        // frame an idle window then draws.
         if (frame_ms > 0)
             ImGui::Text("%.2f ms per frame (%.0f fps)", frame_ms, 1000.0f / frame_ms);
+        else
+            ImGui::TextDisabled("measuring the frame time");
         ImGui::TextDisabled("H or F1 hides this panel");
         if (!params_.all().empty()) {
             ImGui::Separator();
