@@ -313,6 +313,14 @@ void Overlay::panel(float frame_ms, Requests& requests) {
     ImGui::End();
 }
 
+namespace {
+
+ImGuiSliderFlags slider_flags(const Param& p) {
+    return ImGuiSliderFlags_AlwaysClamp | (p.logarithmic() ? ImGuiSliderFlags_Logarithmic : 0);
+}
+
+} // namespace
+
 void Overlay::widget(const Param& p) {
     const std::string shown = Params::format(p);
     const char* label = p.name.c_str();
@@ -332,14 +340,13 @@ void Overlay::widget(const Param& p) {
         kind = "slider";
         f = *std::get<float*>(p.value);
         copy.value = &f;
-        changed = ImGui::SliderFloat(label, &f, p.min, p.max, "%.3f", ImGuiSliderFlags_AlwaysClamp);
+        changed = ImGui::SliderFloat(label, &f, p.min, p.max, "%.3f", slider_flags(p));
         break;
     case Param::Kind::Int:
         kind = "int-slider";
         i = *std::get<int*>(p.value);
         copy.value = &i;
-        changed =
-            ImGui::SliderInt(label, &i, int(p.min), int(p.max), "%d", ImGuiSliderFlags_AlwaysClamp);
+        changed = ImGui::SliderInt(label, &i, int(p.min), int(p.max), "%d", slider_flags(p));
         break;
     case Param::Kind::Bool:
         kind = "toggle";
@@ -348,11 +355,14 @@ void Overlay::widget(const Param& p) {
         changed = ImGui::Checkbox(label, &b);
         break;
     case Param::Kind::Vec3:
-        kind = "vec3-slider";
+        // Dragged, not a slider: a click, to select a field, leaves the value where it was (a
+        // slider's pixel is a fortieth of the range, most of a sample's scene for a position);
+        // a drag moves it by a two-thousandth of the range a pixel.
+        kind = "vec3-drag";
         v = *std::get<glm::vec3*>(p.value);
         copy.value = &v;
-        changed =
-            ImGui::SliderFloat3(label, &v.x, p.min, p.max, "%.3f", ImGuiSliderFlags_AlwaysClamp);
+        changed = ImGui::DragFloat3(label, &v.x, (p.max - p.min) / 2000.0f, p.min, p.max, "%.3f",
+                                    ImGuiSliderFlags_AlwaysClamp);
         break;
     case Param::Kind::Color:
         kind = "colour-picker";

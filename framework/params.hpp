@@ -4,6 +4,7 @@
 // is declared once, next to the variable it drives.
 #pragma once
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <functional>
@@ -65,6 +66,9 @@ struct Param {
     std::variant<float*, int*, bool*, glm::vec3*> value;
     float min = 0, max = 0; // per component for Vec3 and Color
     std::string default_text;
+    // The overlay's slider for a range from 0 or above over two decades and more (shininess 1 to
+    // 512, a bias 0 to 10000) is logarithmic: its useful small values take more than a pixel.
+    bool logarithmic() const { return min >= 0 && max >= 100 * std::max(min, 1.0f); }
     // Why the parameter has no effect in this run, or empty (Params::ignored_when).
     std::function<std::string()> ignored;
 };

@@ -774,6 +774,23 @@ TEST(Overlay, QuickTapsInATypedInFieldAllCount) {
     EXPECT_EQ(r.out.find("running after Escape"), std::string::npos) << r.out;
 }
 
+// A slider over two decades and more is logarithmic: a click a tenth of the way along 09's
+// shininess (1 to 512) gives a few units, where a linear one gave fifty. A click on a field of the
+// light's position only selects it (dragged, the field moves a two-thousandth of the range a
+// pixel); a slider's click put the light where it fell, up to 20 units away.
+TEST(Overlay, AWideRangeIsLogarithmicAndAPositionIsDragged) {
+    REQUIRE_XVFB_AND_XDOTOOL();
+    const RunResult r =
+        run_window("09_specular", {"--size", "480x360"}, {}, "play:click 35,84;click 39,159");
+    expect_clean_exit(r);
+    EXPECT_EQ(r.out.find("light_position="), std::string::npos) << r.out;
+    const size_t at = r.out.find("\nshininess=");
+    ASSERT_NE(at, std::string::npos) << r.out;
+    const float shininess = std::stof(r.out.substr(at + 11)); // after "\nshininess="
+    EXPECT_GT(shininess, 1.0f) << r.out;
+    EXPECT_LT(shininess, 4.0f) << r.out;
+}
+
 // A click right after typing (here on the scene) ends the edit once the typing has gone in: the
 // value typed is the one printed, and its digits are the field's, not the window's keys (3
 // toggles 09's specular term).
