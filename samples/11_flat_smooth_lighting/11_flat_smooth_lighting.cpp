@@ -28,7 +28,8 @@ public:
         lit::declare_light_and_material(params, light_, material_, {});
         lit::add_term_switches(params, terms_);
         lit::add_switch(params, 'A', "attenuation", terms_.attenuation,
-                        "the attenuation factor on, or off (factor 1)");
+                        "the attenuation factor on, or off (factor 1); 04's light has kl = kq = "
+                        "0, a factor of 1 until one is raised");
     }
 
     // docs:begin setup

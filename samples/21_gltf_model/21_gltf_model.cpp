@@ -21,6 +21,7 @@
 #include "scene.hpp"
 #include "texture.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 
@@ -67,6 +68,11 @@ public:
         frame_ = model::frame(data.bounds_min, data.bounds_max);
         camera = model::camera(frame_);
         // docs:end load
+        // glTF's default material, white with a roughness of 1, has no highlight at all: said,
+        // as it looks like a fault of the sample's (the bundled meshes in assets/meshes have none).
+        if (std::ranges::any_of(data.parts, [](const lit::ModelPart& p) { return p.material < 0; }))
+            lit::report_warnings({"a primitive has no material: glTF's default applies, white and "
+                                  "of roughness 1, which has no highlight"});
 
         sampler_ = lit::make_sampler(ctx);
         // Where a map is missing, a one-texel stand-in whose value the factor alone survives:

@@ -448,6 +448,19 @@ TEST(GltfModel, MissingTextureFileFallsBackToItsFactor) {
                     "texture no_such_map.png cannot be read (no such file)", false);
 }
 
+// A primitive without a material gets glTF's default, whose roughness of 1 leaves no highlight:
+// said, as the bundled torus (which has none) would otherwise look unlit by the specular term.
+TEST(GltfModel, APrimitiveWithoutAMaterialIsSaid) {
+    const fs::path output = artifact_dir(LIT_SAMPLE_ID) / "no-material.ppm";
+    const RunResult r =
+        run(LIT_SAMPLE_ID, {"--headless", "--size", "64x48", "--output", output.string(), "--model",
+                            asset("meshes/torus.glb").string()});
+    ASSERT_EQ(r.exit_code, 0) << r.command << "\n" << r.err;
+    EXPECT_TRUE(has_warning(warnings(r.err), "a primitive has no material: glTF's default "
+                                             "applies, white and of roughness 1"))
+        << r.err;
+}
+
 // Zooming a fitted model of any size moves the camera as for a unit-sized one: the zoom's
 // limits scale with it (fixed ones held a model in kilometres at 50 units, inside it).
 TEST(GltfModel, ZoomFollowsTheModelsSize) {
