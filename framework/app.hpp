@@ -101,7 +101,8 @@ public:
     // no orbit, pan, zoom or R, and neither --help nor the overlay offers them.
     bool moves_camera = true;
     // The window's parameter panel starts folded to its title bar: where the frame compares
-    // columns side by side, it would cover most of the first.
+    // columns side by side, it would cover most of the first; elsewhere, where it would hide
+    // what the sample is about.
     bool fold_panel = false;
 };
 

@@ -16,7 +16,10 @@
 
 class SpecularMap : public lit::Sample {
 public:
-    SpecularMap() { camera = maps::camera(); }
+    SpecularMap() {
+        camera = maps::camera();
+        fold_panel = true; // unfolded, it covers the top-left tiles
+    }
 
     void declare(lit::Params& params) override {
         params.add("light_position", light_.position, -20.0f, 20.0f,

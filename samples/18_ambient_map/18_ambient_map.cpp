@@ -17,7 +17,10 @@
 
 class AmbientMap : public lit::Sample {
 public:
-    AmbientMap() { camera = maps::camera(); }
+    AmbientMap() {
+        camera = maps::camera();
+        fold_panel = true; // unfolded, it covers the top-left tiles
+    }
 
     void declare(lit::Params& params) override {
         params.add("light_position", light_.position, -20.0f, 20.0f,

@@ -20,7 +20,10 @@
 
 class ShadowMapping : public lit::Sample {
 public:
-    ShadowMapping() { camera = shadows::camera(); }
+    ShadowMapping() {
+        camera = shadows::camera();
+        fold_panel = true; // unfolded, it covers the cube and most of its shadow
+    }
 
     void declare(lit::Params& params) override {
         params.add("light_position", light_.position, -20.0f, 20.0f,
