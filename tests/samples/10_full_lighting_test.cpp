@@ -45,12 +45,14 @@ TEST(FullLighting, AnotherLightAndMaterial) {
     light.kl = 0.3f;
     light.kq = 0.02f;
     light.specular = {0.9f, 0.9f, 1.0f};
+    light.ambient = {0.35f, 0.2f, 0.05f}; // coloured: each channel must meet its own
     material.diffuse = {0.3f, 0.5f, 0.8f};
     material.specular = {1.0f, 1.0f, 1.0f};
     material.shininess = 8.0f;
     check("other",
           set("light_position", light.position) + set("kl", light.kl) + set("kq", light.kq) +
-              set("light_specular", light.specular) + set("material_diffuse", material.diffuse) +
+              set("light_ambient", light.ambient) + set("light_specular", light.specular) +
+              set("material_diffuse", material.diffuse) +
               set("material_specular", material.specular) + set("shininess", material.shininess),
           light, material);
 }

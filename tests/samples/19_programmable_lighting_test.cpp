@@ -169,11 +169,14 @@ TEST(ProgrammableLighting, SharpHighlightWithAttenuation) {
     l.kc = 0.5f, l.kl = 0.3f, l.kq = 0.03f;
     l.diffuse = {0.9f, 1.0f, 0.8f};
     l.specular = glm::vec3(0.6f); // dim enough that the attenuated highlight does not saturate
+    l.ambient = {0.3f, 0.2f, 0.1f};
+    m.ambient = {0.2f, 0.5f, 0.9f}; // unlike the diffuse material, as the equations keep them
     m.shininess = 128.0f;
-    const img::Image frame =
-        render_case("sharp", set("kc", l.kc) + set("kl", l.kl) + set("kq", l.kq) +
-                                 set("light_diffuse", l.diffuse) +
-                                 set("light_specular", l.specular) + set("shininess", m.shininess));
+    const img::Image frame = render_case(
+        "sharp", set("kc", l.kc) + set("kl", l.kl) + set("kq", l.kq) +
+                     set("light_ambient", l.ambient) + set("light_diffuse", l.diffuse) +
+                     set("light_specular", l.specular) + set("material_ambient", m.ambient) +
+                     set("shininess", m.shininess));
     ASSERT_FALSE(frame.empty());
     const OrbitCamera camera = programmable::camera();
     const oracle::Shader equation = oracle::equation(to_oracle(l), to_oracle(m), {}, camera.eye());
