@@ -458,10 +458,10 @@ extern "C" void on_signal(int signal) {
     std::signal(signal, SIG_DFL);
 }
 
-// Hands those three signals to on_signal, each but one the run was started with ignored, which
-// stays ignored: SIGHUP under nohup, SIGINT in a script's background job (a Ctrl-C meant for the
-// script's foreground). `restart`: a system call the signal interrupts carries on (SA_RESTART);
-// otherwise it fails, which ends a wait for input too.
+// Hands SIGINT, SIGTERM and SIGHUP to on_signal, except a signal the run was started with
+// ignored, which stays ignored: SIGHUP under nohup, SIGINT in a script's background job (a
+// Ctrl-C meant for the script's foreground). `restart`: a system call the signal interrupts carries
+// on (SA_RESTART); otherwise it fails, which ends a wait for input too.
 void catch_stop_signals(bool restart) {
     struct sigaction stop {};
     stop.sa_handler = on_signal;
@@ -718,8 +718,8 @@ int64_t heap_bytes() {
 #endif
 }
 
-// --stats: resident memory and the heap in use after warm-up, over each further tenth of the run
-// and at the end, and live Vulkan objects after warm-up and at the end. A soak test reads growth
+// --stats: resident memory and the heap in use after warm-up and at their lowest in each further
+// tenth of the run, and live Vulkan objects after warm-up and at the end. A soak test reads growth
 // that goes on from tenth to tenth as a leak, and tells it from a step (in some runs lavapipe
 // takes a new MiB of pages every ~4100 frames, once or twice, then holds). The heap sees what
 // resident memory cannot: a leak first fills the megabytes malloc keeps free (see lit::run).

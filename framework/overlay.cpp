@@ -356,8 +356,8 @@ void Overlay::widget(const Param& p) {
         break;
     case Param::Kind::Vec3:
         // Dragged, not a slider: a click, to select a field, leaves the value where it was (a
-        // slider's pixel is a fortieth of the range, most of a sample's scene for a position);
-        // a drag moves it by a two-thousandth of the range a pixel.
+        // slider's put it where the click fell, a light up to 20 units away); a drag moves it a
+        // two-thousandth of the range a pixel.
         kind = "vec3-drag";
         v = *std::get<glm::vec3*>(p.value);
         copy.value = &v;
