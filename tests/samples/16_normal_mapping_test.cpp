@@ -173,6 +173,21 @@ TEST(NormalMapping, TangentsAreMadePerpendicularToTheNormal) {
     EXPECT_EQ(d.over_tolerance, 0u) << d.describe();
 }
 
+// A curved model: the normals and tangents interpolated across a coarse sphere's facets are
+// shorter than unit, and the shader normalizes them (the square's are unit everywhere). Both
+// panels: the mapped normal and the geometric one.
+TEST(NormalMapping, ACurvedModelAgreesWithTheOracle) {
+    const MeshData sphere = make_sphere(0.9f, 12, 6);
+    const fs::path model = artifact_dir(LIT_SAMPLE_ID) / "coarse-sphere.gltf";
+    save_gltf(model, sphere, "coarse sphere");
+    const img::Image frame = render(LIT_SAMPLE_ID, "sphere", {"--model", model.string()}, kSize);
+    ASSERT_FALSE(frame.empty());
+    oracle::expect_agreement(frame, expect_panel(frame, 0, with_normals(false), {}, &sphere),
+                             "sphere-mapped", artifact_dir(LIT_SAMPLE_ID));
+    oracle::expect_agreement(frame, expect_panel(frame, 1, colour_only(), {}, &sphere),
+                             "sphere-geometric", artifact_dir(LIT_SAMPLE_ID));
+}
+
 TEST(NormalMapping, WhatTheLoaderMadeUpIsSaid) {
     // The square without its tangents: lit with generated ones, and the sample says so.
     expect_model_warnings(LIT_SAMPLE_ID, maps::plane(), "TANGENT",
