@@ -312,12 +312,14 @@ Agreement compare(const img::Image& frame, const Expected& expected, int toleran
 
 void expect_agreement(const img::Image& frame, const Expected& expected, const std::string& tag,
                       const std::filesystem::path& artifacts, int tolerance, double min_fraction,
-                      size_t min_pixels) {
+                      size_t min_pixels, int max_error) {
     const Agreement a = compare(frame, expected, tolerance);
     std::printf("[oracle] %s: %s\n", tag.c_str(), a.describe().c_str());
     EXPECT_GE(a.diff.compared, min_pixels) << tag << ": too few pixels on the object";
     EXPECT_GE(a.fraction_within(), min_fraction) << tag << " vs the oracle: " << a.describe();
-    if (!artifacts.empty() && (a.diff.compared < min_pixels || a.fraction_within() < min_fraction))
+    EXPECT_LE(a.diff.max_error, max_error) << tag << " vs the oracle: " << a.describe();
+    if (!artifacts.empty() && (a.diff.compared < min_pixels || a.fraction_within() < min_fraction ||
+                               a.diff.max_error > max_error))
         img::save(expected.image(glm::vec3(0)), artifacts / (tag + "-expected.png"));
 }
 

@@ -133,11 +133,14 @@ struct Agreement {
 Agreement compare(const img::Image& frame, const Expected& expected, int tolerance);
 
 // The acceptance rule as a gtest expectation: at least `min_fraction` of at least
-// `min_pixels` interior object pixels within `tolerance`. Prints the report either way; on
-// failure writes the expected frame next to the rendered one (`artifacts`/`tag`-expected.png).
+// `min_pixels` interior object pixels within `tolerance`, and none off by more than
+// `max_error` (the few pixels a fraction lets through may be rounding, not a wrong term: a
+// dropped clamp that lights a handful of pixels wrongly by half the range fails here). Prints
+// the report either way; on failure writes the expected frame next to the rendered one
+// (`artifacts`/`tag`-expected.png).
 void expect_agreement(const img::Image& frame, const Expected& expected, const std::string& tag,
                       const std::filesystem::path& artifacts = {}, int tolerance = 2,
-                      double min_fraction = 0.995, size_t min_pixels = 500);
+                      double min_fraction = 0.995, size_t min_pixels = 500, int max_error = 32);
 
 // The pixel a world-space point projects to (y down), for probes.
 glm::vec2 project(const OrbitCamera& camera, const test::Viewport& viewport, glm::vec3 p);

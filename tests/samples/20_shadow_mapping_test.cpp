@@ -150,7 +150,11 @@ void check(const std::string& tag, const std::vector<std::string>& args, const P
     const img::Image frame = render(LIT_SAMPLE_ID, tag, args, kSize);
     ASSERT_FALSE(frame.empty());
     const Shadowed s = classify(frame, l, shadows::material());
-    oracle::expect_agreement(frame, s.expected, tag, artifact_dir(LIT_SAMPLE_ID));
+    // A shadow's edge in the map's texels can land a pixel or two past the band left out around
+    // the ray-cast edge, lit where the oracle has shadow: any error on those few, which the
+    // counts below bound.
+    oracle::expect_agreement(frame, s.expected, tag, artifact_dir(LIT_SAMPLE_ID), 2, 0.995, 500,
+                             255);
     const Count occluded = count(frame, s, Occluded), lit = count(frame, s, Lit);
     std::printf("[shadow] %s: %zu of %zu occluded pixels not ambient-only, %zu of %zu lit ones "
                 "off the equation\n",
