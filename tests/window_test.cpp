@@ -806,12 +806,13 @@ TEST(Overlay, AClickRightAfterTypingEndsTheEditWithWhatWasTyped) {
 // Tab moves the typing to the next field, and the keys after it go there, none to the window:
 // in 10, a 1 typed into the green or the blue field would otherwise toggle the ambient term in
 // the frame between two fields. Ctrl+A over the scene is no window key either (A would toggle the
-// attenuation). (10's red field of light_ambient is at 47,107.)
+// attenuation). (10's panel, folded at the start, unfolds at the arrow at 18,19; its red field
+// of light_ambient is then at 47,107.)
 TEST(Overlay, KeysAfterATabGoToTheNextField) {
     REQUIRE_XVFB_AND_XDOTOOL();
-    const RunResult r =
-        run_window("10_full_lighting", {}, {},
-                   "play:ctrl-click 47,107;keys ctrl+a 0 period 4 Tab 1 Tab 1 Return;keys ctrl+a");
+    const RunResult r = run_window(
+        "10_full_lighting", {}, {},
+        "play:click 18,19;ctrl-click 47,107;keys ctrl+a 0 period 4 Tab 1 Tab 1 Return;keys ctrl+a");
     expect_clean_exit(r);
     EXPECT_NE(r.out.find("\nlight_ambient=0.4,1,1\n"), std::string::npos) << r.out;
     EXPECT_EQ(r.out.find("ambient_term="), std::string::npos) << r.out;
@@ -819,12 +820,13 @@ TEST(Overlay, KeysAfterATabGoToTheNextField) {
 }
 
 // A value typed in, then a click on one of the panel's key buttons: the click ends the edit,
-// whose value is printed, then the key's. (In 10 at 800x600, Keys unfolds at 40,453; the x field
-// of light_position is at 50,84, and the Right button at 38,498.)
+// whose value is printed, then the key's. (In 10 at 800x600, the panel unfolds at 18,19, then
+// Keys at 40,453; the x field of light_position is at 50,84, and the Right button at 38,498.)
 TEST(Overlay, AKeyButtonAfterATypedValuePrintsBoth) {
     REQUIRE_XVFB_AND_XDOTOOL();
-    const RunResult r = run_window("10_full_lighting", {}, {},
-                                   "play:click 40,453;ctrl-click 50,84;keys ctrl+a 5;click 38,498");
+    const RunResult r =
+        run_window("10_full_lighting", {}, {},
+                   "play:click 18,19;click 40,453;ctrl-click 50,84;keys ctrl+a 5;click 38,498");
     expect_clean_exit(r);
     EXPECT_NE(r.out.find("\nlight_position=5,1.6,1.4\nlight_position=5.25,1.6,1.4\n"),
               std::string::npos)
@@ -948,11 +950,13 @@ TEST(Overlay, ComesBackIntoViewAfterTheWindowWasTiny) {
 }
 
 // A panel taller than the window scrolls inside it, ending above the window's bottom edge by the
-// margin it keeps at the top (10's parameters alone are over 400 pixels tall).
+// margin it keeps at the top (10's parameters alone are over 400 pixels tall; a `ui` step
+// unfolds its panel, folded at the start).
 TEST(Overlay, EndsAboveTheWindowsBottomEdge) {
     REQUIRE_XVFB();
-    const RunResult r = run_window("10_full_lighting",
-                                   {"--size", "640x300", "--script", "frames 3; ui-state; close"});
+    const RunResult r =
+        run_window("10_full_lighting", {"--size", "640x300", "--script",
+                                        "frames 1; ui shininess=32; frames 3; ui-state; close"});
     expect_clean_exit(r);
     const std::optional<PanelRect> rect = panel_rect(r.out);
     ASSERT_TRUE(rect) << r.out;

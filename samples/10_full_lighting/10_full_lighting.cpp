@@ -21,7 +21,10 @@
 
 class FullLighting : public lit::Sample {
 public:
-    FullLighting() { camera = together::camera(); }
+    FullLighting() {
+        camera = together::camera();
+        fold_panel = true; // unfolded, its fifteen rows cover the sphere's left half
+    }
 
     void declare(lit::Params& params) override {
         lit::declare_light_and_material(params, light_, material_, {});
