@@ -1175,10 +1175,10 @@ void run_headless(const Options& o, const SampleInfo& info, SampleFactory make) 
     const bool sampled = render_frames(ctx, loop, offscreen, frames, kept, [&](uint64_t i) {
         if (!o.stats)
             return;
-        bool sample = false;
+        bool due = false;
         for (; hundredth < 100 && i == frames * hundredth / 100; ++hundredth)
-            sample = true;
-        if (!sample)
+            due = true;
+        if (!due)
             return;
         check(vkDeviceWaitIdle(ctx.device()), "vkDeviceWaitIdle");
         for (; tenth < 10 && i == frames * tenth / 10; ++tenth)

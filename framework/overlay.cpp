@@ -95,6 +95,10 @@ KeyQueue g_keys([](const KeyEvent& e) {
         g_seen.push_back(e);
 });
 
+ImGuiSliderFlags slider_flags(const Param& p) {
+    return ImGuiSliderFlags_AlwaysClamp | (p.logarithmic() ? ImGuiSliderFlags_Logarithmic : 0);
+}
+
 } // namespace
 
 Overlay::Overlay(const Context& ctx, GLFWwindow* window, VkFormat format, Params& params,
@@ -312,14 +316,6 @@ void Overlay::panel(float frame_ms, Requests& requests) {
     }
     ImGui::End();
 }
-
-namespace {
-
-ImGuiSliderFlags slider_flags(const Param& p) {
-    return ImGuiSliderFlags_AlwaysClamp | (p.logarithmic() ? ImGuiSliderFlags_Logarithmic : 0);
-}
-
-} // namespace
 
 void Overlay::widget(const Param& p) {
     const std::string shown = Params::format(p);

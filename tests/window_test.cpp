@@ -784,9 +784,10 @@ TEST(Overlay, AWideRangeIsLogarithmicAndAPositionIsDragged) {
         run_window("09_specular", {"--size", "480x360"}, {}, "play:click 35,84;click 39,159");
     expect_clean_exit(r);
     EXPECT_EQ(r.out.find("light_position="), std::string::npos) << r.out;
-    const size_t at = r.out.find("\nshininess=");
+    const std::string said = "\nshininess=";
+    const size_t at = r.out.find(said);
     ASSERT_NE(at, std::string::npos) << r.out;
-    const float shininess = std::stof(r.out.substr(at + 11)); // after "\nshininess="
+    const float shininess = std::stof(r.out.substr(at + said.size()));
     EXPECT_GT(shininess, 1.0f) << r.out;
     EXPECT_LT(shininess, 4.0f) << r.out;
 }

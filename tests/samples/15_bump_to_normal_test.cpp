@@ -83,10 +83,6 @@ fs::path write_height_map(const std::string& name, int w, int h,
     return path;
 }
 
-bool same(img::Rgba a, img::Rgba b) {
-    return a.r == b.r && a.g == b.g && a.b == b.b;
-}
-
 // Panel i shows its 256x256 texture on a 256x256 viewport: texel (x, y) at pixel (x, y + top),
 // in every colour channel, row 0 at the top. In a frame taller than that, the maps are centred
 // unstretched, the background above and below them.
@@ -109,7 +105,7 @@ void expect_maps_at(const img::Image& frame, int top) {
     size_t not_background = 0;
     for (int y = 0; y < frame.height; ++y)
         for (int x = 0; x < frame.width; ++x)
-            if ((y < top || y >= top + 256) && !same(frame.at(x, y), frame.at(0, 0)))
+            if ((y < top || y >= top + 256) && frame.at(x, y) != frame.at(0, 0))
                 ++not_background;
     EXPECT_EQ(not_background, 0u) << "pixels drawn outside the maps";
 }
@@ -150,7 +146,8 @@ TEST(BumpToNormal, ThePanelsShowTheHeightAndTheNormalMap) {
     const img::Image tall = render(LIT_SAMPLE_ID, "panels-tall", {}, "512x400");
     ASSERT_FALSE(tall.empty());
     expect_maps_at(tall, 72);
-    EXPECT_FALSE(same(tall.at(0, 0), tall.at(0, 72))) << "the background is the map's colour";
+    EXPECT_NE(tall.at(0, 0), tall.at(0, 72))
+        << "the background is the map's colour, " << img::to_string(tall.at(0, 0));
 }
 
 // Two flat images have no camera to orbit, pan, zoom or reset: --help, which the window prints
