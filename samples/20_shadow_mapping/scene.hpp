@@ -55,7 +55,10 @@ inline lit::Material material() {
 
 // The light's view and projection: from the light towards the floor's centre, wide enough to
 // hold the sphere around the whole floor, near and far planes hugging it (the closer they are,
-// the more of the depth range the scene gets).
+// the more of the depth range the scene gets). A light inside that sphere has the scene all
+// round it, and what lies nearer than its near plane is missing from the map: the plane comes to
+// a hundredth of a unit, which a 32-bit float depth resolves (at 0.1, a light just above the
+// floor's centre lost the part of the cube level with it, and the far end of its shadow was lit).
 inline glm::mat4 light_view_proj(glm::vec3 light) {
     const float radius = kFloorHalf * std::sqrt(2.0f) + 0.5f;
     const float d = glm::length(light);
@@ -66,7 +69,7 @@ inline glm::mat4 light_view_proj(glm::vec3 light) {
         std::abs(glm::normalize(light - at).y) > 0.99f ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
     const glm::mat4 view = glm::lookAt(light, at, up);
     const glm::mat4 proj =
-        glm::perspective(2.0f * half_angle, 1.0f, std::max(d - radius, 0.1f), d + radius);
+        glm::perspective(2.0f * half_angle, 1.0f, std::max(d - radius, 0.01f), d + radius);
     return proj * view;
 }
 

@@ -55,15 +55,27 @@ std::vector<Occluder> occluders(const std::vector<shadows::Object>& objects) {
     return out;
 }
 
+// Where P lies in the light's view, the shadow map's frustum: the larger of |x| and |y| in its
+// normalized device coordinates (up to 1 inside), or infinity behind the light or past its far
+// plane.
+float in_light_view(glm::vec3 light, glm::vec3 P) {
+    const glm::vec4 clip = shadows::light_view_proj(light) * glm::vec4(P, 1.0f);
+    if (clip.w <= 0.0f || clip.z > clip.w)
+        return INFINITY;
+    return std::max(std::abs(clip.x), std::abs(clip.y)) / clip.w;
+}
+
 // Blocked when the surface itself faces away from the light (its own shadow, which the depth
 // pass records too: its other side is nearer the light), or when the segment from the point to
-// the light crosses any object.
+// the light crosses any object inside the light's frustum.
 bool occluded(const std::vector<Occluder>& scene, const oracle::Pixel& p, glm::vec3 light) {
     const auto& v = scene[size_t(p.object)].triangles[size_t(p.triangle)];
     const glm::vec3 face = glm::normalize(glm::cross(v[1] - v[0], v[2] - v[0]));
     const glm::vec3 P = p.surface.position;
     if (glm::dot(face, light - P) <= 0.0f)
         return true;
+    if (in_light_view(light, P) > 1.0f)
+        return false; // the map holds nothing there, so nothing casts a shadow on it
     const Ray ray{P + face * 1e-3f, glm::normalize(light - P)};
     const float d = glm::distance(light, ray.origin);
     for (const Occluder& o : scene) {
@@ -126,6 +138,11 @@ Shadowed classify(const img::Image& frame, const PointLight& l, const Material& 
 // shows more than 2/255 away from the expected colour.
 struct Count {
     size_t pixels = 0, wrong = 0;
+    void add(img::Rgba want, img::Rgba got) {
+        ++pixels;
+        wrong += std::abs(want.r - got.r) > 2 || std::abs(want.g - got.g) > 2 ||
+                 std::abs(want.b - got.b) > 2;
+    }
 };
 Count count(const img::Image& frame, const Shadowed& s, State state, int object = -1) {
     Count c;
@@ -135,21 +152,27 @@ Count count(const img::Image& frame, const Shadowed& s, State state, int object 
             if (!s.compared[i] || s.state[i] != state ||
                 (object >= 0 && s.expected.at(x, y).object != object))
                 continue;
-            ++c.pixels;
-            const img::Rgba want = to_rgba8(s.expected.at(x, y).color), got = frame.at(x, y);
-            if (std::abs(want.r - got.r) > 2 || std::abs(want.g - got.g) > 2 ||
-                std::abs(want.b - got.b) > 2)
-                ++c.wrong;
+            c.add(to_rgba8(s.expected.at(x, y).color), frame.at(x, y));
         }
     return c;
 }
 
+// A frame and the oracle's view of it.
+struct Checked {
+    img::Image frame;
+    Shadowed shadowed;
+};
+
 // At least `min_lit` lit pixels compared, and 300 occluded ones.
-void check(const std::string& tag, const std::vector<std::string>& args, const PointLight& l,
-           size_t min_lit = 5000) {
-    const img::Image frame = render(LIT_SAMPLE_ID, tag, args, kSize);
-    ASSERT_FALSE(frame.empty());
-    const Shadowed s = classify(frame, l, shadows::material());
+Checked check(const std::string& tag, const std::vector<std::string>& args, const PointLight& l,
+              size_t min_lit = 5000) {
+    Checked c{render(LIT_SAMPLE_ID, tag, args, kSize), {}};
+    if (c.frame.empty()) {
+        ADD_FAILURE() << tag << ": no frame";
+        return c;
+    }
+    const img::Image& frame = c.frame;
+    const Shadowed& s = c.shadowed = classify(frame, l, shadows::material());
     // A shadow's edge in the map's texels can land a pixel or two past the band left out around
     // the ray-cast edge, lit where the oracle has shadow: any error on those few, which the
     // counts below bound.
@@ -163,6 +186,7 @@ void check(const std::string& tag, const std::vector<std::string>& args, const P
     EXPECT_GT(lit.pixels, min_lit) << tag << ": and lit surfaces";
     EXPECT_LE(occluded.wrong, occluded.pixels / 200) << tag << ": occluded pixels are lit";
     EXPECT_LE(lit.wrong, lit.pixels / 200) << tag << ": lit pixels are shadowed";
+    return c;
 }
 
 std::vector<std::string> bias(int pcf, float constant, float slope) {
@@ -209,6 +233,33 @@ TEST(ShadowMapping, WhatTheLightsFrustumLeavesOutIsLit) {
     PointLight light = shadows::light();
     light.position = {2.0f, 1.0f, 0.0f};
     check("low", set("light_position", light.position) + set("shadow_map_size", 2048.0f), light);
+}
+
+// A light just above the floor's centre, whose frustum (80 degrees either side of straight down)
+// ends on the floor: shadows reach the frustum's edge and stop there, the floor beyond is lit.
+// Near its rim a ray from the light runs almost level, and the cube's part it crosses lies within
+// a few hundredths of the light's height: the frustum's near plane must be closer still, or that
+// part is missing from the map and light falls into the far end of the cube's shadow.
+TEST(ShadowMapping, ShadowsReachTheEdgeOfTheLightsFrustum) {
+    PointLight light = shadows::light();
+    light.position = {0.0f, 0.5f, 0.0f};
+    const Checked c = check("frustum-edge", set("light_position", light.position), light);
+    ASSERT_FALSE(c.frame.empty());
+    // The occluded pixels in the frustum's outer tenth.
+    Count rim;
+    for (int y = 0; y < c.frame.height; ++y)
+        for (int x = 0; x < c.frame.width; ++x) {
+            const oracle::Pixel& p = c.shadowed.expected.at(x, y);
+            const size_t i = size_t(y * c.frame.width + x);
+            const float ndc = in_light_view(light.position, p.surface.position);
+            if (c.shadowed.compared[i] && c.shadowed.state[i] == Occluded && ndc > 0.9f &&
+                ndc <= 1.0f)
+                rim.add(to_rgba8(p.color), c.frame.at(x, y));
+        }
+    std::printf("[frustum] %zu of %zu occluded pixels in the frustum's outer tenth lit\n",
+                rim.wrong, rim.pixels);
+    EXPECT_GT(rim.pixels, 50u) << "the shadows should reach the frustum's edge";
+    EXPECT_EQ(rim.wrong, 0u);
 }
 
 // A light at the floor's centre, where the light's view has no direction to look in: the floor
