@@ -44,7 +44,8 @@ Pipeline Renderer::pipeline(const PipelineDesc& desc) const {
 
 VkRect2D Frame::column(uint32_t i, uint32_t n) const {
     const uint32_t x0 = extent.width * i / n, x1 = extent.width * (i + 1) / n;
-    return {{int32_t(x0), 0}, {x1 - x0, extent.height}};
+    view = {x1 - x0, extent.height};
+    return {{int32_t(x0), 0}, view};
 }
 
 void Frame::viewport(VkRect2D area) const {
@@ -592,6 +593,7 @@ public:
         frame.viewport({{0, 0}, target.extent});
         sample_.draw(frame);
         vkCmdEndRendering(cmd);
+        view_ = frame.view;
         // Leaves the image as the main pass did: COLOR_ATTACHMENT_OPTIMAL, written at
         // COLOR_ATTACHMENT_OUTPUT, which is what the barriers below start from.
         if (overlay)
@@ -661,6 +663,8 @@ public:
     }
 
     uint64_t frames() const { return number_; }
+    // The last frame's view through the camera (Frame::view); none before the first.
+    VkExtent2D view() const { return view_; }
     void set_time(std::optional<float> fixed_time) { fixed_time_ = fixed_time; }
 
 private:
@@ -672,6 +676,7 @@ private:
     FrameSlot slots_[kFramesInFlight];
     gpu::Scene scene_{};
     uint64_t number_ = 0;
+    VkExtent2D view_{};
     std::chrono::steady_clock::time_point start_;
 };
 
@@ -1218,6 +1223,7 @@ struct WindowInput {
     double last_x = 0, last_y = 0;
     bool rotating = false, panning = false;
     int drag_button = -1;
+    VkExtent2D view{}; // the latest frame's view through the camera (none yet: the window)
 
     // Left drag orbits; right drag, or shift + left drag, pans.
     void button(int which, bool down, int mods, double x, double y) {
@@ -1252,12 +1258,19 @@ struct WindowInput {
             camera.orbit(-dx * 0.01f, dy * 0.01f);
         } else if (panning) {
             // The point at the target's depth follows the pointer: the view there is
-            // 2 tan(fov / 2) distances high, spread over the window's height in pixels.
+            // 2 tan(fov / 2) distances high, spread over its height on the screen (the window's
+            // size is in screen coordinates, as the pointer's are; a view's in pixels). A
+            // column of side-by-side views is narrower than the window: its fov is its own.
             int width = 0, height = 0;
             glfwGetWindowSize(window.handle(), &width, &height);
-            height = std::max(height, 1);
-            const float fov = camera.vertical_fov(float(width) / float(height));
-            const float per_pixel = 2.0f * std::tan(fov / 2) / float(height);
+            const VkExtent2D pixels = window.framebuffer_size();
+            const VkExtent2D shown = view.width && view.height ? view : pixels;
+            if (width <= 0 || height <= 0 || shown.width == 0 || shown.height == 0)
+                return;
+            const float fov = camera.vertical_fov(float(shown.width) / float(shown.height));
+            const float on_screen = float(height) * float(shown.height) /
+                                    float(std::max(pixels.height, 1u));
+            const float per_pixel = 2.0f * std::tan(fov / 2) / on_screen;
             camera.pan(-dx * per_pixel, dy * per_pixel);
         }
     }
@@ -1657,6 +1670,7 @@ void show_window(const Options& o, const SampleInfo& info, SampleFactory make, W
                             swapchain.extent()};
         loop.record(slot, target, copy ? &capture.buffer : nullptr, true,
                     [&](VkCommandBuffer cmd) { overlay.record(cmd, image); });
+        input.view = loop.view();
         loop.submit(slot, slot.acquired, swapchain.render_done(image));
 
         VkSemaphore wait = swapchain.render_done(image);

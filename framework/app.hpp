@@ -56,6 +56,9 @@ struct Frame {
     const OrbitCamera& camera;
     gpu::Scene& scene; // uploaded after draw() returns; eye and time are already filled in
     VkDescriptorSet scene_set;
+    // The size of one view through the camera: the target's, or a column's once column() has
+    // been asked for one. A window's pan scales the pointer's movement by it.
+    mutable VkExtent2D view = extent;
 
     float aspect() const { return float(extent.width) / float(extent.height); }
 

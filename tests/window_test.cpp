@@ -447,12 +447,13 @@ struct Silhouette {
     size_t pixels = 0;
 };
 
-// Where the object is: every pixel that differs from the top-left corner (the background).
-Silhouette silhouette(const img::Image& image) {
+// Where the object is: every pixel that differs from the top-left corner (the background), in
+// the columns from x0 up to x1 (-1: the image's width).
+Silhouette silhouette(const img::Image& image, int x0 = 0, int x1 = -1) {
     Silhouette s;
-    const img::Rgba background = image.at(0, 0);
+    const img::Rgba background = image.at(x0, 0);
     for (int y = 0; y < image.height; ++y)
-        for (int x = 0; x < image.width; ++x)
+        for (int x = x0; x < (x1 < 0 ? image.width : x1); ++x)
             if (image.at(x, y) != background) {
                 s.x += x;
                 s.y += y;
@@ -502,6 +503,32 @@ TEST(Camera, DragScrollAndResetMoveTheView) {
     EXPECT_LT(up.y - start.y, -15.0);
     EXPECT_NEAR(up.x - start.x, 0.0, 3.0);
     EXPECT_GT(double(up.pixels), 1.3 * double(start.pixels));
+}
+
+// In side-by-side views the pan follows the pointer in each: a view a quarter of the window
+// wide, taller than wide, has a field of view of its own. 04 at 320x120 has four views of 80x120;
+// the first one's sphere is dragged 10 pixels right and 10 up.
+TEST(Camera, APanFollowsThePointerInASideBySideView) {
+    REQUIRE_XVFB();
+    const std::string sample = "04_lighting_components", size = "320x120";
+    const fs::path dir = fresh_dir("camera-columns");
+    const RunResult r = run_window(sample,
+                                   {"--no-ui", "--size", size, "--script",
+                                    "frames 1; drag right 40,60 50,50; frames 1; key F12; close"},
+                                   dir);
+    expect_clean_exit(r);
+    const img::Image headless = render(sample, "camera-columns-reference", {}, size);
+    ASSERT_FALSE(headless.empty());
+    const fs::path shot = dir / (sample + "-1.png");
+    ASSERT_TRUE(fs::exists(shot)) << r.out;
+    const Silhouette start = silhouette(headless, 0, 80),
+                     panned = silhouette(img::load(shot), 0, 80);
+    ASSERT_GT(start.pixels, 1000u);
+    EXPECT_NEAR(panned.x - start.x, 10.0, 1.5);
+    EXPECT_NEAR(panned.y - start.y, -10.0, 1.5);
+    // Off the view's centre a sphere's perspective image is a little wider.
+    EXPECT_NEAR(double(panned.pixels), double(start.pixels), 0.03 * double(start.pixels))
+        << "the pan should neither cut nor zoom the sphere";
 }
 
 // Every present mode shows the same frame; fifo (vsync) is the default.
