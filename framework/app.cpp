@@ -1268,8 +1268,8 @@ struct WindowInput {
             if (width <= 0 || height <= 0 || shown.width == 0 || shown.height == 0)
                 return;
             const float fov = camera.vertical_fov(float(shown.width) / float(shown.height));
-            const float on_screen = float(height) * float(shown.height) /
-                                    float(std::max(pixels.height, 1u));
+            const float on_screen =
+                float(height) * float(shown.height) / float(std::max(pixels.height, 1u));
             const float per_pixel = 2.0f * std::tan(fov / 2) / on_screen;
             camera.pan(-dx * per_pixel, dy * per_pixel);
         }
