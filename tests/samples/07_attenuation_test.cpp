@@ -17,20 +17,25 @@ int brightness(img::Rgba c) {
     return c.r + c.g + c.b;
 }
 
-void check(const std::string& tag, const std::vector<std::string>& args, const PointLight& l,
-           const Material& m) {
-    const img::Image frame = render(LIT_SAMPLE_ID, tag, args);
-    ASSERT_FALSE(frame.empty());
+// The light's diffuse colour as it arrives at each floor point, at distance d: the factor
+// alone, no angle.
+oracle::Expected expect_arriving(const img::Image& frame, const oracle::Light& light,
+                                 const Material& m) {
     const MeshData floor = floor_light::floor();
-    const OrbitCamera camera = floor_light::camera();
-    const oracle::Light light = to_oracle(l);
-    // The light's diffuse colour as it arrives at distance d: the factor alone, no angle.
     const oracle::Shader arriving = [&](const oracle::Surface& s) {
         return oracle::attenuation(light, oracle::light_distance(light, s)) * light.diffuse *
                m.diffuse;
     };
-    const oracle::Expected expected =
-        oracle::expect(camera, full_frame(frame), frame.width, frame.height, {{&floor}}, arriving);
+    return oracle::expect(floor_light::camera(), full_frame(frame), frame.width, frame.height,
+                          {{&floor}}, arriving);
+}
+
+void check(const std::string& tag, const std::vector<std::string>& args, const PointLight& l,
+           const Material& m) {
+    const img::Image frame = render(LIT_SAMPLE_ID, tag, args);
+    ASSERT_FALSE(frame.empty());
+    const oracle::Light light = to_oracle(l);
+    const oracle::Expected expected = expect_arriving(frame, light, m);
     oracle::expect_agreement(frame, expected, tag, artifact_dir(LIT_SAMPLE_ID));
 
     // Probes: floor pixels bright enough that 8-bit rounding stays well under 1% of a ratio,
@@ -83,6 +88,17 @@ TEST(Attenuation, DefaultFrameAndHelp) {
         LIT_SAMPLE_ID,
         {"light_position", "light_diffuse", "material_diffuse", "kc", "kl", "kq", "attenuation"},
         {"A", "Left", "Right", "Up", "Down", "PageUp", "PageDown"});
+}
+
+// Switched off, the factor is 1: the floor is one colour, near the light and far from it.
+TEST(Attenuation, SwitchedOffTheFactorIsOne) {
+    const img::Image frame = render(LIT_SAMPLE_ID, "off", set("attenuation", false));
+    ASSERT_FALSE(frame.empty());
+    oracle::expect_agreement(
+        frame,
+        expect_arriving(frame, to_oracle(floor_light::light(), {.attenuation = false}),
+                        floor_light::material()),
+        "off", artifact_dir(LIT_SAMPLE_ID));
 }
 
 TEST(Attenuation, LinearOnlyWithTheLightElsewhere) {

@@ -16,12 +16,13 @@ namespace {
 const std::string kSize = "240x120"; // two 120x120 panels
 
 void check(const std::string& tag, const std::vector<std::string>& args, const PointLight& l,
-           const Material& m) {
+           const Material& m, const Terms& terms = {}) {
     const img::Image frame = render(LIT_SAMPLE_ID, tag, args, kSize);
     ASSERT_FALSE(frame.empty());
     const MeshData faceted = flat_smooth::faceted_sphere(), smooth = flat_smooth::smooth_sphere();
     const OrbitCamera camera = flat_smooth::camera();
-    const oracle::Shader shader = oracle::equation(to_oracle(l), to_oracle(m), {}, camera.eye());
+    const oracle::Shader shader =
+        oracle::equation(to_oracle(l, terms), to_oracle(m), to_oracle(terms), camera.eye());
     const auto panel = [&](uint32_t i) { return column(frame, i, flat_smooth::kPanels); };
 
     // Left: per polygon.
@@ -84,4 +85,23 @@ TEST(FlatSmoothLighting, BroadHighlightAndAttenuation) {
           set("kc", light.kc) + set("kl", light.kl) + set("kq", light.kq) +
               set("shininess", material.shininess) + set("material_diffuse", material.diffuse),
           light, material);
+}
+
+// Each switch, per polygon and per vertex alike; attenuation with a light that has some.
+TEST(FlatSmoothLighting, TermsSwitchedOff) {
+    for (const char* name : {"ambient_term", "diffuse_term", "specular_term"}) {
+        Terms terms;
+        const std::string term = name;
+        terms.ambient = term != "ambient_term";
+        terms.diffuse = term != "diffuse_term";
+        terms.specular = term != "specular_term";
+        check("no-" + term, set(term, false), lighting::light(), lighting::material(), terms);
+    }
+    PointLight light = lighting::light();
+    light.kl = 0.2f;
+    light.kq = 0.05f;
+    Terms unattenuated;
+    unattenuated.attenuation = false;
+    check("unattenuated", set("kl", light.kl) + set("kq", light.kq) + set("attenuation", false),
+          light, lighting::material(), unattenuated);
 }

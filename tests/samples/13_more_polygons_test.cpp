@@ -16,27 +16,38 @@ using namespace lit::test;
 
 namespace {
 
-oracle::Shader shader() {
-    return oracle::equation(to_oracle(lighting::light()), to_oracle(lighting::material()), {},
+oracle::Shader shader(const oracle::Terms& terms = {}) {
+    return oracle::equation(to_oracle(lighting::light()), to_oracle(lighting::material()), terms,
                             lighting::camera().eye());
 }
 
-} // namespace
-
-TEST(MorePolygons, DefaultPanelsAreGouraudOfTheirMeshesAndHelp) {
+// Each panel of the default tessellations is its mesh lit per vertex.
+void expect_panels(const std::string& tag, const std::vector<std::string>& args,
+                   const oracle::Terms& terms = {}) {
     const size_t n = more_polygons::kPanels.size();
-    const img::Image frame = render(LIT_SAMPLE_ID, "default", {}, std::to_string(80 * n) + "x80");
+    const img::Image frame = render(LIT_SAMPLE_ID, tag, args, std::to_string(80 * n) + "x80");
     ASSERT_FALSE(frame.empty());
     for (size_t i = 0; i < n; ++i) {
         const MeshData sphere = more_polygons::sphere(more_polygons::kPanels[i]);
         const oracle::Expected e = oracle::expect(
             lighting::camera(), column(frame, uint32_t(i), uint32_t(n)), frame.width, frame.height,
-            {{&sphere, glm::mat4(1), oracle::Shading::PerVertex}}, shader());
-        oracle::expect_agreement(frame, e, "panel-" + std::to_string(more_polygons::kPanels[i]),
+            {{&sphere, glm::mat4(1), oracle::Shading::PerVertex}}, shader(terms));
+        oracle::expect_agreement(frame, e,
+                                 tag + "-panel-" + std::to_string(more_polygons::kPanels[i]),
                                  artifact_dir(LIT_SAMPLE_ID), 2, 0.995, 300);
     }
+}
+
+} // namespace
+
+TEST(MorePolygons, DefaultPanelsAreGouraudOfTheirMeshesAndHelp) {
+    expect_panels("default", {});
     expect_parameters(LIT_SAMPLE_ID, {"segments", "light_position", "shininess", "specular_term"},
                       {"3", "Left", "Right", "Up", "Down", "PageUp", "PageDown"});
+}
+
+TEST(MorePolygons, SpecularTermSwitchedOff) {
+    expect_panels("no-specular", set("specular_term", false), {.specular = false});
 }
 
 TEST(MorePolygons, ErrorFallsAndHighlightConvergesAsTessellationRises) {

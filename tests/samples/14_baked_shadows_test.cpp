@@ -48,7 +48,8 @@ struct Case {
     glm::vec3 light;
 };
 
-Case check(const std::string& tag, const std::vector<std::string>& args, float degrees) {
+Case check(const std::string& tag, const std::vector<std::string>& args, float degrees,
+           const Terms& terms = {}) {
     Case c{render(LIT_SAMPLE_ID, tag, args), {}, baked_shadows::light_position(degrees, 0, 0)};
     EXPECT_FALSE(c.frame.empty());
     if (c.frame.empty())
@@ -57,10 +58,10 @@ Case check(const std::string& tag, const std::vector<std::string>& args, float d
     PointLight light = baked_shadows::light();
     light.position = c.light;
     const OrbitCamera camera = baked_shadows::camera();
-    c.lit = oracle::expect(
-        camera, full_frame(c.frame), c.frame.width, c.frame.height,
-        {{&floor}, {&sphere, baked_shadows::sphere_model()}},
-        oracle::equation(to_oracle(light), to_oracle(baked_shadows::material()), {}, camera.eye()));
+    c.lit = oracle::expect(camera, full_frame(c.frame), c.frame.width, c.frame.height,
+                           {{&floor}, {&sphere, baked_shadows::sphere_model()}},
+                           oracle::equation(to_oracle(light), to_oracle(baked_shadows::material()),
+                                            to_oracle(terms), camera.eye()));
 
     // The floor: texel x lighting.
     const oracle::CpuTexture texture(
@@ -122,6 +123,12 @@ TEST(BakedShadows, PaintedShadowIsRightAtItsLightAndHelp) {
     EXPECT_LE(d.wrong_for_painted, d.pixels / 200);
     expect_parameters(LIT_SAMPLE_ID, {"light_angle", "light_speed", "ambient_term", "diffuse_term"},
                       {"1", "2"});
+}
+
+// Floor and sphere alike, each term switched off.
+TEST(BakedShadows, TermsSwitchedOff) {
+    check("no-ambient", set("ambient_term", false), 0.0f, {.ambient = false});
+    check("no-diffuse", set("diffuse_term", false), 0.0f, {.diffuse = false});
 }
 
 TEST(BakedShadows, MovingTheLightMovesTheLightingButNotTheShadow) {

@@ -78,6 +78,7 @@ TEST(NormalMapping, FlatHeightMapIsPlainLighting) {
     // The map written out is (0.5, 0.5, 1) in 8 bits: straight out of the surface.
     for (size_t i = 0; i < r.normals.rgba.size(); i += 4) {
         ASSERT_NEAR(r.normals.rgba[i], 127.5, 0.5);
+        ASSERT_NEAR(r.normals.rgba[i + 1], 127.5, 0.5);
         ASSERT_EQ(r.normals.rgba[i + 2], 255);
     }
     // The whole frame, highlight included, is the frame lit with the geometric normal, within
@@ -120,6 +121,21 @@ TEST(NormalMapping, BundledMapAgreesWithTheOracle) {
     // disagree on many pixels.
     const oracle::Expected plain_left = expect_panel(r.frame, 0, colour_only());
     EXPECT_GT(pixels_differing(r.frame, plain_left.image(glm::vec3(0.0f)), plain_left, 8), 2000u);
+}
+
+// Each term switched off, in the mapped panel and the geometric one.
+TEST(NormalMapping, TermsSwitchedOff) {
+    for (const char* name : {"ambient_term", "diffuse_term", "specular_term"}) {
+        const std::string term = name;
+        const oracle::Terms terms{term != "ambient_term", term != "diffuse_term",
+                                  term != "specular_term"};
+        const Render r = render_with("no-" + term, set(term, false));
+        ASSERT_FALSE(r.frame.empty());
+        oracle::expect_agreement(r.frame, expect_panel(r.frame, 0, with_normals(false), terms),
+                                 "no-" + term + "-mapped", artifact_dir(LIT_SAMPLE_ID));
+        oracle::expect_agreement(r.frame, expect_panel(r.frame, 1, colour_only(), terms),
+                                 "no-" + term + "-geometric", artifact_dir(LIT_SAMPLE_ID));
+    }
 }
 
 // A low shininess widens the highlight past where the mapped normals turn from the light, where

@@ -91,7 +91,7 @@ TEST(SpecularMap, MaskedTexelsCarryNoSpecularEnergy) {
     EXPECT_GT(one, 2000u);
 }
 
-TEST(SpecularMap, FullFrameAndMapOff) {
+TEST(SpecularMap, FullFrameMapOffAndSpecularTermOff) {
     const Render on = render_with("default", {});
     ASSERT_FALSE(on.frame.empty());
     oracle::expect_agreement(on.frame, expect_frame(on, true, {}), "default",
@@ -100,6 +100,10 @@ TEST(SpecularMap, FullFrameAndMapOff) {
     ASSERT_FALSE(off.frame.empty());
     oracle::expect_agreement(off.frame, expect_frame(off, false, {}), "map-off",
                              artifact_dir(LIT_SAMPLE_ID));
+    const Render dull = render_with("no-specular", set("specular_term", false));
+    ASSERT_FALSE(dull.frame.empty());
+    oracle::expect_agreement(dull.frame, expect_frame(dull, true, {.specular = false}),
+                             "no-specular", artifact_dir(LIT_SAMPLE_ID));
 }
 
 TEST(SpecularMap, Help) {

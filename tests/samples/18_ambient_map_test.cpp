@@ -59,13 +59,8 @@ TEST(AmbientMap, ColouredLightAndMapOff) {
                              artifact_dir(LIT_SAMPLE_ID), 1);
 }
 
+// The whole equation with all four maps, and with the ambient term off.
 TEST(AmbientMap, FullFrameWithAllMaps) {
-    const fs::path out = artifact_dir(LIT_SAMPLE_ID) / "default-normals.png";
-    fs::remove(out);
-    const img::Image frame =
-        render(LIT_SAMPLE_ID, "default", {"--output-normal-map", out.string()}, "320x240");
-    ASSERT_FALSE(frame.empty());
-    ASSERT_TRUE(fs::exists(out));
     auto m = std::make_shared<Maps>();
     m->color = color_map();
     m->normal = computed_normal_map(read_asset(maps::kHeightMap));
@@ -73,12 +68,24 @@ TEST(AmbientMap, FullFrameWithAllMaps) {
     m->ambient = data_map(maps::kAmbientMap);
     static const MeshData plane = maps::plane();
     const OrbitCamera camera = maps::camera();
-    oracle::expect_agreement(
-        frame,
-        oracle::expect(camera, full_frame(frame), frame.width, frame.height, {{&plane}},
-                       equation_with_maps(to_oracle(maps::light()), to_oracle(maps::material()), {},
-                                          camera.eye(), m)),
-        "default", artifact_dir(LIT_SAMPLE_ID));
+    for (const bool ambient : {true, false}) {
+        const std::string tag = ambient ? "default" : "no-ambient";
+        const fs::path out = artifact_dir(LIT_SAMPLE_ID) / (tag + "-normals.png");
+        fs::remove(out);
+        const img::Image frame =
+            render(LIT_SAMPLE_ID, tag,
+                   set("ambient_term", ambient) +
+                       std::vector<std::string>{"--output-normal-map", out.string()},
+                   "320x240");
+        ASSERT_FALSE(frame.empty());
+        ASSERT_TRUE(fs::exists(out));
+        oracle::expect_agreement(
+            frame,
+            oracle::expect(camera, full_frame(frame), frame.width, frame.height, {{&plane}},
+                           equation_with_maps(to_oracle(maps::light()), to_oracle(maps::material()),
+                                              {.ambient = ambient}, camera.eye(), m)),
+            tag, artifact_dir(LIT_SAMPLE_ID));
+    }
 }
 
 TEST(AmbientMap, Help) {
