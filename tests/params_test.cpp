@@ -130,6 +130,51 @@ TEST(Params, LightKeysStayInTheParametersRange) {
     params.set("light_position=" + Params::format(*params.find("light_position")));
 }
 
+// Each light key moves the light along the axis its help names ("along -z", "up (+y)"), by one
+// step, and along no other.
+TEST(Params, LightKeysMoveAlongTheAxisTheySay) {
+    glm::vec3 position{0.0f};
+    Params params;
+    bind_light_keys(params, position, 0.25f);
+    ASSERT_EQ(params.key_bindings().size(), 6u);
+    for (const KeyBinding& k : params.key_bindings()) {
+        const size_t axis_at = k.help.find_last_of("xyz");
+        ASSERT_NE(axis_at, std::string::npos) << k.help;
+        ASSERT_GT(axis_at, 0u);
+        const char sign = k.help[axis_at - 1];
+        ASSERT_TRUE(sign == '+' || sign == '-') << k.help;
+        glm::vec3 want{0.0f};
+        want[int(k.help[axis_at] - 'x')] = sign == '+' ? 0.25f : -0.25f;
+        position = glm::vec3(0.0f);
+        k.action();
+        EXPECT_EQ(position, want) << k.label << ": " << k.help;
+    }
+}
+
+// A switch takes every spelling its error message offers, and no other.
+TEST(Params, SwitchesTakeTheSpellingsTheirErrorOffers) {
+    bool on = false;
+    Params params;
+    params.add("flag", on, "");
+    std::string offered;
+    try {
+        params.set("flag=maybe");
+        FAIL() << "maybe was taken";
+    } catch (const UsageError& e) {
+        offered = e.what();
+    }
+    // "expected on/off, true/false or 1/0": each pair is a value that sets it, then one that
+    // clears it.
+    const std::string pairs[] = {"on/off", "true/false", "1/0"};
+    for (const std::string& pair : pairs) {
+        ASSERT_NE(offered.find(pair), std::string::npos) << offered;
+        params.set("flag=" + pair.substr(0, pair.find('/')));
+        EXPECT_TRUE(on) << pair;
+        params.set("flag=" + pair.substr(pair.find('/') + 1));
+        EXPECT_FALSE(on) << pair;
+    }
+}
+
 // However the camera is panned, orbited and zoomed, the eye stays min_distance or more from the
 // target, outside the object: panning moves the point looked at, and an orbit or a zoom around
 // that point would otherwise pass through the object. Each trial pans by up to 1.6 units
@@ -167,6 +212,29 @@ TEST(Camera, OrbitingStopsAtTheLowestPitch) {
     OrbitCamera free{.distance = 6.0f}; // no floor: below the horizontal too
     free.orbit(0.0f, -10.0f);
     EXPECT_FLOAT_EQ(free.pitch, -1.55f);
+}
+
+// Panned past the target, the eye that would stand inside the keep-out sphere stands where its
+// ray meets the sphere on the nearer side. Looking along -z at (0, 0, -3): the ray from there
+// towards +z meets the sphere of radius 1.5 around the origin at 1.5 and 4.5 along it, so an eye
+// asked for at 2 stands at 1.5, at z = -1.5, and one at 4 at 4.5, z = 1.5.
+TEST(Camera, AnEyeInsideTheObjectStandsOnItsNearerSide) {
+    OrbitCamera camera{.panned = {0.0f, 0.0f, -3.0f}, .distance = 2.0f, .min_distance = 1.5f};
+    EXPECT_NEAR(glm::distance(camera.eye(), glm::vec3(0.0f, 0.0f, -1.5f)), 0.0f, 1e-5f);
+    camera.distance = 4.0f;
+    EXPECT_NEAR(glm::distance(camera.eye(), glm::vec3(0.0f, 0.0f, 1.5f)), 0.0f, 1e-5f);
+    camera.distance = 6.0f; // past the sphere: as asked
+    EXPECT_NEAR(glm::distance(camera.eye(), glm::vec3(0.0f, 0.0f, 3.0f)), 0.0f, 1e-5f);
+}
+
+// Zoomed all the way in the eye is min_distance from the target; from there, zooming out by 2
+// doubles it.
+TEST(Camera, ZoomingStopsAtTheSmallestDistance) {
+    OrbitCamera camera{.distance = 4.0f, .min_distance = 1.5f};
+    camera.zoom(0.01f);
+    EXPECT_FLOAT_EQ(glm::length(camera.eye()), 1.5f);
+    camera.zoom(2.0f);
+    EXPECT_FLOAT_EQ(glm::length(camera.eye()), 3.0f);
 }
 
 // Kept out of the object, the eye comes back: an orbit that swings it past the object and back,

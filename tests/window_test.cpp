@@ -873,19 +873,30 @@ TEST(Overlay, ATypedColourOutOfRangeIsClamped) {
 }
 
 // A key that steps a parameter and wraps around covers the parameter's whole range: 19's T
-// goes from 15 to 16, then back to 1 (each press prints the value it set).
-TEST(Keys, ToonBandsStepThroughTheWholeRange) {
+// goes from 15 to 16, then back to 1, and 20's P from 3 to 4, then back to 0 (each press prints
+// the value it set).
+TEST(Keys, SteppingKeysGoThroughTheWholeRange) {
     REQUIRE_XVFB();
-    const RunResult r =
-        run_window("19_programmable_lighting", {"--no-ui", "--set", "bands=15", "--script",
-                                                "frames 1; key T; frames 1; key T; close"});
-    expect_clean_exit(r);
-    std::vector<std::string> bands;
-    std::istringstream lines(r.out);
-    for (std::string line; std::getline(lines, line);)
-        if (line.rfind("bands=", 0) == 0)
-            bands.push_back(line);
-    EXPECT_EQ(bands, (std::vector<std::string>{"bands=16", "bands=1"})) << r.out;
+    struct Case {
+        std::string sample, key, start;
+        std::vector<std::string> said;
+    };
+    const Case cases[] = {
+        {"19_programmable_lighting", "T", "bands=15", {"bands=16", "bands=1"}},
+        {"20_shadow_mapping", "P", "pcf_radius=3", {"pcf_radius=4", "pcf_radius=0"}}};
+    for (const Case& c : cases) {
+        const RunResult r = run_window(
+            c.sample, {"--no-ui", "--set", c.start, "--script",
+                       "frames 1; key " + c.key + "; frames 1; key " + c.key + "; close"});
+        expect_clean_exit(r);
+        const std::string name = c.start.substr(0, c.start.find('=') + 1);
+        std::vector<std::string> said;
+        std::istringstream lines(r.out);
+        for (std::string line; std::getline(lines, line);)
+            if (line.rfind(name, 0) == 0)
+                said.push_back(line);
+        EXPECT_EQ(said, c.said) << r.out;
+    }
 }
 
 // Zoomed in as far as the wheel goes, the eye stays outside the object, which then fills the
