@@ -60,6 +60,16 @@ std::shared_ptr<Maps> with_normals(bool green_down) {
     return m;
 }
 
+// The normal map the sample wrote out is 15's of `heights`, every texel within 1/255.
+void expect_written_map(const Render& r, const ImageData& heights) {
+    ASSERT_EQ(r.normals.width, heights.width);
+    ASSERT_EQ(r.normals.height, heights.height);
+    img::Image written = img::Image::filled(int(heights.width), int(heights.height), {});
+    std::memcpy(written.pixels.data(), r.normals.rgba.data(), r.normals.rgba.size());
+    const img::DiffReport d = img::diff(written, normal_map_reference(heights, maps::kStrength), 1);
+    EXPECT_EQ(d.over_tolerance, 0u) << d.describe();
+}
+
 // Pixels of the panels' interiors where the two frames differ by more than `by`.
 size_t pixels_differing(const img::Image& a, const img::Image& b, const oracle::Expected& where,
                         int by) {
@@ -104,13 +114,7 @@ TEST(NormalMapping, BundledMapAgreesWithTheOracle) {
     const Render r = render_with("default", {});
     ASSERT_FALSE(r.frame.empty());
     ASSERT_EQ(r.normals.width, 256u);
-    // The texels lit with are 15's normal map of the bundled height map.
-    const img::Image reference =
-        normal_map_reference(read_asset(maps::kHeightMap), maps::kStrength);
-    img::Image written = img::Image::filled(256, 256, {});
-    std::memcpy(written.pixels.data(), r.normals.rgba.data(), r.normals.rgba.size());
-    const img::DiffReport d = img::diff(written, reference, 1);
-    EXPECT_EQ(d.over_tolerance, 0u) << d.describe();
+    expect_written_map(r, read_asset(maps::kHeightMap)); // the texels lit with
 
     const oracle::Expected mapped = expect_panel(r.frame, 0, with_normals(false));
     oracle::expect_agreement(r.frame, mapped, "default-mapped", artifact_dir(LIT_SAMPLE_ID));
@@ -121,6 +125,22 @@ TEST(NormalMapping, BundledMapAgreesWithTheOracle) {
     // disagree on many pixels.
     const oracle::Expected plain_left = expect_panel(r.frame, 0, colour_only());
     EXPECT_GT(pixels_differing(r.frame, plain_left.image(glm::vec3(0.0f)), plain_left, 8), 2000u);
+}
+
+// A height map whose sides are no multiple of the compute shader's workgroup (8 x 8): the
+// dispatch covers the last row and column too. A diagonal ramp, so every texel slopes.
+TEST(NormalMapping, AnOddSizedHeightMapIsComputedToItsEdges) {
+    const fs::path ramp = artifact_dir(LIT_SAMPLE_ID) / "height-ramp.png";
+    img::Image heights = img::Image::filled(37, 23, {});
+    for (int y = 0; y < heights.height; ++y)
+        for (int x = 0; x < heights.width; ++x) {
+            const uint8_t v = uint8_t(5 * x + 3 * y);
+            heights.at(x, y) = {v, v, v, 255};
+        }
+    img::save(heights, ramp);
+    const Render r = render_with("ramp", {"--height-map", ramp.string()});
+    ASSERT_FALSE(r.frame.empty());
+    expect_written_map(r, read_image(ramp));
 }
 
 // Each term switched off, in the mapped panel and the geometric one.
