@@ -1,4 +1,5 @@
-// The ray caster the pixel checks rely on, tested against geometry worked out by hand.
+// The ray caster the pixel checks rely on, and the meshes it intersects, tested against geometry
+// worked out by hand and against what the meshes say of themselves.
 #include "raycast.hpp"
 
 #include <gtest/gtest.h>
@@ -122,4 +123,59 @@ TEST(Raycast, ColumnsSplitLikeTheFramework) {
     EXPECT_EQ(b.width, 33);
     EXPECT_EQ(c.x, 66);
     EXPECT_EQ(c.width, 34);
+}
+
+// The generators' meshes, which the GPU draws and the ray caster intersects alike (so a mistake
+// in one would be in both, and no frame comparison would see it), checked against what they say
+// of themselves: counter-clockwise from the side their normals face, a flat face's normal its
+// plane's, each tangent along increasing u with the bitangent towards decreasing v, and the
+// surface area of the shape.
+TEST(Meshes, GeneratorsAreWoundNormalledAndMappedAsTheySay) {
+    constexpr float kPi = 3.14159265f;
+    struct Shape {
+        const char* name;
+        MeshData mesh;
+        bool flat;
+        float area, area_tolerance; // a tessellated curve is a little smaller than the shape
+    };
+    const Shape shapes[] = {
+        {"cube", make_cube(0.6f), true, 6 * 1.2f * 1.2f, 1e-4f},
+        {"plane", make_plane(3.0f), true, 36.0f, 1e-4f},
+        {"plane of cells", make_plane(4.0f, 8), true, 64.0f, 1e-4f},
+        {"sphere", make_sphere(1.0f, 32, 16), false, 4 * kPi, 0.02f},
+        {"torus", make_torus(0.7f, 0.3f, 48, 24), false, 4 * kPi * kPi * 0.7f * 0.3f, 0.01f}};
+    for (const Shape& s : shapes) {
+        float area = 0;
+        for (size_t t = 0; t + 2 < s.mesh.indices.size(); t += 3) {
+            const Vertex* v[3] = {&s.mesh.vertices[s.mesh.indices[t]],
+                                  &s.mesh.vertices[s.mesh.indices[t + 1]],
+                                  &s.mesh.vertices[s.mesh.indices[t + 2]]};
+            const glm::vec3 e1 = v[1]->position - v[0]->position,
+                            e2 = v[2]->position - v[0]->position;
+            const glm::vec3 face = glm::cross(e1, e2);
+            area += glm::length(face) / 2;
+            if (glm::length(face) < 1e-6f)
+                continue; // a pole's sliver
+            // dP/du and dP/dv from the triangle's edges and their UV deltas.
+            const glm::vec2 d1 = v[1]->uv - v[0]->uv, d2 = v[2]->uv - v[0]->uv;
+            const float det = d1.x * d2.y - d2.x * d1.y;
+            const glm::vec3 dp_du = (e1 * d2.y - e2 * d1.y) / det,
+                            dp_dv = (e2 * d1.x - e1 * d2.x) / det;
+            for (const Vertex* p : v) {
+                ASSERT_GT(glm::dot(face, p->normal), 0.0f) << s.name << " triangle " << t / 3;
+                if (s.flat) {
+                    ASSERT_LT(glm::distance(glm::normalize(face), p->normal), 1e-5f)
+                        << s.name << " triangle " << t / 3;
+                }
+                if (std::abs(det) < 1e-9f)
+                    continue;
+                const glm::vec3 tangent(p->tangent);
+                const glm::vec3 bitangent = glm::cross(p->normal, tangent) * p->tangent.w;
+                ASSERT_GT(glm::dot(tangent, dp_du), 0.0f) << s.name << " triangle " << t / 3;
+                ASSERT_LT(glm::dot(bitangent, dp_dv), 0.0f) << s.name << " triangle " << t / 3;
+            }
+        }
+        EXPECT_NEAR(area, s.area, s.area * s.area_tolerance) << s.name;
+        EXPECT_LE(area, s.area * (1 + 1e-4f)) << s.name;
+    }
 }
