@@ -61,15 +61,35 @@ std::string base64(const std::string& in) {
     return out;
 }
 
-// One triangle's positions (and, optionally, UVs) as a .gltf with an embedded buffer; `extra`
-// is spliced into the root object (materials, images).
+// The bytes of `values` as a buffer holds them (little-endian, as is this machine).
+template <typename T>
+std::string bytes_of(std::initializer_list<T> values) {
+    return {reinterpret_cast<const char*>(std::data(values)), values.size() * sizeof(T)};
+}
+
+// A .gltf of one mesh drawn by `nodes` (the scene is node 0), whose primitive reads `attributes`
+// through `accessors` and `views` of one embedded buffer holding `data`; `primitive_extra` is
+// spliced into the primitive, `extra` into the root object (materials, images).
+std::string mesh_gltf(const std::string& data, const std::string& attributes,
+                      const std::string& accessors, const std::string& views,
+                      const std::string& nodes = R"([{"mesh": 0}])",
+                      const std::string& primitive_extra = "", const std::string& extra = "") {
+    return R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
+              "nodes": )" +
+           nodes + R"(, "meshes": [{"primitives": [{"attributes": {)" + attributes + "}" +
+           primitive_extra + R"(}]}], "accessors": [)" + accessors + R"(], "bufferViews": [)" +
+           views + R"(], "buffers": [{"byteLength": )" + std::to_string(data.size()) +
+           R"(, "uri": "data:application/octet-stream;base64,)" + base64(data) + R"("}])" + extra +
+           "}";
+}
+
+// One triangle's positions, (0, 0, 0), (1, 0, 0), (0, 1, 0), and optionally UVs, as mesh_gltf.
 std::string triangle_gltf(bool with_uvs, const std::string& primitive_extra = "",
-                          const std::string& extra = "") {
-    const float pos[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
-    const float uv[6] = {0, 0, 1, 0, 0, 1};
-    std::string data(reinterpret_cast<const char*>(pos), sizeof pos);
+                          const std::string& extra = "",
+                          const std::string& nodes = R"([{"mesh": 0}])") {
+    std::string data = bytes_of<float>({0, 0, 0, 1, 0, 0, 0, 1, 0});
     if (with_uvs)
-        data += std::string(reinterpret_cast<const char*>(uv), sizeof uv);
+        data += bytes_of<float>({0, 0, 1, 0, 0, 1});
     std::string attributes = R"("POSITION": 0)";
     std::string accessors =
         R"({"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
@@ -80,14 +100,12 @@ std::string triangle_gltf(bool with_uvs, const std::string& primitive_extra = ""
         accessors += R"(, {"bufferView": 1, "componentType": 5126, "count": 3, "type": "VEC2"})";
         views += R"(, {"buffer": 0, "byteOffset": 36, "byteLength": 24})";
     }
-    return R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
-              "nodes": [{"mesh": 0}],
-              "meshes": [{"primitives": [{"attributes": {)" +
-           attributes + "}" + primitive_extra + R"(}]}],
-              "accessors": [)" +
-           accessors + R"(], "bufferViews": [)" + views + R"(], "buffers": [{"byteLength": )" +
-           std::to_string(data.size()) + R"(, "uri": "data:application/octet-stream;base64,)" +
-           base64(data) + R"("}])" + extra + "}";
+    return mesh_gltf(data, attributes, accessors, views, nodes, primitive_extra, extra);
+}
+
+// `text` with its first `from` replaced by `to`.
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+    return text.replace(text.find(from), from.size(), to);
 }
 
 } // namespace
@@ -416,6 +434,15 @@ TEST(GltfLoader, MirroredNodeKeepsTheTangentFrame) {
     const ModelData model = load_gltf(path);
     ASSERT_EQ(model.parts.size(), 1u);
     const MeshData& loaded = model.parts[0].mesh;
+    // The winding turns with the mirror, so each triangle still faces along its normals: the GPU
+    // culls the others as back faces.
+    for (size_t t = 0; t + 2 < loaded.indices.size(); t += 3) {
+        const glm::vec3 a = loaded.vertices[loaded.indices[t]].position,
+                        b = loaded.vertices[loaded.indices[t + 1]].position,
+                        c = loaded.vertices[loaded.indices[t + 2]].position;
+        EXPECT_GT(glm::dot(glm::cross(b - a, c - a), loaded.vertices[loaded.indices[t]].normal), 0)
+            << "triangle " << t / 3 << " is wound backwards";
+    }
     MeshData made = loaded;
     generate_tangents(made);
     ASSERT_EQ(made.vertices.size(), loaded.vertices.size());
@@ -424,6 +451,187 @@ TEST(GltfLoader, MirroredNodeKeepsTheTangentFrame) {
         EXPECT_NEAR(glm::dot(glm::vec3(t), glm::vec3(u)), 1.0f, 1e-4f) << "vertex " << i;
         EXPECT_EQ(t.w, u.w) << "vertex " << i << ": the bitangent is flipped";
     }
+}
+
+// A node's translation, rotation and scale apply as T R S, and a matrix is read column by column.
+// Both nodes below scale x by 2, turn 90 degrees about +z ((x, y) -> (-y, x)) and move by (1, 2,
+// 3).
+TEST(GltfLoader, ARotatedNodeTurnsItsMesh) {
+    const glm::vec3 want[3] = {
+        {1, 2, 3}, // (0, 0, 0), moved
+        {1, 4, 3}, // (1, 0, 0) -> (2, 0, 0) -> (0, 2, 0) -> (1, 4, 3)
+        {0, 2, 3}, // (0, 1, 0) -> (0, 1, 0) -> (-1, 0, 0) -> (0, 2, 3)
+    };
+    for (const std::string node : {
+             R"({"mesh": 0, "translation": [1, 2, 3], "rotation": [0, 0, 0.70710678, 0.70710678],
+                 "scale": [2, 1, 1]})",
+             // Columns: x -> (0, 2, 0), y -> (-1, 0, 0), z -> z, and the translation.
+             R"({"mesh": 0, "matrix": [0, 2, 0, 0, -1, 0, 0, 0, 0, 0, 1, 0, 1, 2, 3, 1]})"}) {
+        const fs::path path = scratch("turned.gltf");
+        write_file(path, triangle_gltf(false, "", "", "[" + node + "]"));
+        const MeshData mesh = load_gltf(path).parts.at(0).mesh;
+        ASSERT_EQ(mesh.vertices.size(), 3u) << node;
+        for (size_t i = 0; i < 3; ++i)
+            EXPECT_LT(glm::length(mesh.vertices[i].position - want[i]), 1e-5f)
+                << node << "\nvertex " << i;
+    }
+}
+
+// A child's transform applies first, then its parent's: the child scales by 2 and the parent
+// moves by (5, 0, 0), so (1, 0, 0) lands at (7, 0, 0); moved first and then scaled it would be
+// at (12, 0, 0), and without the child's scale at (6, 0, 0).
+TEST(GltfLoader, AChildNodeIsPlacedWithinItsParent) {
+    const fs::path path = scratch("child.gltf");
+    write_file(path, triangle_gltf(false, "", "",
+                                   R"([{"children": [1], "translation": [5, 0, 0]},
+                                       {"mesh": 0, "scale": [2, 2, 2]}])"));
+    const MeshData mesh = load_gltf(path).parts.at(0).mesh;
+    ASSERT_EQ(mesh.vertices.size(), 3u);
+    EXPECT_EQ(mesh.vertices[0].position, glm::vec3(5, 0, 0));
+    EXPECT_EQ(mesh.vertices[1].position, glm::vec3(7, 0, 0));
+    EXPECT_EQ(mesh.vertices[2].position, glm::vec3(5, 2, 0));
+}
+
+// A triangle in the plane x + y = 1, its normals (1, 1, 0) / sqrt(2) in one buffer view after
+// its positions, or interleaved with them (each vertex's position then normal, 24 bytes).
+std::string slanted_triangle_gltf(bool interleaved, const std::string& nodes) {
+    const float n = 0.70710678f;
+    const std::string positions = R"("componentType": 5126, "count": 3, "type": "VEC3")";
+    const std::string bounds = R"(, "min": [0, 0, 0], "max": [1, 1, 1])";
+    if (interleaved)
+        return mesh_gltf(bytes_of<float>({1, 0, 0, n, n, 0, 0, 1, 0, n, n, 0, 0, 1, 1, n, n, 0}),
+                         R"("POSITION": 0, "NORMAL": 1)",
+                         R"({"bufferView": 0, )" + positions + bounds +
+                             R"(}, {"bufferView": 0, "byteOffset": 12, )" + positions + "}",
+                         R"({"buffer": 0, "byteLength": 72, "byteStride": 24})", nodes);
+    return mesh_gltf(bytes_of<float>({1, 0, 0, 0, 1, 0, 0, 1, 1, n, n, 0, n, n, 0, n, n, 0}),
+                     R"("POSITION": 0, "NORMAL": 1)",
+                     R"({"bufferView": 0, )" + positions + bounds + R"(}, {"bufferView": 1, )" +
+                         positions + "}",
+                     R"({"buffer": 0, "byteLength": 36},
+                        {"buffer": 0, "byteOffset": 36, "byteLength": 36})",
+                     nodes);
+}
+
+// Attributes interleaved in one buffer view are read a byteStride apart, not an element apart.
+TEST(GltfLoader, InterleavedAttributesAreReadAtTheirStride) {
+    const fs::path path = scratch("interleaved.gltf");
+    write_file(path, slanted_triangle_gltf(true, R"([{"mesh": 0}])"));
+    const MeshData mesh = load_gltf(path).parts.at(0).mesh;
+    ASSERT_EQ(mesh.vertices.size(), 3u);
+    const glm::vec3 want[3] = {{1, 0, 0}, {0, 1, 0}, {0, 1, 1}};
+    for (size_t i = 0; i < 3; ++i) {
+        EXPECT_EQ(mesh.vertices[i].position, want[i]) << i;
+        EXPECT_LT(glm::length(mesh.vertices[i].normal - glm::normalize(glm::vec3(1, 1, 0))), 1e-6f)
+            << i;
+    }
+}
+
+// Normals turn by the inverse transpose: x scaled by 4 moves the plane x + y = 1 to x / 4 + y =
+// 1, whose normal is normalize(1/4, 1, 0), still perpendicular to the triangle (the node's own
+// matrix would give normalize(4, 1, 0)).
+TEST(GltfLoader, ANonUniformScaleKeepsNormalsPerpendicular) {
+    const fs::path path = scratch("stretched.gltf");
+    write_file(path, slanted_triangle_gltf(false, R"([{"mesh": 0, "scale": [4, 1, 1]}])"));
+    const MeshData mesh = load_gltf(path).parts.at(0).mesh;
+    ASSERT_EQ(mesh.vertices.size(), 3u);
+    const glm::vec3 want = glm::normalize(glm::vec3(0.25f, 1, 0));
+    for (const Vertex& v : mesh.vertices) {
+        EXPECT_LT(glm::length(v.normal - want), 1e-6f);
+        EXPECT_NEAR(glm::dot(v.normal, v.position - mesh.vertices[0].position), 0, 1e-6f);
+    }
+}
+
+// Normalised unsigned bytes and shorts span [0, 1]: their largest value, 255 or 65535, is 1.
+// Bytes are read a 4-byte stride apart, as glTF aligns every vertex's element.
+TEST(GltfLoader, NormalizedIntegerTexcoordsSpanZeroToOne) {
+    const std::string data = bytes_of<float>({0, 0, 0, 1, 0, 0, 0, 1, 0}) +
+                             bytes_of<uint8_t>({255, 0, 0, 0, 0, 255, 0, 0, 128, 64, 0, 0}) +
+                             bytes_of<uint16_t>({65535, 0, 0, 65535, 32768, 16384});
+    const std::string accessors =
+        R"({"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
+            "min": [0, 0, 0], "max": [1, 1, 0]},
+           {"bufferView": 1, "componentType": 5121, "normalized": true, "count": 3, "type": "VEC2"},
+           {"bufferView": 2, "componentType": 5123, "normalized": true, "count": 3, "type": "VEC2"})";
+    const std::string views = R"({"buffer": 0, "byteLength": 36},
+        {"buffer": 0, "byteOffset": 36, "byteLength": 12, "byteStride": 4},
+        {"buffer": 0, "byteOffset": 48, "byteLength": 12})";
+    const glm::vec2 bytes[3] = {glm::vec2(1, 0), glm::vec2(0, 1), glm::vec2(128, 64) / 255.0f};
+    const glm::vec2 shorts[3] = {glm::vec2(1, 0), glm::vec2(0, 1),
+                                 glm::vec2(32768, 16384) / 65535.0f};
+    for (const auto& [accessor, want] : {std::pair{"1", bytes}, std::pair{"2", shorts}}) {
+        const fs::path path = scratch("normalized.gltf");
+        write_file(path, mesh_gltf(data, R"("POSITION": 0, "TEXCOORD_0": )" + std::string(accessor),
+                                   accessors, views));
+        const MeshData mesh = load_gltf(path).parts.at(0).mesh;
+        ASSERT_EQ(mesh.vertices.size(), 3u);
+        for (size_t i = 0; i < 3; ++i) {
+            EXPECT_FLOAT_EQ(mesh.vertices[i].uv.x, want[i].x)
+                << "accessor " << accessor << ", " << i;
+            EXPECT_FLOAT_EQ(mesh.vertices[i].uv.y, want[i].y)
+                << "accessor " << accessor << ", " << i;
+        }
+    }
+}
+
+// A texture names its image, which need not be the image of its own index: texture 0 is image 1
+// (blue) and texture 1 is image 0 (red).
+TEST(GltfLoader, ATextureShowsTheImageItNames) {
+    write_image(scratch("red.png"), 1, 1, {255, 0, 0, 255});
+    write_image(scratch("blue.png"), 1, 1, {0, 0, 255, 255});
+    const fs::path path = scratch("swapped.gltf");
+    write_file(path, triangle_gltf(true, R"(, "material": 0)",
+                                   R"(, "materials": [{"pbrMetallicRoughness":
+                                          {"baseColorTexture": {"index": 0}},
+                                       "occlusionTexture": {"index": 1}}],
+                                      "textures": [{"source": 1}, {"source": 0}],
+                                      "images": [{"uri": "red.png"}, {"uri": "blue.png"}])"));
+    const ModelData model = load_gltf(path);
+    ASSERT_EQ(model.materials.size(), 1u);
+    ASSERT_EQ(model.materials[0].base_color_texture, 1);
+    ASSERT_EQ(model.materials[0].occlusion_texture, 0);
+    EXPECT_EQ(model.images.at(1)->rgba, (std::vector<uint8_t>{0, 0, 255, 255}));
+    EXPECT_EQ(model.images.at(0)->rgba, (std::vector<uint8_t>{255, 0, 0, 255}));
+}
+
+// fitted_mesh centres the bounding box at the origin and makes half its diagonal the radius: a
+// box from (0, 0, 0) to (2, 4, 6) has its centre at (1, 2, 3) and half a diagonal of
+// sqrt(4 + 16 + 36) / 2 = sqrt(14).
+TEST(FittedModel, TheBoxIsCentredAndScaledToTheRadius) {
+    ModelData model;
+    ModelPart part;
+    for (const glm::vec3 p : {glm::vec3(0, 0, 0), glm::vec3(2, 4, 0), glm::vec3(2, 4, 6)}) {
+        Vertex v;
+        v.position = p;
+        part.mesh.vertices.push_back(v);
+    }
+    part.mesh.indices = {0, 1, 2};
+    model.parts = {part};
+    model.bounds_min = {0, 0, 0};
+    model.bounds_max = {2, 4, 6};
+    const MeshData fitted = fitted_mesh(model, 2.0f);
+    ASSERT_EQ(fitted.vertices.size(), 3u);
+    for (size_t i = 0; i < 3; ++i) {
+        const glm::vec3 want =
+            (part.mesh.vertices[i].position - glm::vec3(1, 2, 3)) * (2.0f / std::sqrt(14.0f));
+        EXPECT_LT(glm::length(fitted.vertices[i].position - want), 1e-6f) << i;
+    }
+}
+
+// unit_sphere_view stands the eye where tan(fov_y / 2) = 1 / distance: a unit from the origin
+// across the view lands on the frame's edge, the top of a wide frame or the right of a tall one.
+TEST(FittedModel, TheUnitSphereViewPutsAUnitFromTheCentreOnTheFramesEdge) {
+    OrbitCamera camera; // yaw 0, pitch 0: the eye on +z, looking down -z with +y up
+    camera.target = {3, 4, 5};
+    camera.distance = 10;
+    const OrbitCamera view = unit_sphere_view(camera);
+    EXPECT_EQ(view.looked_at(), glm::vec3(0));
+    auto ndc = [&](float aspect, glm::vec3 p) {
+        const glm::vec4 clip = view.projection(aspect) * view.view() * glm::vec4(p, 1);
+        return glm::vec2(clip) / clip.w;
+    };
+    EXPECT_NEAR(ndc(2.0f, {0, 1, 0}).y, 1.0f, 1e-5f) << "wide";
+    EXPECT_NEAR(ndc(0.5f, {1, 0, 0}).x, 1.0f, 1e-5f) << "tall";
 }
 
 // A node's scale changes a model's size, not the way its surfaces face: a model a millionth of a
@@ -476,15 +684,20 @@ TEST(GltfLoader, MaterialsRoundTripInBothForms) {
                   fs::copy_options::overwrite_existing);
     fs::copy_file(kAssets / "textures" / "tiles_ambient.png", scratch("map_occlusion.png"),
                   fs::copy_options::overwrite_existing);
+    fs::copy_file(kAssets / "models" / "tiled_box_normal.png", scratch("map_normal.png"),
+                  fs::copy_options::overwrite_existing);
     MaterialFiles files;
     files.factors.base_color = {0.5f, 0.25f, 1.0f, 1.0f};
     files.factors.metallic = 0.0f;
     files.factors.roughness = 0.75f;
     files.factors.occlusion_strength = 0.5f;
+    files.factors.normal_scale = 0.35f; // written only with a normal map, as glTF holds it
     files.base_color = scratch("map_color.png");
     files.occlusion = scratch("map_occlusion.png");
+    files.normal = scratch("map_normal.png");
     const ImageData color = read_image(files.base_color);
     const ImageData occlusion = read_image(files.occlusion);
+    const ImageData normal = read_image(files.normal);
     for (const char* name : {"material.gltf", "material.glb"}) {
         const fs::path path = scratch(name);
         fs::remove(scratch("material.bin"));
@@ -498,12 +711,14 @@ TEST(GltfLoader, MaterialsRoundTripInBothForms) {
         EXPECT_EQ(m.metallic, 0.0f) << name;
         EXPECT_EQ(m.roughness, 0.75f) << name;
         EXPECT_EQ(m.occlusion_strength, 0.5f) << name;
-        EXPECT_EQ(m.normal_texture, -1) << name;
+        EXPECT_EQ(m.normal_scale, 0.35f) << name;
         EXPECT_EQ(m.metallic_roughness_texture, -1) << name;
         ASSERT_GE(m.base_color_texture, 0) << name;
         ASSERT_GE(m.occlusion_texture, 0) << name;
+        ASSERT_GE(m.normal_texture, 0) << name;
         EXPECT_EQ(model.images[size_t(m.base_color_texture)]->rgba, color.rgba) << name;
         EXPECT_EQ(model.images[size_t(m.occlusion_texture)]->rgba, occlusion.rgba) << name;
+        EXPECT_EQ(model.images[size_t(m.normal_texture)]->rgba, normal.rgba) << name;
         EXPECT_EQ(model.parts.at(0).material, 0) << name;
     }
     // The .gltf refers to its maps by relative paths, so it moves with them.
@@ -618,15 +833,11 @@ TEST(GltfLoader, HostileFilesAreNamed) {
                                                   {"buffer": 0, "byteOffset": 36, "byteLength": 36})",
                     const std::string& nodes = R"([{"mesh": 0}])", int buffer_length = 72) {
         const fs::path path = scratch("hostile.gltf");
+        const std::string text = mesh_gltf({reinterpret_cast<const char*>(data), sizeof data},
+                                           attributes, accessors, views, nodes);
         write_file(path,
-                   R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
-            "nodes": )" +
-                       nodes + R"(, "meshes": [{"primitives": [{"attributes": {)" + attributes +
-                       R"(}}]}], "accessors": [)" + accessors + R"(], "bufferViews": [)" + views +
-                       R"(], "buffers": [{"byteLength": )" + std::to_string(buffer_length) +
-                       R"(, "uri":
-            "data:application/octet-stream;base64,)" +
-                       base64({reinterpret_cast<const char*>(data), sizeof data}) + R"("}]})");
+                   replaced(text, R"("buffers": [{"byteLength": 72)",
+                            R"("buffers": [{"byteLength": )" + std::to_string(buffer_length)));
         return error_of([&] { load_gltf(path); });
     };
     const std::string positions =
@@ -870,9 +1081,6 @@ TEST(GltfLoader, BadFilesAreNamed) {
     struct Invalid {
         std::string text, why;
     };
-    auto replaced = [](std::string text, const std::string& from, const std::string& to) {
-        return text.replace(text.find(from), from.size(), to);
-    };
     const std::string materials = R"(, "materials": [{"pbrMetallicRoughness":
                                           {"baseColorTexture": {"index": 0}}}])";
     for (const Invalid& c :
@@ -960,5 +1168,27 @@ TEST(Tangents, GeneratedTangentsMatchTheGeneratorsOwn) {
             ++compared;
         }
         EXPECT_GT(compared, 4u);
+    }
+}
+
+// A normal tilted against the UV gradient: the tangent is the gradient made perpendicular to the
+// normal (Gram-Schmidt). With dP/du = (1, 0, 0) and N = (1, 0, 1) / sqrt(2), T = (1, 0, 0) -
+// N (N . (1, 0, 0)) = (1/2, 0, -1/2), of unit length (1, 0, -1) / sqrt(2); cross(N, T) = (0, 1, 0)
+// is dP/dv, down the image, so w = -1.
+TEST(Tangents, AreMadePerpendicularToATiltedNormal) {
+    MeshData mesh;
+    const glm::vec2 uvs[3] = {{0, 0}, {1, 0}, {0, 1}};
+    for (const glm::vec2 uv : uvs) {
+        Vertex v;
+        v.position = {uv, 0}; // dP/du = (1, 0, 0), dP/dv = (0, 1, 0)
+        v.uv = uv;
+        v.normal = glm::normalize(glm::vec3(1, 0, 1));
+        mesh.vertices.push_back(v);
+    }
+    mesh.indices = {0, 1, 2};
+    generate_tangents(mesh);
+    for (const Vertex& v : mesh.vertices) {
+        EXPECT_LT(glm::length(glm::vec3(v.tangent) - glm::normalize(glm::vec3(1, 0, -1))), 1e-6f);
+        EXPECT_EQ(v.tangent.w, -1.0f);
     }
 }
