@@ -284,8 +284,17 @@ TEST(GltfModel, FactorsAndAPackedOcclusionMapAgreeWithTheOracle) {
     files.occlusion = dir / "orm.png";
     const fs::path path = dir / "factors.gltf";
     save_gltf(path, bundled().parts[0].mesh, "factors", &files);
-    const ModelData data = load_gltf(path);
-    ASSERT_EQ(data.materials.size(), 1u);
+    const ModelData loaded = load_gltf(path);
+    ASSERT_EQ(loaded.materials.size(), 1u);
+    // The oracle's factors are the ones written, not the loader's reading of them (a factor it
+    // misread would be on both sides); its maps are the loaded images, checked by loaders_test.
+    ModelData data = loaded;
+    MaterialData& written = data.materials[0];
+    written = files.factors;
+    written.base_color_texture = loaded.materials[0].base_color_texture;
+    written.metallic_roughness_texture = loaded.materials[0].metallic_roughness_texture;
+    written.normal_texture = loaded.materials[0].normal_texture;
+    written.occlusion_texture = loaded.materials[0].occlusion_texture;
     ModelData plain = data; // the same maps with every factor 1
     plain.materials[0].base_color = glm::vec4(1.0f);
     plain.materials[0].normal_scale = plain.materials[0].occlusion_strength = 1.0f;
