@@ -131,9 +131,11 @@ std::vector<ScriptStep> parse_script(const std::string& text) {
             throw bad("the window is closed by the step before ('" + steps.back().text +
                       "'): nothing can follow it");
         // A hidden window presents no frames, gets no new swapchain and draws no overlay, so
-        // these would wait until the step's time runs out.
+        // these would wait until the step's time runs out (ui-state too, hidden before the
+        // first frame: it waits for the overlay's first build).
         if (hidden && (s.kind == ScriptStep::Kind::Frames || s.kind == ScriptStep::Kind::Size ||
-                       s.kind == ScriptStep::Kind::Ui || is_screenshot(s)))
+                       s.kind == ScriptStep::Kind::Ui || s.kind == ScriptStep::Kind::UiState ||
+                       is_screenshot(s)))
             throw bad("the window is hidden by an earlier 'hide'; 'show' it first");
         if (s.kind == ScriptStep::Kind::Hide || s.kind == ScriptStep::Kind::Show)
             hidden = s.kind == ScriptStep::Kind::Hide;

@@ -128,6 +128,7 @@ TEST(CommandLine, BadOptionsAreUsageErrors) {
                        "'size 64x48': the window is hidden");
     expect_usage_error({"--script", "hide; ui color=1,0,0; show"}, "the window is hidden");
     expect_usage_error({"--script", "hide; key F12; show"}, "'key F12': the window is hidden");
+    expect_usage_error({"--script", "hide; ui-state; show"}, "'ui-state': the window is hidden");
     expect_usage_error({"--script", "frames 1; hide"}, "ends with the window hidden");
     expect_usage_error({"--script", "close; frames 1"},
                        "'frames 1': the window is closed by the step before ('close')");
