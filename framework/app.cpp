@@ -421,19 +421,44 @@ Options parse(int argc, char** argv, Params& params, VkExtent2D default_size) {
     return o;
 }
 
-// A sample's own output (--output-normal-map) must not be the file the frame goes to, `frame`:
-// one would overwrite the other. Paths that cannot be resolved are left to the writers.
+// No output of the run may be another of its files: a sample's own output (--output-normal-map)
+// and the frame, `frame` when one is written, would overwrite each other, and either would
+// destroy an input (--height-map, --model) of the same name. Compared as the files they name,
+// through links and other spellings; paths that cannot be resolved are left to the writers.
 void check_outputs_differ(const std::vector<std::pair<std::string, std::string>>& sample_options,
-                          const fs::path& frame) {
+                          const std::optional<fs::path>& frame) {
     auto resolved = [](const fs::path& p) {
         std::error_code ec;
-        const fs::path r = fs::weakly_canonical(fs::absolute(p, ec), ec);
-        return ec ? fs::path() : r;
+        try {
+            const fs::path r = fs::weakly_canonical(fs::absolute(through_links(p), ec), ec);
+            return ec ? fs::path() : r;
+        } catch (const Error&) {
+            return fs::path(); // links in a loop, which the writer names
+        }
     };
-    const fs::path target = resolved(frame);
-    for (const auto& [flag, value] : sample_options)
-        if (is_output_option(flag) && !target.empty() && resolved(value) == target)
-            throw UsageError(flag + " " + value + " is the file the frame is written to");
+    struct File {
+        std::string named, role; // "--height-map h.png", "--height-map reads"
+        bool output;
+        fs::path path;
+    };
+    std::vector<File> files;
+    if (frame)
+        files.push_back({"the frame's file " + frame->string(), "the frame is written to", true,
+                         resolved(*frame)});
+    for (const auto& [flag, value] : sample_options) {
+        const bool output = is_output_option(flag);
+        files.push_back(
+            {flag + " " + value, flag + (output ? " writes" : " reads"), output, resolved(value)});
+    }
+    for (size_t i = 0; i < files.size(); ++i)
+        for (size_t j = i + 1; j < files.size(); ++j) {
+            const File &a = files[i], &b = files[j];
+            if ((a.output || b.output) && !a.path.empty() && a.path == b.path) {
+                // An output is named first: the frame's file only beside an input.
+                const File& subject = b.output ? b : a;
+                throw UsageError(subject.named + " is the file " + (&subject == &a ? b : a).role);
+            }
+        }
 }
 
 // Where a headless run without --output writes its frame.
@@ -1089,7 +1114,7 @@ void serve_batch(const Options& o, const SampleInfo& info, Context& ctx, Instanc
                 request.present_mode != VK_PRESENT_MODE_FIFO_KHR)
                 throw UsageError(kRequestTakes);
             check_writable(*request.output, request.size.width, request.size.height);
-            check_outputs_differ(o.sample_options, *request.output);
+            check_outputs_differ(o.sample_options, request.output);
             warn_ignored_sets(info, instance.params, request.sets);
         } catch (const std::exception& e) {
             reply_error(e.what());
@@ -1812,8 +1837,7 @@ int run(int argc, char** argv, const SampleInfo& info, SampleFactory make) {
         }
         if (headless && !options.batch && !options.benchmark && !options.output)
             options.output = default_output(info);
-        if (options.output)
-            check_outputs_differ(options.sample_options, *options.output);
+        check_outputs_differ(options.sample_options, options.output);
     } catch (const UsageError& e) {
         std::fprintf(stderr, "%s: %s (%s --help lists the options)\n", info.id,
                      one_line(e.what()).c_str(), info.id);

@@ -529,6 +529,7 @@ ModelData load_gltf(const fs::path& path, bool images) {
     };
     if (const std::optional<std::string> why = why_unreadable(path))
         throw invalid(*why);
+    note_input(path);
 
     tinygltf::TinyGLTF gltf;
     if (images)
@@ -541,7 +542,12 @@ ModelData load_gltf(const fs::path& path, bool images) {
     gltf.SetFsCallbacks(
         {.FileExists = [](const std::string& name, void*) { return !why_unreadable(name); },
          .ExpandFilePath = tinygltf::ExpandFilePath,
-         .ReadWholeFile = tinygltf::ReadWholeFile,
+         .ReadWholeFile =
+             [](std::vector<unsigned char>* out, std::string* err, const std::string& name,
+                void* user) {
+                 note_input(name);
+                 return tinygltf::ReadWholeFile(out, err, name, user);
+             },
          .WriteWholeFile = tinygltf::WriteWholeFile,
          .user_data = nullptr});
     tinygltf::Model model;

@@ -26,6 +26,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// What note_input recorded.
+std::mutex g_inputs_mutex;
+std::vector<fs::path> g_inputs;
+
 // OpenImageIO, loaded on first use (see oiio_module.cpp for why it is a module).
 struct Oiio {
     decltype(&lit_oiio_read) read;
@@ -197,7 +201,13 @@ ImageData take(const LitPixels& pixels) {
 
 } // namespace
 
+void note_input(const fs::path& path) {
+    const std::lock_guard lock(g_inputs_mutex);
+    g_inputs.push_back(path);
+}
+
 ImageData read_image(const fs::path& path) {
+    note_input(path);
     const std::string what = path.string();
     if (const std::optional<std::string> why = why_unreadable(path))
         throw Error("cannot read " + what + ": " + *why);
@@ -229,13 +239,14 @@ ImageData decode_image(std::span<const uint8_t> bytes, const std::string& name) 
     return take(pixels);
 }
 
-namespace {
-
-// The file `path` names: the end of its chain of symbolic links. The image replaces that file,
-// as a shell's redirection would write into it, and not the link.
+// The image replaces the file a link names, as a shell's redirection would write into it, and
+// not the link. 40 links, as the kernel follows, before the chain is taken to loop.
 fs::path through_links(fs::path path) {
+    const fs::path given = path;
     std::error_code ec;
-    for (int hops = 0; hops < 40 && fs::is_symlink(path, ec); ++hops) {
+    for (int hops = 0; fs::is_symlink(path, ec); ++hops) {
+        if (hops == 40)
+            throw Error("cannot write " + given.string() + ": " + std::strerror(ELOOP));
         const fs::path to = fs::read_symlink(path, ec);
         if (ec)
             break;
@@ -244,11 +255,22 @@ fs::path through_links(fs::path path) {
     return path;
 }
 
+namespace {
+
 // check_writable, but for what only writing finds out.
 void check_place(const fs::path& path, uint32_t width, uint32_t height) {
     const fs::path target = through_links(path);
     const fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
     std::error_code ec;
+    {
+        const std::lock_guard lock(g_inputs_mutex);
+        for (const fs::path& input : g_inputs)
+            if (fs::equivalent(target, input, ec))
+                throw Error("cannot write " + path.string() + ": " +
+                            (input == path ? std::string("the run read it")
+                                           : "it is " + input.string() + ", which the run read") +
+                            " as an input");
+    }
     if (fs::is_directory(target, ec))
         throw Error("cannot write " + path.string() + ": it is a directory");
     // A device or a named pipe would be replaced by a file of that name.

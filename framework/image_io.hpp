@@ -31,9 +31,17 @@ ImageData decode_image(std::span<const uint8_t> bytes, const std::string& name);
 void check_writable(const std::filesystem::path& path, uint32_t width = 0, uint32_t height = 0);
 
 // Writes 8-bit RGBA pixels (row 0 at the top) in the format the extension names. The file is
-// written beside its final name and renamed, so a failure never leaves half a file behind.
+// written beside its final name and renamed, so a failure never leaves half a file behind. A file
+// the run has read (note_input) is refused: an output named like an input would destroy it.
 void write_image(const std::filesystem::path& path, uint32_t width, uint32_t height,
                  const std::vector<uint8_t>& rgba);
+
+// Records that the run reads `path` (an image, a model, a file a model's uri names).
+void note_input(const std::filesystem::path& path);
+
+// The file `path` names at the end of its chain of symbolic links (`path` itself when it is none),
+// as a write into it would reach; throws Error for a chain that loops.
+std::filesystem::path through_links(std::filesystem::path path);
 
 // Says that `path` was written, on one line: "wrote [WHAT ]PATH (WxH)", PATH absolute. On
 // standard output, or on standard error once --batch has asked (its standard output holds

@@ -264,6 +264,7 @@ TEST(RuntimeErrors, OutputPathProblemsFailBeforeRendering) {
     const fs::path dir = fresh_dir("bad-output");
     std::ofstream(dir / "file.png") << "a file";
     ASSERT_EQ(mkfifo((dir / "fifo.png").c_str(), 0644), 0);
+    fs::create_symlink("loop.png", dir / "loop.png"); // a link to itself
     const std::string long_name(300, 'c');
     for (const auto& [bad, why] : {
              std::pair{dir / "missing" / "x.png",
@@ -272,6 +273,7 @@ TEST(RuntimeErrors, OutputPathProblemsFailBeforeRendering) {
              std::pair{dir / "file.png" / "x.png",
                        (dir / "file.png").string() + " is not a directory"},
              std::pair{dir / "fifo.png", std::string("it is not a regular file")},
+             std::pair{dir / "loop.png", std::string(std::strerror(ELOOP))},
              std::pair{dir / (long_name + ".png"), std::string(std::strerror(ENAMETOOLONG))},
              // OpenImageIO's Zfile writer takes one channel, and says so only when it writes.
              std::pair{dir / "x.zfile", std::string("Zfile only supports 1 channel, not 3")},
@@ -290,6 +292,7 @@ TEST(RuntimeErrors, OutputPathProblemsFailBeforeRendering) {
     }
     EXPECT_FALSE(fs::exists(dir / "missing"));
     EXPECT_TRUE(fs::is_fifo(dir / "fifo.png")) << "the pipe is left as it was";
+    EXPECT_TRUE(fs::is_symlink(dir / "loop.png")) << "and the link";
     for (const fs::directory_entry& e : fs::directory_iterator(dir))
         EXPECT_EQ(e.path().extension(), ".png") << "left behind: " << e.path();
 }

@@ -176,23 +176,40 @@ TEST(BumpToNormal, BadPathsAreNamed) {
     EXPECT_EQ(r.exit_code, 2) << r.err;
 
     // The normal map would overwrite the frame: a relative and an absolute path to one new file,
-    // and the default output (15_bump_to_normal.png in the working directory).
+    // the default output (15_bump_to_normal.png in the working directory), and a link to the
+    // frame's file; or either would overwrite the height map.
     const fs::path dir = artifact_dir(LIT_SAMPLE_ID) / "same";
     fs::remove_all(dir);
     fs::create_directories(dir);
-    for (const auto& [output, normals] :
-         {std::pair<std::vector<std::string>, std::string>{{"--output", "same.png"},
-                                                           (dir / "same.png").string()},
-          {{}, (dir / "15_bump_to_normal.png").string()}}) {
-        std::vector<std::string> args = output;
-        args.insert(args.end(), {"--headless", "--output-normal-map", normals});
+    fs::create_symlink("same.png", dir / "link.png");
+    fs::copy_file(kHeightMap, dir / "heights.png");
+    const std::string in_dir = (dir / "same.png").string();
+    struct Clash {
+        std::vector<std::string> args;
+        std::string said;
+    };
+    for (const Clash& c : std::initializer_list<Clash>{
+             {{"--output", "same.png", "--output-normal-map", in_dir},
+              "--output-normal-map " + in_dir + " is the file the frame is written to"},
+             {{"--output-normal-map", (dir / "15_bump_to_normal.png").string()},
+              "is the file the frame is written to"},
+             {{"--output", "same.png", "--output-normal-map", "link.png"},
+              "--output-normal-map link.png is the file the frame is written to"},
+             {{"--height-map", "heights.png", "--output-normal-map", "./heights.png"},
+              "--output-normal-map ./heights.png is the file --height-map reads"},
+             {{"--height-map", "heights.png", "--output", "heights.png"},
+              "the frame's file heights.png is the file --height-map reads"}}) {
+        std::vector<std::string> args = c.args;
+        args.push_back("--headless");
         r = run(LIT_SAMPLE_ID, args, {.cwd = dir});
         EXPECT_EQ(r.exit_code, 2) << r.err;
-        EXPECT_NE(r.err.find("--output-normal-map " + normals + " is the file the frame is"),
-                  std::string::npos)
-            << r.err;
+        EXPECT_NE(r.err.find(c.said), std::string::npos) << r.err;
     }
-    EXPECT_TRUE(fs::is_empty(dir)) << "nothing written";
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 2)
+        << "nothing written";
+    EXPECT_EQ(img::load(dir / "heights.png").pixels, img::load(kHeightMap).pixels);
+    fs::remove(dir / "link.png");
+    fs::remove(dir / "heights.png");
     // Given twice, the last one is in effect, and the first clashes with nothing.
     r = run(LIT_SAMPLE_ID,
             {"--headless", "--size", "32x24", "--output", "same.png", "--output-normal-map",

@@ -513,6 +513,22 @@ TEST(GltfModel, TruncatedGlbIsAnError) {
     expect_error(cut, "cannot read model");
 }
 
+// The frame written over one of the model's own maps would destroy it: the write is refused, and
+// the map is as it was.
+TEST(GltfModel, TheFrameDoesNotReplaceAMapOfTheModel) {
+    const fs::path dir = artifact_dir(LIT_SAMPLE_ID) / "own-map";
+    fs::remove_all(dir);
+    fs::copy(asset("models"), dir);
+    const fs::path map = dir / "tiled_box_color.png";
+    const RunResult r =
+        run(LIT_SAMPLE_ID, {"--headless", "--size", "32x24", "--model",
+                            (dir / "tiled_box.gltf").string(), "--output", map.string()});
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_EQ(r.err, std::string(LIT_SAMPLE_ID) + ": error: cannot write " + map.string() +
+                         ": the run read it as an input\n");
+    EXPECT_EQ(img::load(map).pixels, img::load(asset("models/tiled_box_color.png")).pixels);
+}
+
 TEST(GltfModel, MissingBufferFileIsAnError) {
     const fs::path path = write_square("no-bin", {});
     fs::remove(path.parent_path() / "no-bin.bin");
