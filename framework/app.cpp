@@ -175,7 +175,8 @@ const char* kUsage = R"(Options:
   --size WxH          frame size in pixels (default 800x600 or the sample's own; 1..16384)
   --frames N          render N frames (headless default 1, or N of --screenshot-at N); a
                       window closes by itself after N frames
-  --time SECONDS      fixed animation time, so a frame is reproducible (headless default 0)
+  --time SECONDS      fixed animation time, so a frame is reproducible (headless default 0;
+                      -86400..86400)
   --set NAME=VALUE    set a parameter (repeatable; see Parameters below); the window's
                       overlay shows it, and lists the --set options for what it changed
   --present-mode MODE how a window presents: fifo (the default, vsync; it draws only
@@ -357,7 +358,13 @@ Options parse(int argc, char** argv, Params& params, VkExtent2D default_size) {
                 throw UsageError("--frames " + text + ": must be at least 1");
             o.frames = uint64_t(n);
         } else if (arg == "--time") {
-            o.time = parse_seconds<float>(arg, value());
+            // A day either way: a float there still tells hundredths of a second apart, and the
+            // samples' angles (time x rate) stay finite (at 1e36 seconds one overflowed, and the
+            // frame was NaN).
+            const std::string text = value();
+            o.time = parse_seconds<float>(arg, text);
+            if (std::abs(*o.time) > 86400)
+                throw UsageError("--time " + text + ": must be -86400..86400 seconds");
         } else if (arg == "--set") {
             o.sets.push_back(value());
             params.set(o.sets.back());

@@ -81,6 +81,8 @@ TEST(CommandLine, BadOptionsAreUsageErrors) {
     expect_usage_error({"--frames", "many"}, "many");
     expect_usage_error({"--time", "soon"}, "soon");
     expect_usage_error({"--time", "1e39"}, "--time 1e39: out of range"); // no float holds it
+    expect_usage_error({"--time", "3.4e38"}, "--time 3.4e38: must be -86400..86400 seconds");
+    expect_usage_error({"--time", "-86401"}, "--time -86401: must be -86400..86400 seconds");
     expect_usage_error({"--time", "1e5000"}, "--time 1e5000: out of range");
     expect_usage_error({"--frames", "99999999999999999999"},
                        "--frames 99999999999999999999: out of range");
