@@ -24,6 +24,13 @@ namespace {
 
 constexpr int kTriangles = 4; // glTF primitive mode
 
+// A number from the file, as a message quotes it.
+std::string number_text(double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", v);
+    return text;
+}
+
 // The file tinygltf reads for a uri: a uri is a URI reference, "my%20tiles.png" names
 // "my tiles.png"; and tinygltf also reads '+' as a space, as web forms do.
 std::string decode_uri(const std::string& uri) {
@@ -693,13 +700,26 @@ ModelData load_gltf(const fs::path& path, bool images) {
     for (const tinygltf::Material& m : model.materials) {
         MaterialData mat;
         mat.name = m.name;
+        // glTF holds these factors to 0..1; past it, the lighting they scale goes out of range
+        // too (a roughness of 1e30 turned the model black).
+        auto factor = [&](double v, const std::string& what) {
+            if (!(v >= 0.0 && v <= 1.0))
+                throw invalid("material " + std::to_string(out.materials.size()) + "'s " + what +
+                              " is " + number_text(v) + ", outside glTF's 0..1");
+            return float(v);
+        };
         const auto& pbr = m.pbrMetallicRoughness;
-        mat.base_color = {pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2],
-                          pbr.baseColorFactor[3]};
-        mat.metallic = float(pbr.metallicFactor);
-        mat.roughness = float(pbr.roughnessFactor);
+        for (size_t i = 0; i < 4; ++i)
+            mat.base_color[int(i)] =
+                factor(pbr.baseColorFactor[i], "baseColorFactor[" + std::to_string(i) + "]");
+        mat.metallic = factor(pbr.metallicFactor, "metallicFactor");
+        mat.roughness = factor(pbr.roughnessFactor, "roughnessFactor");
+        if (!std::isfinite(float(m.normalTexture.scale)))
+            throw invalid("material " + std::to_string(out.materials.size()) +
+                          "'s normalTexture.scale is " + number_text(m.normalTexture.scale) +
+                          ", not a finite float");
         mat.normal_scale = float(m.normalTexture.scale);
-        mat.occlusion_strength = float(m.occlusionTexture.strength);
+        mat.occlusion_strength = factor(m.occlusionTexture.strength, "occlusionTexture.strength");
         mat.base_color_texture = texture_image(pbr.baseColorTexture.index);
         mat.metallic_roughness_texture = texture_image(pbr.metallicRoughnessTexture.index);
         mat.normal_texture = texture_image(m.normalTexture.index);

@@ -1094,7 +1094,17 @@ TEST(GltfLoader, BadFilesAreNamed) {
           {replaced(triangle_gltf(false), R"("scene": 0)", R"("scene": 7)"),
            "its scene is 7, and the file has 1"},
           {replaced(triangle_gltf(false), R"("version": "2.0")", R"("version": "3.0")"),
-           "it is glTF 3.0; this loader reads glTF 2.0"}}) {
+           "it is glTF 3.0; this loader reads glTF 2.0"},
+          // Factors past glTF's 0..1, which the lighting they scale would follow out of range.
+          {triangle_gltf(false, "", R"(, "materials": [{"pbrMetallicRoughness":
+                                            {"roughnessFactor": 1e30}}])"),
+           "material 0's roughnessFactor is 1e+30, outside glTF's 0..1"},
+          {triangle_gltf(false, "", R"(, "materials": [{}, {"pbrMetallicRoughness":
+                                            {"baseColorFactor": [1, -0.5, 1, 1]}}])"),
+           "material 1's baseColorFactor[1] is -0.5, outside glTF's 0..1"},
+          {triangle_gltf(false, "", R"(, "materials": [{"occlusionTexture":
+                                            {"index": 0, "strength": 2}}])"),
+           "material 0's occlusionTexture.strength is 2, outside glTF's 0..1"}}) {
         const fs::path path = scratch("invalid.gltf");
         write_file(path, c.text);
         why = error_of([&] { load_gltf(path); });
