@@ -1085,8 +1085,12 @@ void serve_batch(const Options& o, const SampleInfo& info, Context& ctx, Instanc
             }
             args.push_back(std::move(*line));
         }
-        if (args.size() == 1 || g_stop)
+        if (args.size() == 1)
             continue;
+        if (g_stop) { // while the request was read: it is answered too, as a rendered one is
+            reply_error("stopped by a signal before frame 1; nothing written");
+            break;
+        }
         if (std::any_of(args.begin(), args.end(),
                         [](const std::string& a) { return a.size() > kLongestLine; })) {
             reply_error("a request line is longer than " + std::to_string(kLongestLine >> 20) +

@@ -555,6 +555,31 @@ TEST(Batch, SignalDuringARequestIsAnswered) {
     EXPECT_FALSE(fs::exists(dir / "long.ppm"));
 }
 
+// A signal while a request is read (its blank line has not come) answers it too.
+TEST(Batch, SignalWhileARequestIsReadIsAnswered) {
+    const fs::path dir = fresh_dir("batch-signal-reading");
+    const fs::path input = dir / "requests.txt";
+    std::ofstream(input) << "--output\n"
+                         << (dir / "first.ppm").string() << "\n--size\n16x16\n\n"
+                         << "--output\n"
+                         << (dir / "second.ppm").string() << "\n";
+    // The requests go through a pipe the script keeps open, so the second one stays unfinished.
+    const RunResult r =
+        run(kSample, {"--batch", "--validation"},
+            {.wrapper = {"sh", "-c",
+                         "mkfifo \"$0.fifo\"; \"$@\" < \"$0.fifo\" > \"$0\" & p=$!; "
+                         "exec 4> \"$0.fifo\"; cat >&4; n=0; "
+                         "until grep -q done \"$0\" || [ $n -ge 600 ]; do sleep 0.05; n=$((n+1)); "
+                         "done; sleep 0.3; kill -TERM $p; wait $p; s=$?; cat \"$0\"; exit $s",
+                         (dir / "replies.txt").string()},
+             .input = input});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.out, "done " + (dir / "first.ppm").string() +
+                         " validation_messages=0\nerror: stopped by a signal before frame 1; "
+                         "nothing written\n");
+    EXPECT_FALSE(fs::exists(dir / "second.ppm"));
+}
+
 TEST(Batch, TakesNoOptionsOfAWholeRun) {
     expect_usage_error({"--batch", "--output", "x.png"}, "--batch");
     expect_usage_error({"--batch", "--benchmark"}, "--batch");
