@@ -168,8 +168,9 @@ std::optional<ImageData> read_ppm(const fs::path& path) {
 // 8-bit PNG, the format of the suite's textures, is decoded here with stb_image: loading
 // OpenImageIO costs a second of start-up on a loaded machine, ten times what the decode does.
 // stb_image returns 8-bit PNG samples exactly as they are stored, as OpenImageIO does. Other
-// bit depths, and whatever stb_image cannot decode, go to OpenImageIO, whose errors name the
-// problem.
+// bit depths go to OpenImageIO. A damaged 8-bit PNG is refused here, with stb_image's reason:
+// OpenImageIO's PNG reader loses a string to libpng's longjmp on such a file (LeakSanitizer
+// reports it).
 std::optional<ImageData> decode_png8(std::span<const uint8_t> bytes, const std::string& what) {
     static constexpr uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
     // The IHDR chunk comes first: its bit depth is byte 24 of the file.
@@ -184,8 +185,15 @@ std::optional<ImageData> decode_png8(std::span<const uint8_t> bytes, const std::
     int width = 0, height = 0, channels = 0;
     stbi_uc* pixels =
         stbi_load_from_memory(bytes.data(), int(bytes.size()), &width, &height, &channels, 4);
-    if (!pixels)
-        return std::nullopt;
+    if (!pixels) {
+        // stb_image says nothing when the file ends before its last chunk.
+        const char* said = stbi_failure_reason();
+        const std::string reason = said ? said : "";
+        throw Error("cannot read " + what + ": " +
+                    (reason.empty() || reason == "outofdata"
+                         ? "the PNG data is cut short"
+                         : "the PNG data is damaged (" + reason + ")"));
+    }
     ImageData out{uint32_t(width), uint32_t(height),
                   std::vector<uint8_t>(pixels, pixels + size_t(width) * size_t(height) * 4)};
     stbi_image_free(pixels);

@@ -279,10 +279,23 @@ TEST(ImageLoader, BadFilesAreNamed) {
     EXPECT_NE(error_of([&] { read_image(empty); }).find("empty.png: the file is empty"),
               std::string::npos);
 
+    // An 8-bit PNG cut short, anywhere up to its last chunk, or with its image data damaged.
+    const std::string png = read_file(kAssets / "textures" / "tiles_color.png");
     const fs::path truncated = scratch("truncated.png");
-    write_file(truncated, read_file(kAssets / "textures" / "tiles_color.png").substr(0, 200));
-    const std::string why = error_of([&] { read_image(truncated); });
-    EXPECT_NE(why.find("truncated.png"), std::string::npos) << why;
+    for (const size_t cut : {size_t(200), png.size() / 2, png.size() - 12}) {
+        write_file(truncated, png.substr(0, cut));
+        EXPECT_EQ(error_of([&] { read_image(truncated); }),
+                  "cannot read " + truncated.string() + ": the PNG data is cut short")
+            << cut;
+    }
+    std::string damaged_png = png;
+    damaged_png[200] ^= '\xff'; // inside the deflated image data
+    damaged_png[201] ^= '\x55';
+    const fs::path damaged = scratch("damaged.png");
+    write_file(damaged, damaged_png);
+    const std::string why = error_of([&] { read_image(damaged); });
+    EXPECT_TRUE(why.starts_with("cannot read " + damaged.string() + ": the PNG data is damaged ("))
+        << why;
 
     // JPEG's decoder goes on past the end of a cut file, greying the rest, and says so only as a
     // warning: still an error here.
