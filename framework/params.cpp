@@ -324,7 +324,7 @@ std::string Params::describe() const {
     if (params_.empty())
         return "";
     std::ostringstream s;
-    s << "Parameters (--set name=value):\n";
+    s << "Parameters (--set name=value; a switch takes on|off, true|false or 1|0):\n";
     for (const Param& p : params_) {
         std::string kind;
         switch (p.kind) {

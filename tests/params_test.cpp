@@ -151,7 +151,7 @@ TEST(Params, LightKeysMoveAlongTheAxisTheySay) {
     }
 }
 
-// A switch takes every spelling its error message offers, and no other.
+// A switch takes every spelling its error message offers, and no other, and --help lists them.
 TEST(Params, SwitchesTakeTheSpellingsTheirErrorOffers) {
     bool on = false;
     Params params;
@@ -166,8 +166,12 @@ TEST(Params, SwitchesTakeTheSpellingsTheirErrorOffers) {
     // "expected on/off, true/false or 1/0": each pair is a value that sets it, then one that
     // clears it.
     const std::string pairs[] = {"on/off", "true/false", "1/0"};
+    const std::string help = params.describe();
     for (const std::string& pair : pairs) {
         ASSERT_NE(offered.find(pair), std::string::npos) << offered;
+        std::string listed = pair;
+        listed[listed.find('/')] = '|';
+        EXPECT_NE(help.find(listed), std::string::npos) << help;
         params.set("flag=" + pair.substr(0, pair.find('/')));
         EXPECT_TRUE(on) << pair;
         params.set("flag=" + pair.substr(pair.find('/') + 1));
