@@ -168,6 +168,19 @@ TEST(BumpToNormal, BadPathsAreNamed) {
     EXPECT_EQ(r.exit_code, 1) << r.err;
     EXPECT_NE(r.err.find("no-such-height.png: no such file"), std::string::npos) << r.err;
 
+    // Cut short: one line (under the sanitizers, no leak report after it).
+    const fs::path cut = artifact_dir(LIT_SAMPLE_ID) / "height-cut.png";
+    {
+        std::ifstream in(kHeightMap, std::ios::binary);
+        const std::string png{std::istreambuf_iterator<char>(in), {}};
+        std::ofstream(cut, std::ios::binary) << png.substr(0, png.size() / 3);
+    }
+    r = run(LIT_SAMPLE_ID, {"--headless", "--height-map", cut.string(), "--output",
+                            (artifact_dir(LIT_SAMPLE_ID) / "x.png").string()});
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_EQ(r.err, std::string(LIT_SAMPLE_ID) + ": error: cannot read " + cut.string() +
+                         ": the PNG data is cut short\n");
+
     r = run(LIT_SAMPLE_ID, {"--headless", "--output-normal-map", "/nonexistent/dir/n.png"});
     EXPECT_EQ(r.exit_code, 1) << r.err;
     EXPECT_NE(r.err.find("/nonexistent/dir"), std::string::npos) << r.err;
