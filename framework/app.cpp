@@ -1817,6 +1817,7 @@ int run(int argc, char** argv, const SampleInfo& info, SampleFactory make) {
     // costs at most what one frame needs.
     mallopt(M_MMAP_THRESHOLD, 32 << 20);
     mallopt(M_TRIM_THRESHOLD, 256 << 20);
+    guard_inputs();
     // First, so a signal at any point of the run ends it through its destructors.
     catch_stop_signals(true);
     // A reader of standard output that went away (a `| head`), or an X server's connection

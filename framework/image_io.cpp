@@ -26,8 +26,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// What note_input recorded.
+// What note_input recorded, once guard_inputs() was called.
 std::mutex g_inputs_mutex;
+bool g_guarding = false;
 std::vector<fs::path> g_inputs;
 
 // OpenImageIO, loaded on first use (see oiio_module.cpp for why it is a module).
@@ -168,31 +169,38 @@ std::optional<ImageData> read_ppm(const fs::path& path) {
 // 8-bit PNG, the format of the suite's textures, is decoded here with stb_image: loading
 // OpenImageIO costs a second of start-up on a loaded machine, ten times what the decode does.
 // stb_image returns 8-bit PNG samples exactly as they are stored, as OpenImageIO does. Other
-// bit depths go to OpenImageIO. A damaged 8-bit PNG is refused here, with stb_image's reason:
+// bit depths go to OpenImageIO. A PNG cut short, and a damaged 8-bit one, are refused here:
 // OpenImageIO's PNG reader loses a string to libpng's longjmp on such a file (LeakSanitizer
 // reports it).
 std::optional<ImageData> decode_png8(std::span<const uint8_t> bytes, const std::string& what) {
     static constexpr uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-    // The IHDR chunk comes first: its bit depth is byte 24 of the file.
-    if (bytes.size() < 33 || std::memcmp(bytes.data(), kSignature, 8) != 0 || bytes[24] != 8)
+    if (bytes.size() < 8 || std::memcmp(bytes.data(), kSignature, 8) != 0)
         return std::nullopt;
-    // IHDR's width and height, big-endian, at bytes 16 and 20.
     auto be32 = [&](size_t at) {
         return uint32_t(bytes[at]) << 24 | uint32_t(bytes[at + 1]) << 16 |
                uint32_t(bytes[at + 2]) << 8 | uint32_t(bytes[at + 3]);
     };
-    check_side(what, be32(16), be32(20));
+    // The IHDR chunk comes first: its width and height, big-endian, at bytes 16 and 20, and its
+    // bit depth at byte 24. A size past the limit is refused from them, before any data is read.
+    if (bytes.size() >= 33)
+        check_side(what, be32(16), be32(20));
+    // Its chunks (length, type, data, checksum) must run to IEND, whatever its bit depth: a file
+    // cut short is said to be so here, where stb_image's reason can be a cut chunk's type.
+    for (uint64_t at = 8;; at += 12 + uint64_t(be32(size_t(at)))) {
+        if (at + 12 > bytes.size() || at + 12 + be32(size_t(at)) > bytes.size())
+            throw Error("cannot read " + what + ": the PNG data is cut short");
+        if (std::memcmp(&bytes[size_t(at) + 4], "IEND", 4) == 0)
+            break;
+    }
+    if (bytes.size() < 33 || bytes[24] != 8) // no IHDR first: OpenImageIO says what is wrong
+        return std::nullopt;
     int width = 0, height = 0, channels = 0;
     stbi_uc* pixels =
         stbi_load_from_memory(bytes.data(), int(bytes.size()), &width, &height, &channels, 4);
     if (!pixels) {
-        // stb_image says nothing when the file ends before its last chunk.
         const char* said = stbi_failure_reason();
-        const std::string reason = said ? said : "";
-        throw Error("cannot read " + what + ": " +
-                    (reason.empty() || reason == "outofdata"
-                         ? "the PNG data is cut short"
-                         : "the PNG data is damaged (" + reason + ")"));
+        throw Error("cannot read " + what + ": the PNG data is damaged" +
+                    (said && *said ? std::string(" (") + said + ")" : ""));
     }
     ImageData out{uint32_t(width), uint32_t(height),
                   std::vector<uint8_t>(pixels, pixels + size_t(width) * size_t(height) * 4)};
@@ -209,9 +217,15 @@ ImageData take(const LitPixels& pixels) {
 
 } // namespace
 
+void guard_inputs() {
+    const std::lock_guard lock(g_inputs_mutex);
+    g_guarding = true;
+}
+
 void note_input(const fs::path& path) {
     const std::lock_guard lock(g_inputs_mutex);
-    g_inputs.push_back(path);
+    if (g_guarding)
+        g_inputs.push_back(path);
 }
 
 ImageData read_image(const fs::path& path) {

@@ -31,12 +31,16 @@ ImageData decode_image(std::span<const uint8_t> bytes, const std::string& name);
 void check_writable(const std::filesystem::path& path, uint32_t width = 0, uint32_t height = 0);
 
 // Writes 8-bit RGBA pixels (row 0 at the top) in the format the extension names. The file is
-// written beside its final name and renamed, so a failure never leaves half a file behind. A file
-// the run has read (note_input) is refused: an output named like an input would destroy it.
+// written beside its final name and renamed, so a failure never leaves half a file behind. Once
+// guard_inputs() has been called, a file read since is refused: an output named like an input
+// would destroy it.
 void write_image(const std::filesystem::path& path, uint32_t width, uint32_t height,
                  const std::vector<uint8_t>& rgba);
 
-// Records that the run reads `path` (an image, a model, a file a model's uri names).
+// From now on, the files read (images, models, the files a model's uris name: note_input) are
+// the run's inputs, which write_image refuses to replace. A sample's run calls it at its start;
+// a program that writes what it read (a test, the asset generator) does not.
+void guard_inputs();
 void note_input(const std::filesystem::path& path);
 
 // The file `path` names at the end of its chain of symbolic links (`path` itself when it is none),

@@ -279,10 +279,13 @@ TEST(ImageLoader, BadFilesAreNamed) {
     EXPECT_NE(error_of([&] { read_image(empty); }).find("empty.png: the file is empty"),
               std::string::npos);
 
-    // An 8-bit PNG cut short, anywhere up to its last chunk, or with its image data damaged.
+    // An 8-bit PNG cut short: inside its header chunk, in the length and the type of the chunk
+    // after it (bytes 33-40), in its image data, and before its last chunk; or with its image
+    // data damaged.
     const std::string png = read_file(kAssets / "textures" / "tiles_color.png");
     const fs::path truncated = scratch("truncated.png");
-    for (const size_t cut : {size_t(200), png.size() / 2, png.size() - 12}) {
+    for (const size_t cut :
+         {size_t(20), size_t(35), size_t(39), size_t(200), png.size() / 2, png.size() - 12}) {
         write_file(truncated, png.substr(0, cut));
         EXPECT_EQ(error_of([&] { read_image(truncated); }),
                   "cannot read " + truncated.string() + ": the PNG data is cut short")
@@ -1117,7 +1120,10 @@ TEST(GltfLoader, BadFilesAreNamed) {
            "material 1's baseColorFactor[1] is -0.5, outside glTF's 0..1"},
           {triangle_gltf(false, "", R"(, "materials": [{"occlusionTexture":
                                             {"index": 0, "strength": 2}}])"),
-           "material 0's occlusionTexture.strength is 2, outside glTF's 0..1"}}) {
+           "material 0's occlusionTexture.strength is 2, outside glTF's 0..1"},
+          {triangle_gltf(false, "", R"(, "materials": [{"normalTexture":
+                                            {"index": 0, "scale": 1e39}}])"),
+           "material 0's normalTexture.scale is 1e+39, not a finite float"}}) {
         const fs::path path = scratch("invalid.gltf");
         write_file(path, c.text);
         why = error_of([&] { load_gltf(path); });
