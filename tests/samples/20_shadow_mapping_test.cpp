@@ -57,7 +57,7 @@ std::vector<Occluder> occluders(const std::vector<shadows::Object>& objects) {
 
 // Where P lies in the light's view, the shadow map's frustum: the larger of |x| and |y| in its
 // normalized device coordinates (up to 1 inside), or infinity behind the light or past its far
-// plane.
+// plane. The sample's matrix, held to hand geometry by TheLightsFrustumIsWhatThePageSays.
 float in_light_view(glm::vec3 light, glm::vec3 P) {
     const glm::vec4 clip = shadows::light_view_proj(light) * glm::vec4(P, 1.0f);
     if (clip.w <= 0.0f || clip.z > clip.w)
@@ -208,6 +208,36 @@ TEST(ShadowMapping, TheCamerasKeepOutSphereHoldsTheObjects) {
             EXPECT_LE(glm::length(p - camera.target) + camera.near_plane, camera.min_distance)
                 << "object " << i;
         }
+}
+
+// The oracle takes the shadow map's frustum from the sample (in_light_view): here it is held to
+// geometry worked out by hand. A light outside the sphere around the floor (radius 3 sqrt 2, and
+// half a unit to spare) sees it in a square frustum whose sides touch it, half-angle
+// asin(radius / d); a light inside it looks at the floor's centre (straight down from above the
+// centre, the map's "up" then +z) 1.4 radians, 80 degrees, either side of its axis, the near plane
+// a hundredth of a unit from it.
+TEST(ShadowMapping, TheLightsFrustumIsWhatThePageSays) {
+    auto ndc = [](glm::vec3 light, glm::vec3 p) {
+        const glm::vec4 clip = shadows::light_view_proj(light) * glm::vec4(p, 1.0f);
+        return glm::vec3(clip) / clip.w;
+    };
+    // Inside: at height 0.5, a floor point x = 0.5 tan(1.4) away is on the frustum's side.
+    const glm::vec3 low{0.0f, 0.5f, 0.0f};
+    const float side = 0.5f * std::tan(1.4f);
+    EXPECT_NEAR(std::abs(ndc(low, {0.99f * side, 0, 0}).x), 0.99f, 1e-3f);
+    EXPECT_NEAR(std::abs(ndc(low, {0, 0, -1.01f * side}).y), 1.01f, 1e-3f);
+    EXPECT_NEAR(ndc(low, {0, 0.49f, 0}).z, 0.0f, 1e-3f) << "the near plane";
+    // Outside: the point where a ray from the light grazes the sphere, across the axis.
+    const glm::vec3 high = shadows::light().position;
+    const float radius = 3.0f * std::sqrt(2.0f) + 0.5f, d = glm::length(high);
+    const float half_angle = std::asin(radius / d);
+    const glm::vec3 axis = -high / d, across = glm::normalize(glm::cross(axis, {0, 1, 0}));
+    const glm::vec3 grazing =
+        high +
+        d * std::cos(half_angle) * (std::cos(half_angle) * axis + std::sin(half_angle) * across);
+    EXPECT_NEAR(glm::length(grazing), radius, 1e-4f);
+    EXPECT_NEAR(std::abs(ndc(high, grazing).x), 1.0f, 1e-3f);
+    EXPECT_NEAR(std::abs(ndc(high, grazing).y), 0.0f, 1e-3f);
 }
 
 TEST(ShadowMapping, DefaultFrameAndHelp) {
