@@ -5,7 +5,6 @@
 #include "gltf.hpp"
 #include "maps_case.hpp"
 
-#include <cstring>
 #include <gtest/gtest.h>
 
 using namespace lit;
@@ -60,16 +59,6 @@ std::shared_ptr<Maps> with_normals(bool green_down) {
     return m;
 }
 
-// The normal map the sample wrote out is 15's of `heights`, every texel within 1/255.
-void expect_written_map(const Render& r, const ImageData& heights) {
-    ASSERT_EQ(r.normals.width, heights.width);
-    ASSERT_EQ(r.normals.height, heights.height);
-    img::Image written = img::Image::filled(int(heights.width), int(heights.height), {});
-    std::memcpy(written.pixels.data(), r.normals.rgba.data(), r.normals.rgba.size());
-    const img::DiffReport d = img::diff(written, normal_map_reference(heights, maps::kStrength), 1);
-    EXPECT_EQ(d.over_tolerance, 0u) << d.describe();
-}
-
 // Pixels of the panels' interiors where the two frames differ by more than `by`.
 size_t pixels_differing(const img::Image& a, const img::Image& b, const oracle::Expected& where,
                         int by) {
@@ -114,7 +103,7 @@ TEST(NormalMapping, BundledMapAgreesWithTheOracle) {
     const Render r = render_with("default", {});
     ASSERT_FALSE(r.frame.empty());
     ASSERT_EQ(r.normals.width, 256u);
-    expect_written_map(r, read_asset(maps::kHeightMap)); // the texels lit with
+    expect_written_map(r.normals, read_asset(maps::kHeightMap)); // the texels lit with
 
     const oracle::Expected mapped = expect_panel(r.frame, 0, with_normals(false));
     oracle::expect_agreement(r.frame, mapped, "default-mapped", artifact_dir(LIT_SAMPLE_ID));
@@ -140,7 +129,7 @@ TEST(NormalMapping, AnOddSizedHeightMapIsComputedToItsEdges) {
     img::save(heights, ramp);
     const Render r = render_with("ramp", {"--height-map", ramp.string()});
     ASSERT_FALSE(r.frame.empty());
-    expect_written_map(r, read_image(ramp));
+    expect_written_map(r.normals, read_image(ramp));
 }
 
 // Each term switched off, in the mapped panel and the geometric one.

@@ -54,7 +54,7 @@ TEST(SpecularMap, MaskedTexelsCarryNoSpecularEnergy) {
     const Render r =
         render_with("specular", set("ambient_term", false) + set("diffuse_term", false));
     ASSERT_FALSE(r.frame.empty());
-    ASSERT_FALSE(r.normals.rgba.empty());
+    expect_written_map(r.normals, read_asset(maps::kHeightMap));
     const oracle::Expected masked = expect_frame(r, true, kSpecularOnly);
     oracle::expect_agreement(r.frame, masked, "specular", artifact_dir(LIT_SAMPLE_ID));
 

@@ -79,6 +79,7 @@ TEST(AmbientMap, FullFrameWithAllMaps) {
                    "320x240");
         ASSERT_FALSE(frame.empty());
         ASSERT_TRUE(fs::exists(out));
+        expect_written_map(read_image(out), read_asset(maps::kHeightMap));
         oracle::expect_agreement(
             frame,
             oracle::expect(camera, full_frame(frame), frame.width, frame.height, {{&plane}},

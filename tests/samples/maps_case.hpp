@@ -9,6 +9,7 @@
 #include "scene.hpp"
 
 #include <cmath>
+#include <cstring>
 #include <functional>
 #include <optional>
 
@@ -49,6 +50,17 @@ inline img::Image normal_map_reference(const ImageData& heights, float strength)
                             uint8_t(std::lround(e.z * 255)), 255};
         }
     return out;
+}
+
+// A normal map a sample wrote out (--output-normal-map) is 15's of `heights`, every texel within
+// 1/255.
+inline void expect_written_map(const ImageData& written, const ImageData& heights) {
+    ASSERT_EQ(written.width, heights.width);
+    ASSERT_EQ(written.height, heights.height);
+    img::Image image = img::Image::filled(int(heights.width), int(heights.height), {});
+    std::memcpy(image.pixels.data(), written.rgba.data(), written.rgba.size());
+    const img::DiffReport d = img::diff(image, normal_map_reference(heights, maps::kStrength), 1);
+    EXPECT_EQ(d.over_tolerance, 0u) << d.describe();
 }
 
 // x rounded to the nearest 16-bit float (ties to even), as a store to an RGBA16F image rounds:
