@@ -359,7 +359,7 @@ Options parse(int argc, char** argv, Params& params, VkExtent2D default_size) {
             o.frames = uint64_t(n);
         } else if (arg == "--time") {
             // A day either way: a float there still tells hundredths of a second apart, and the
-            // samples' angles (time x rate) stay finite (at 1e36 seconds one overflowed, and the
+            // samples' angles (time x rate) stay finite (far past it, 14's overflowed and its
             // frame was NaN).
             const std::string text = value();
             o.time = parse_seconds<float>(arg, text);
