@@ -28,10 +28,11 @@ std::optional<std::string> why_unreadable(const std::filesystem::path& path) {
     namespace fs = std::filesystem;
     std::error_code ec;
     const fs::file_status status = fs::status(path, ec);
+    // Not found covers a path through a file, too ("x.gltf/"), which the system calls otherwise.
+    if (ec && ec != std::errc::no_such_file_or_directory)
+        return ec.message();
     if (status.type() == fs::file_type::not_found)
         return "no such file";
-    if (ec)
-        return ec.message();
     if (status.type() == fs::file_type::directory)
         return "it is a directory";
     if (status.type() != fs::file_type::regular)

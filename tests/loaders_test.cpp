@@ -1017,6 +1017,11 @@ TEST(GltfLoader, BadFilesAreNamed) {
     fs::remove(missing);
     EXPECT_NE(error_of([&] { load_gltf(missing); }).find("missing.glb: no such file"),
               std::string::npos);
+    // A file named as a directory: what the system says, not "no such file".
+    const fs::path through_a_file = kAssets / "meshes" / "sphere.glb" / "";
+    EXPECT_NE(error_of([&] { load_gltf(through_a_file); }).find("sphere.glb/: Not a directory"),
+              std::string::npos)
+        << error_of([&] { load_gltf(through_a_file); });
 
     const fs::path truncated = scratch("truncated.glb");
     const std::string glb = read_file(kAssets / "meshes" / "sphere.glb");
