@@ -125,11 +125,11 @@ inline void report_warnings(const std::vector<std::string>& warnings) {
         std::fprintf(stderr, "%s: warning: %s\n", kThisSample.id, one_line(warning).c_str());
 }
 
-// A --model file's geometry alone, fitted into the unit sphere (fitted_mesh), with what the
-// loader made up for it named (report_warnings).
+// A --model file's geometry alone, fitted into the unit sphere (fitted_mesh), for a sample that
+// draws it with no maps, with what the loader made up for its shape named (report_warnings).
 inline MeshData load_fitted_mesh(const std::filesystem::path& path) {
     const ModelData model = load_gltf(path, false);
-    report_warnings(model.warnings);
+    report_warnings(model.geometry_warnings);
     return fitted_mesh(model);
 }
 

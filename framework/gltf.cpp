@@ -320,9 +320,13 @@ struct Loader {
     ModelData& out;
 
     // Once each: a model of many primitives lacking normals says so once, not once a primitive.
-    void warn(const std::string& text) {
-        if (std::ranges::find(out.warnings, text) == out.warnings.end())
-            out.warnings.push_back(text);
+    // `maps`: it matters only to a sample that maps the model (texture coordinates, tangents).
+    void warn(const std::string& text, bool maps = false) {
+        if (std::ranges::find(out.warnings, text) != out.warnings.end())
+            return;
+        out.warnings.push_back(text);
+        if (!maps)
+            out.geometry_warnings.push_back(text);
     }
 
     void primitive(const tinygltf::Primitive& p, const glm::mat4& transform) {
@@ -379,7 +383,8 @@ struct Loader {
                 part.mesh.vertices[i].uv = {t[2 * i], t[2 * i + 1]};
         } else {
             warn("a primitive has no texture coordinates: its textures are "
-                 "ignored");
+                 "ignored",
+                 true);
             if (p.material >= 0 && size_t(p.material) < out.materials.size()) {
                 MaterialData& m = out.materials[size_t(p.material)];
                 m.base_color_texture = m.metallic_roughness_texture = m.normal_texture =
@@ -435,7 +440,8 @@ struct Loader {
             // glTF: tangents are for the file's normals, and so are left with them.
             warn(attribute(p, "TANGENT") >= 0 ? "a primitive has tangents but no normals: tangents "
                                                 "were generated for the flat normals"
-                                              : "a primitive has no tangents: they were generated");
+                                              : "a primitive has no tangents: they were generated",
+                 true);
         }
         if (!part.mesh.indices.empty())
             out.parts.push_back(std::move(part));

@@ -45,6 +45,9 @@ struct ModelData {
     // generated tangents, zero texture coordinates; missing textures; skipped primitives. Each
     // once, however many primitives it applies to.
     std::vector<std::string> warnings;
+    // Of those, the ones about its shape and normals, which are all a sample that draws the
+    // geometry with no maps (10's and 13's --model) has to say.
+    std::vector<std::string> geometry_warnings;
 };
 
 // Loads the default scene of a .gltf or .glb file. Throws Error naming the file and the problem

@@ -177,4 +177,13 @@ TEST(MorePolygons, WhatTheLoaderMadeUpAndTheIgnoredSegmentsAreSaid) {
     EXPECT_NE(r.err.find(warning), std::string::npos) << r.err;
     EXPECT_EQ(r.err.find(warning), r.err.rfind(warning)) << "said once, for its request: " << r.err;
     EXPECT_NE(r.out.find("done " + (dir / "b.ppm").string()), std::string::npos) << r.out;
+
+    // What only a sample that maps a model would miss is not said: 13 draws its shape alone.
+    const std::filesystem::path no_uvs = dir / "no-uvs.gltf";
+    save_gltf_without(no_uvs, make_sphere(1.0f, 16, 8), "TEXCOORD_0");
+    const RunResult plain =
+        run(LIT_SAMPLE_ID, {"--headless", "--size", "32x24", "--model", no_uvs.string(), "--output",
+                            (dir / "c.ppm").string()});
+    EXPECT_EQ(plain.exit_code, 0) << plain.err;
+    EXPECT_EQ(plain.err, "") << "no texture coordinates or tangents: nothing 13 draws";
 }

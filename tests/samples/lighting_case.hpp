@@ -97,8 +97,8 @@ inline void expect_parameters(const std::string& id, const std::vector<std::stri
             << id << " --help does not list the key " << key;
 }
 
-// `mesh` saved as a glTF model at `path` without its attribute `name` ("NORMAL", "TANGENT"): a
-// --model file lacking it, which the loader makes up and the sample says so.
+// `mesh` saved as a glTF model at `path` without its attribute `name` ("NORMAL", "TANGENT",
+// "TEXCOORD_0"): a --model file lacking it, which the loader makes up and the sample says so.
 inline void save_gltf_without(const std::filesystem::path& path, const MeshData& mesh,
                               const std::string& name) {
     save_gltf(path, mesh, "without " + name);
@@ -108,9 +108,14 @@ inline void save_gltf_without(const std::filesystem::path& path, const MeshData&
         text.assign(std::istreambuf_iterator<char>(in), {});
     }
     const size_t at = text.find("\"" + name + "\": ");
-    const size_t end = text.find(',', at);
-    ASSERT_NE(end, std::string::npos) << "save_gltf wrote no " << name << " before another";
-    text.erase(at, end + 1 - at);
+    ASSERT_NE(at, std::string::npos) << "save_gltf wrote no " << name;
+    // With its comma: the one after it, or before it when it is the last attribute.
+    const size_t end = text.find_first_of(",}", at);
+    ASSERT_NE(end, std::string::npos);
+    if (text[end] == ',')
+        text.erase(at, end + 1 - at);
+    else
+        text.erase(text.rfind(',', at), end - text.rfind(',', at));
     std::ofstream(path) << text;
 }
 
