@@ -564,9 +564,10 @@ public:
 
     // Records one frame into `slot.cmd`. `overlay` draws over the sample's main pass (the
     // window's parameter panel); with `readback`, the finished colour image is copied into it;
-    // `present` leaves the image ready for presentation.
-    void record(FrameSlot& slot, const Target& target, const Buffer* readback, bool present,
-                const std::function<void(VkCommandBuffer)>& overlay = {}) {
+    // `present` leaves the image ready for presentation. Returns the frame's view through the
+    // camera (Frame::view).
+    VkExtent2D record(FrameSlot& slot, const Target& target, const Buffer* readback, bool present,
+                      const std::function<void(VkCommandBuffer)>& overlay = {}) {
         const uint32_t index = uint32_t(number_ % kFramesInFlight);
         VkCommandBuffer cmd = slot.cmd;
         vkResetCommandBuffer(cmd, 0);
@@ -625,7 +626,6 @@ public:
         frame.viewport({{0, 0}, target.extent});
         sample_.draw(frame);
         vkCmdEndRendering(cmd);
-        view_ = frame.view;
         // Leaves the image as the main pass did: COLOR_ATTACHMENT_OPTIMAL, written at
         // COLOR_ATTACHMENT_OUTPUT, which is what the barriers below start from.
         if (overlay)
@@ -676,6 +676,7 @@ public:
         check(vkEndCommandBuffer(cmd), "vkEndCommandBuffer");
         // Host writes before vkQueueSubmit are visible to the frame: no flush or barrier needed.
         renderer_.scene_sets().update(LIT_BINDING_SCENE, index, scene_);
+        return frame.view;
     }
 
     void submit(FrameSlot& slot, VkSemaphore wait, VkSemaphore signal) {
@@ -695,8 +696,6 @@ public:
     }
 
     uint64_t frames() const { return number_; }
-    // The last frame's view through the camera (Frame::view); none before the first.
-    VkExtent2D view() const { return view_; }
     void set_time(std::optional<float> fixed_time) { fixed_time_ = fixed_time; }
 
 private:
@@ -708,7 +707,6 @@ private:
     FrameSlot slots_[kFramesInFlight];
     gpu::Scene scene_{};
     uint64_t number_ = 0;
-    VkExtent2D view_{};
     std::chrono::steady_clock::time_point start_;
 };
 
@@ -1704,9 +1702,8 @@ void show_window(const Options& o, const SampleInfo& info, SampleFactory make, W
 
         const Target target{swapchain.image(image), swapchain.view(image), depth, depth.view,
                             swapchain.extent()};
-        loop.record(slot, target, copy ? &capture.buffer : nullptr, true,
-                    [&](VkCommandBuffer cmd) { overlay.record(cmd, image); });
-        input.view = loop.view();
+        input.view = loop.record(slot, target, copy ? &capture.buffer : nullptr, true,
+                                 [&](VkCommandBuffer cmd) { overlay.record(cmd, image); });
         loop.submit(slot, slot.acquired, swapchain.render_done(image));
 
         VkSemaphore wait = swapchain.render_done(image);

@@ -534,6 +534,13 @@ TEST(Batch, BadRequestIsAnsweredAndTheNextOneRenders) {
                  fs::exists(dir / "g.ppm") || fs::exists(dir / "h.ppm"));
 }
 
+// The end of a --batch wrapper script that started the sample as $p, its replies going to "$0":
+// SIGTERM once the first request is done (and the next under way), then the replies, and the
+// sample's status.
+const std::string kTermOnceDone =
+    "n=0; until grep -q done \"$0\" || [ $n -ge 600 ]; do sleep 0.05; n=$((n+1)); done; "
+    "sleep 0.3; kill -TERM $p; wait $p; s=$?; cat \"$0\"; exit $s";
+
 // A signal during a request ends the run, and the request still gets its answer.
 TEST(Batch, SignalDuringARequestIsAnswered) {
     const fs::path dir = fresh_dir("batch-signal");
@@ -543,10 +550,7 @@ TEST(Batch, SignalDuringARequestIsAnswered) {
          {"--output", (dir / "long.ppm").string(), "--size", "16x16", "--frames", "100000000"}},
         // SIGTERM once the first is done and the second under way (given its standard input
         // explicitly, as an asynchronous command's would be /dev/null; its SIGINT is ignored)
-        {"sh", "-c",
-         "exec 3<&0; \"$@\" <&3 > \"$0\" & p=$!; n=0; "
-         "until grep -q done \"$0\" || [ $n -ge 600 ]; do sleep 0.05; n=$((n+1)); done; "
-         "sleep 0.3; kill -TERM $p; wait $p; s=$?; cat \"$0\"; exit $s",
+        {"sh", "-c", "exec 3<&0; \"$@\" <&3 > \"$0\" & p=$!; " + kTermOnceDone,
          (dir / "replies.txt").string()});
     EXPECT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(r.out, "done " + (dir / "first.ppm").string() +
@@ -568,9 +572,8 @@ TEST(Batch, SignalWhileARequestIsReadIsAnswered) {
         run(kSample, {"--batch", "--validation"},
             {.wrapper = {"sh", "-c",
                          "mkfifo \"$0.fifo\"; \"$@\" < \"$0.fifo\" > \"$0\" & p=$!; "
-                         "exec 4> \"$0.fifo\"; cat >&4; n=0; "
-                         "until grep -q done \"$0\" || [ $n -ge 600 ]; do sleep 0.05; n=$((n+1)); "
-                         "done; sleep 0.3; kill -TERM $p; wait $p; s=$?; cat \"$0\"; exit $s",
+                         "exec 4> \"$0.fifo\"; cat >&4; " +
+                             kTermOnceDone,
                          (dir / "replies.txt").string()},
              .input = input});
     EXPECT_EQ(r.exit_code, 0) << r.err;

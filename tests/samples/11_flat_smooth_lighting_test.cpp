@@ -89,14 +89,9 @@ TEST(FlatSmoothLighting, BroadHighlightAndAttenuation) {
 
 // Each switch, per polygon and per vertex alike; attenuation with a light that has some.
 TEST(FlatSmoothLighting, TermsSwitchedOff) {
-    for (const char* name : {"ambient_term", "diffuse_term", "specular_term"}) {
-        Terms terms;
-        const std::string term = name;
-        terms.ambient = term != "ambient_term";
-        terms.diffuse = term != "diffuse_term";
-        terms.specular = term != "specular_term";
-        check("no-" + term, set(term, false), lighting::light(), lighting::material(), terms);
-    }
+    for (const std::string term : {"ambient_term", "diffuse_term", "specular_term"})
+        check("no-" + term, set(term, false), lighting::light(), lighting::material(),
+              all_but(term));
     PointLight light = lighting::light();
     light.kl = 0.2f;
     light.kq = 0.05f;

@@ -134,10 +134,8 @@ TEST(NormalMapping, AnOddSizedHeightMapIsComputedToItsEdges) {
 
 // Each term switched off, in the mapped panel and the geometric one.
 TEST(NormalMapping, TermsSwitchedOff) {
-    for (const char* name : {"ambient_term", "diffuse_term", "specular_term"}) {
-        const std::string term = name;
-        const oracle::Terms terms{term != "ambient_term", term != "diffuse_term",
-                                  term != "specular_term"};
+    for (const std::string term : {"ambient_term", "diffuse_term", "specular_term"}) {
+        const oracle::Terms terms = to_oracle(all_but(term));
         const Render r = render_with("no-" + term, set(term, false));
         ASSERT_FALSE(r.frame.empty());
         oracle::expect_agreement(r.frame, expect_panel(r.frame, 0, with_normals(false), terms),

@@ -31,6 +31,13 @@ inline oracle::Terms to_oracle(const Terms& t) {
     return {t.ambient, t.diffuse, t.specular};
 }
 
+// Every term on but the one a sample's switch `name` ("diffuse_term") turns off.
+inline Terms all_but(const std::string& name) {
+    return {.ambient = name != "ambient_term",
+            .diffuse = name != "diffuse_term",
+            .specular = name != "specular_term"};
+}
+
 // The shortest text that parses back to exactly `v`, so sample and oracle see the same float.
 inline std::string text(float v) {
     char buf[32];
