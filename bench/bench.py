@@ -238,8 +238,9 @@ def main():
     subprocess.run(["assimp", "export", str(GLMARK2_DATA / "models" / "horse.3ds"), str(horse),
                     "-fgltf2", "-gsn", "-tri"], capture_output=True, check=True)
     # glmark2's blinn-phong-inf: one light at infinity, white, a shininess-100 highlight.
+    horse_light = "0,1,1"
     horse_args = ["--model", str(horse), "--set", "light_directional=on",
-                  "--set", "light_position=0,1,1", "--set", "shininess=100"]
+                  "--set", f"light_position={horse_light}", "--set", "shininess=100"]
     peers = []
     comparisons = [
         ("per-pixel Blinn-Phong, directional light, horse",
@@ -280,19 +281,22 @@ def main():
     # between the sample's shader and the unlit one, the sample's taken apart: each step is the
     # one before with one more part of the work left out (the pictures are no longer the
     # lecture's; these measure cost only).
-    def variant_tree(name, source):
+    def variant_tree(name, source, vertex_source=None):
         tree = work / name
         (tree / "bin").mkdir(parents=True)
         shutil.copy2(bin_dir / "10_full_lighting", tree / "bin")
         shutil.copytree(bin_dir.parent / "shaders", tree / "shaders")
         for linked in ["assets", "lib"]:
             (tree / linked).symlink_to(bin_dir.parent / linked)
-        frag = work / f"{name}.frag"
-        frag.write_text(source)
-        subprocess.run(["glslangValidator", "--quiet", "--target-env", "vulkan1.3",
-                        f"-I{ROOT / 'shaders' / 'common'}", "-o",
-                        str(tree / "shaders" / "10_full_lighting.frag.spv"), str(frag)],
-                       check=True)
+        replaced = [("10_full_lighting.frag", source), ("04_lighting_components.vert", vertex_source)]
+        for shader, text in replaced:
+            if text is None:
+                continue
+            path = work / f"{name}-{shader}"
+            path.write_text(text)
+            subprocess.run(["glslangValidator", "--quiet", "--target-env", "vulkan1.3",
+                            f"-I{ROOT / 'shaders' / 'common'}", "-o",
+                            str(tree / "shaders" / f"{shader}.spv"), str(path)], check=True)
         benchmark(tree / "bin", "10_full_lighting", horse_args, 0.1)
         return tree
     head = """#version 460
@@ -368,6 +372,31 @@ void main() {
         ("unlit", "one constant colour", "#version 460\nlayout(location = 0) out vec4 "
          "out_color;\nvoid main() { out_color = vec4(0.8, 0.3, 0.1, 1.0); }\n"),
     ]
+    # What reading the Scene block costs a fragment shader: two shaders above without those
+    # reads. glmark2's, with its light's direction a constant too (the one horse_args gives the
+    # sample); and the sample's own, its Scene handed over by the vertex shader as a flat input,
+    # read there once a vertex. Both draw the same pictures as the shaders they vary.
+    reads = [
+        ("flat-scene", "the sample's `lighting()`, the Scene a flat input from the vertex shader",
+         "sample"),
+        ("glmark2-constant", "glmark2's shader, ported, its light's direction a constant too",
+         "glmark2"),
+    ]
+    scene_block = ("layout(set = LIT_SET_SCENE, binding = LIT_BINDING_SCENE) uniform SceneBlock "
+                   "{ Scene scene; };")
+    def replaced(text, old, new):
+        if old not in text:
+            raise SystemExit(f"bench: the shader no longer has {old!r}; update bench/bench.py")
+        return text.replace(old, new)
+    flat_fragment = replaced(ladder[0][2], scene_block, "layout(location = 2) flat in Scene scene;")
+    flat_vertex = replaced(
+        replaced((ROOT / "shaders" / "04_lighting_components.vert").read_text(),
+                 "layout(location = 1) out vec3 v_normal;",
+                 "layout(location = 1) out vec3 v_normal;\n" + scene_block +
+                 "\nlayout(location = 2) flat out Scene v_scene;"),
+        "    gl_Position =", "    v_scene = scene;\n    gl_Position =")
+    glmark2_constant = replaced(glmark2_source, "normalize(scene.light_position.xyz)",
+                                f"normalize(vec3({horse_light}))")
     # The median fps of three runs of 10_full_lighting on the horse from each of `bins` (key ->
     # bin directory), taken in turns, so the machine's drift falls on all of them alike.
     def horse_fps_in_turns(bins, what):
@@ -382,6 +411,17 @@ void main() {
     for name, _, source in ladder:
         progress(f"10_full_lighting on the horse, {name} fragment shader: compiled")
         trees[name] = variant_tree(name, source)
+    trees["flat-scene"] = variant_tree("flat-scene", flat_fragment, flat_vertex)
+    trees["glmark2-constant"] = variant_tree("glmark2-constant", glmark2_constant)
+    # Only where the Scene's values come from differs: the frame must be the sample's own.
+    frames = []
+    for directory in [bin_dir, trees["flat-scene"] / "bin"]:
+        frames.append(work / f"frame-{len(frames)}.ppm")
+        subprocess.run([str(directory / "10_full_lighting"), "--headless", *horse_args, "--size",
+                        SIZE, "--output", str(frames[-1])], env=lavapipe_env(), check=True,
+                       stdout=subprocess.DEVNULL)
+    if frames[0].read_bytes() != frames[1].read_bytes():
+        raise SystemExit("bench: the Scene as a flat input drew another picture than the sample")
     variant_fps = horse_fps_in_turns({name: tree / "bin" for name, tree in trees.items()},
                                      lambda name: f"{name} fragment shader")
     for name, fps in variant_fps.items():
@@ -663,6 +703,8 @@ void main() {
             "with the same work per pixel the suite's frame is as fast as glmark2's or faster, "
             "so what the per-pixel ratio measures is the lecture's equation, evaluated from the "
             "Scene block at every pixel." if glmark2_fps >= peers[0][2]["fps"] else
+            "slower than glmark2's, by the three values it reads from the Scene block (see "
+            "below)." if variant_fps["glmark2-constant"] >= peers[0][2]["fps"] else
             "even with the same work per pixel the suite's frame is slower than glmark2's.") +
         f" By rasterizer threads (`LP_NUM_THREADS`, three runs of each in turns): glmark2 "
         f"{threads[('glmark2', 1)]:.0f} fps with one and {threads[('glmark2', 2)]:.0f} with two "
@@ -683,13 +725,43 @@ void main() {
         fps = variant_fps[name]
         saved = f"{1000 / variant_fps[ladder[i - 1][0]] - 1000 / fps:.2f}" if i else ""
         md.append(f"| {label} | {fps:.0f} | {1000 / fps:.2f} | {saved} |")
+    flat_fps, constant_fps = variant_fps["flat-scene"], variant_fps["glmark2-constant"]
+    lit_fps = peers[0][2]["fps"]
     md += [
         "",
         "lavapipe runs a fragment shader on eight pixels at once (AVX2's 256-bit registers), "
-        "every instruction for all eight: both sides of a choice are evaluated, and a value "
-        "that is the same at every pixel (a product of two of the Scene block's colours) is "
-        "computed again for each group of eight. glmark2's are constants, folded away when its "
-        "shader is compiled.",
+        "every instruction for all eight, so both sides of a choice are evaluated. And every "
+        "value it reads from a uniform block is read pixel by pixel: Mesa 22.3's gallivm has no "
+        "uniform path for fragment shaders (a group of eight may start with its first pixel "
+        "inactive; `invocation_0_must_be_active` in `lp_bld_nir_soa.c`), so each value is eight "
+        "loads and a bounds check in every group of eight pixels. `lighting()` names 32 of the "
+        "Scene block's values (light, material, attenuation, switches, eye), glmark2's ported "
+        "shader 3 (the light's direction); glmark2's own shader reads none, its values are "
+        "constants folded away when it is compiled. The same two shaders without those reads, "
+        "on the same frame (three runs of each, in turns with the rows above):",
+        "",
+        "| fragment shader | fps | ms per frame | suite / glmark2 (fps) |",
+        "|---|---|---|---|",
+    ]
+    for name, label, base in reads:
+        for key, text in [(base, next(l for n, l, _ in ladder if n == base)), (name, label)]:
+            fps = variant_fps[key]
+            md.append(f"| {text} | {fps:.0f} | {1000 / fps:.2f} | {fps / lit_fps:.2f}x |")
+    md += [
+        "",
+        f"With nothing read from a uniform block, glmark2's shader in the suite's frame renders "
+        f"{constant_fps / lit_fps:.2f}x glmark2's fps" + (
+            ": with the same work per pixel the suite's frame is the faster, and the reads are "
+            "what the ported shader lost." if constant_fps >= lit_fps else
+            ", still slower than glmark2's with the same work per pixel.") +
+        f" The sample's "
+        f"`lighting()` with the Scene as a flat input draws the same picture, byte for byte "
+        f"(the bench checks), at {flat_fps / variant_fps['sample']:.2f}x the fps of the sample "
+        f"as built, {flat_fps / lit_fps:.2f}x glmark2's. The suite keeps the uniform block: "
+        f"passing the light and material through every vertex shader as vertex outputs is a "
+        f"workaround for one driver, which a reader of the lesson would have to unlearn on any "
+        f"other" + (", and it leaves the target out of reach." if flat_fps < TARGET_RATIO * lit_fps
+                    else "."),
         "",
         "## Frames in flight",
         "",
