@@ -398,15 +398,21 @@ void main() {
     glmark2_constant = replaced(glmark2_source, "normalize(scene.light_position.xyz)",
                                 f"normalize(vec3({horse_light}))")
     # The median fps of three runs of 10_full_lighting on the horse from each of `bins` (key ->
-    # bin directory), taken in turns, so the machine's drift falls on all of them alike.
-    def horse_fps_in_turns(bins, what):
+    # bin directory), taken in turns, so the machine's drift falls on all of them alike. With
+    # `cpu_ms`, also the CPU ms per frame of each, as for the peers above (the median over the
+    # three long runs, each less one short run), into that dict.
+    def horse_fps_in_turns(bins, what, cpu_ms=None):
         runs = {key: [] for key in bins}
         for rep in range(3):
             for key, directory in bins.items():
                 progress(f"[{rep + 1}/3] 10_full_lighting on the horse, {what(key)}")
-                runs[key].append(
-                    benchmark(directory, "10_full_lighting", horse_args, long_s)["fps"])
-        return {key: statistics.median(r) for key, r in runs.items()}
+                runs[key].append(benchmark(directory, "10_full_lighting", horse_args, long_s))
+        for key, directory in bins.items() if cpu_ms is not None else []:
+            short = benchmark(directory, "10_full_lighting", horse_args, short_s)
+            cpu_ms[key] = statistics.median(
+                1000 * (r["cpu_s"] - short["cpu_s"]) / (r["frames"] - short["frames"])
+                for r in runs[key])
+        return {key: statistics.median(r["fps"] for r in rs) for key, rs in runs.items()}
     trees = {}
     for name, _, source in ladder:
         progress(f"10_full_lighting on the horse, {name} fragment shader: compiled")
@@ -422,11 +428,12 @@ void main() {
                        stdout=subprocess.DEVNULL)
     if frames[0].read_bytes() != frames[1].read_bytes():
         raise SystemExit("bench: the Scene as a flat input drew another picture than the sample")
+    variant_cpu = {}
     variant_fps = horse_fps_in_turns({name: tree / "bin" for name, tree in trees.items()},
-                                     lambda name: f"{name} fragment shader")
+                                     lambda name: f"{name} fragment shader", variant_cpu)
     for name, fps in variant_fps.items():
-        print(f"{name}: {fps:.0f} fps, {fps / peers[0][2]['fps']:.2f}x glmark2's lit frame",
-              flush=True)
+        print(f"{name}: {fps:.0f} fps, {fps / peers[0][2]['fps']:.2f}x glmark2's lit frame; "
+              f"{variant_cpu[name]:.2f} CPU ms per frame", flush=True)
     floor_fps, glmark2_fps = variant_fps["unlit"], variant_fps["glmark2"]
     glmark2_tree = trees["glmark2"]
     # glmark2's frame unlit the same way: its data directory copied with the shader replaced.
@@ -439,10 +446,20 @@ void main() {
     shutil.copytree(GLMARK2_DATA / "shaders", glmark2_unlit / "shaders")
     (glmark2_unlit / "shaders" / "light-advanced.frag").write_text(
         "varying vec3 Normal;\nvoid main(void) { gl_FragColor = vec4(0.8, 0.3, 0.1, 1.0); }\n")
-    glmark2_floor_fps = statistics.median(
-        glmark2(peers[0][1], long_s, data_path=glmark2_unlit)["fps"] for _ in range(3))
-    print(f"glmark2 unlit: {glmark2_floor_fps:.0f} fps; the suite unlit "
-          f"{floor_fps / glmark2_floor_fps:.2f}x that", flush=True)
+    # Lit and unlit in turns, three of each, with CPU ms per frame as for the peers.
+    glmark2_runs = {None: [], glmark2_unlit: []}
+    for rep in range(3):
+        for data_path, runs in glmark2_runs.items():
+            runs.append(glmark2(peers[0][1], long_s, data_path=data_path))
+    glmark2_fps_of, glmark2_cpu_of = {}, {}
+    for data_path, runs in glmark2_runs.items():
+        short = glmark2(peers[0][1], short_s, data_path=data_path)
+        glmark2_fps_of[data_path] = statistics.median(r["fps"] for r in runs)
+        glmark2_cpu_of[data_path] = statistics.median(
+            1000 * (r["cpu_s"] - short["cpu_s"]) / (r["frames"] - short["frames"]) for r in runs)
+    print(f"glmark2 lit {glmark2_cpu_of[None]:.2f} and unlit {glmark2_cpu_of[glmark2_unlit]:.2f} "
+          f"CPU ms per frame; the suite's {variant_cpu['sample']:.2f} and "
+          f"{variant_cpu['unlit']:.2f}", flush=True)
     # The same two with one rasterizer thread and with two (llvmpipe and lavapipe both read
     # LP_NUM_THREADS; two is their default here), three runs of each in turns: how each frame
     # scales to the second thread, with the machine's drift falling on all four alike.
@@ -692,20 +709,18 @@ void main() {
                       f"{1000 / (TARGET_RATIO * peers[0][2]['fps']) - 1000 / floor_fps:.2f} ms "
                       f"of the frame.") +
         f" glmark2 unlit the same way (a copy of its data directory with `light-advanced.frag` "
-        f"one constant colour, `--data-path`) renders {glmark2_floor_fps:.0f} fps: without "
-        f"lighting the suite's frame is {floor_fps / glmark2_floor_fps:.2f}x glmark2's. Lighting "
-        f"adds {1000 / peers[0][2]['fps'] - 1000 / glmark2_floor_fps:.2f} ms to glmark2's frame "
-        f"and {1000 / peers[0][5]['fps'] - 1000 / floor_fps:.2f} ms to the suite's.",
+        f"one constant colour, `--data-path`), three runs in turns with three lit ones, takes "
+        f"{glmark2_cpu_of[glmark2_unlit]:.2f} CPU ms a frame ({glmark2_fps_of[glmark2_unlit]:.0f}"
+        f" fps) against {glmark2_cpu_of[None]:.2f} lit ({glmark2_fps_of[None]:.0f} fps); the "
+        f"suite's unlit frame takes {variant_cpu['unlit']:.2f}. By CPU time, lighting adds "
+        f"{glmark2_cpu_of[None] - glmark2_cpu_of[glmark2_unlit]:.2f} ms to glmark2's frame and "
+        f"{variant_cpu['sample'] - variant_cpu['unlit']:.2f} ms to the suite's.",
         "",
         f"The same frame with glmark2's shader ported in its place (its constants, the viewer at "
         f"infinity; the light's direction from the Scene block) renders {glmark2_fps:.0f} fps, "
-        f"{glmark2_fps / peers[0][2]['fps']:.2f}x glmark2: " + (
-            "with the same work per pixel the suite's frame is as fast as glmark2's or faster, "
-            "so what the per-pixel ratio measures is the lecture's equation, evaluated from the "
-            "Scene block at every pixel." if glmark2_fps >= peers[0][2]["fps"] else
-            "slower than glmark2's, by the three values it reads from the Scene block (see "
-            "below)." if variant_fps["glmark2-constant"] >= peers[0][2]["fps"] else
-            "even with the same work per pixel the suite's frame is slower than glmark2's.") +
+        f"{glmark2_fps / peers[0][2]['fps']:.2f}x glmark2, in {variant_cpu['glmark2']:.2f} CPU "
+        f"ms a frame against glmark2's {peers[0][2]['cpu_ms']:.2f}; below, what its three reads "
+        f"of the Scene block cost." +
         f" By rasterizer threads (`LP_NUM_THREADS`, three runs of each in turns): glmark2 "
         f"{threads[('glmark2', 1)]:.0f} fps with one and {threads[('glmark2', 2)]:.0f} with two "
         f"({threads[('glmark2', 2)] / threads[('glmark2', 1)]:.2f}x), the suite with glmark2's "
@@ -715,18 +730,18 @@ void main() {
         "",
         "The sample's shader taken apart, on the same frame (each row is the one above with one "
         "more part of the work left out, its fragment shader compiled into a copy of the build "
-        "tree as above; fps the median of three runs; the pictures are no longer the lecture's, "
-        "these rows measure cost only):",
+        "tree as above; fps the median of three runs, CPU ms per frame as for the peers; the "
+        "pictures are no longer the lecture's, these rows measure cost only):",
         "",
-        "| fragment shader | fps | ms per frame | ms less than the row above |",
+        "| fragment shader | fps | CPU ms / frame | CPU ms less than the row above |",
         "|---|---|---|---|",
     ]
     for i, (name, label, _) in enumerate(ladder):
-        fps = variant_fps[name]
-        saved = f"{1000 / variant_fps[ladder[i - 1][0]] - 1000 / fps:.2f}" if i else ""
-        md.append(f"| {label} | {fps:.0f} | {1000 / fps:.2f} | {saved} |")
-    flat_fps, constant_fps = variant_fps["flat-scene"], variant_fps["glmark2-constant"]
-    lit_fps = peers[0][2]["fps"]
+        saved = f"{variant_cpu[ladder[i - 1][0]] - variant_cpu[name]:.2f}" if i else ""
+        md.append(f"| {label} | {variant_fps[name]:.0f} | {variant_cpu[name]:.2f} | {saved} |")
+    flat_cpu, sample_cpu = variant_cpu["flat-scene"], variant_cpu["sample"]
+    constant_cpu, ported_cpu = variant_cpu["glmark2-constant"], variant_cpu["glmark2"]
+    lit_cpu = peers[0][2]["cpu_ms"]
     md += [
         "",
         "lavapipe runs a fragment shader on eight pixels at once (AVX2's 256-bit registers), "
@@ -738,30 +753,28 @@ void main() {
         "Scene block's values (light, material, attenuation, switches, eye), glmark2's ported "
         "shader 3 (the light's direction); glmark2's own shader reads none, its values are "
         "constants folded away when it is compiled. The same two shaders without those reads, "
-        "on the same frame (three runs of each, in turns with the rows above):",
+        "on the same frame (measured in turns with the rows above; glmark2's lit frame takes "
+        f"{lit_cpu:.2f} CPU ms):",
         "",
-        "| fragment shader | fps | ms per frame | suite / glmark2 (fps) |",
+        "| fragment shader | fps | CPU ms / frame | glmark2 / suite (CPU ms per frame) |",
         "|---|---|---|---|",
     ]
     for name, label, base in reads:
         for key, text in [(base, next(l for n, l, _ in ladder if n == base)), (name, label)]:
-            fps = variant_fps[key]
-            md.append(f"| {text} | {fps:.0f} | {1000 / fps:.2f} | {fps / lit_fps:.2f}x |")
+            md.append(f"| {text} | {variant_fps[key]:.0f} | {variant_cpu[key]:.2f} | "
+                      f"{lit_cpu / variant_cpu[key]:.2f}x |")
     md += [
         "",
-        f"With nothing read from a uniform block, glmark2's shader in the suite's frame renders "
-        f"{constant_fps / lit_fps:.2f}x glmark2's fps" + (
-            ": with the same work per pixel the suite's frame is the faster, and the reads are "
-            "what the ported shader lost." if constant_fps >= lit_fps else
-            ", still slower than glmark2's with the same work per pixel.") +
-        f" The sample's "
-        f"`lighting()` with the Scene as a flat input draws the same picture, byte for byte "
-        f"(the bench checks), at {flat_fps / variant_fps['sample']:.2f}x the fps of the sample "
-        f"as built, {flat_fps / lit_fps:.2f}x glmark2's. The suite keeps the uniform block: "
-        f"passing the light and material through every vertex shader as vertex outputs is a "
-        f"workaround for one driver, which a reader of the lesson would have to unlearn on any "
-        f"other" + (", and it leaves the target out of reach." if flat_fps < TARGET_RATIO * lit_fps
-                    else "."),
+        f"Without its three reads, glmark2's shader takes {ported_cpu - constant_cpu:.2f} CPU ms "
+        f"a frame less ({constant_cpu:.2f} against {ported_cpu:.2f}; glmark2 {lit_cpu:.2f}). "
+        f"The sample's `lighting()` with the Scene as a flat input draws the same picture, byte "
+        f"for byte (the bench checks), in {flat_cpu:.2f} CPU ms against {sample_cpu:.2f}, "
+        f"{100 * (1 - flat_cpu / sample_cpu):.0f}% less CPU time ({lit_cpu / flat_cpu:.2f}x "
+        f"glmark2's lit frame by the same measure, against {lit_cpu / sample_cpu:.2f}x). The suite keeps the uniform block: passing the light and "
+        f"material through every vertex shader as vertex outputs is a workaround for one "
+        f"driver, which a reader of the lesson would have to unlearn on any other" + (
+            ", and it leaves the target out of reach."
+            if variant_fps["flat-scene"] < TARGET_RATIO * peers[0][2]["fps"] else "."),
         "",
         "## Frames in flight",
         "",
