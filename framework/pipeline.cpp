@@ -16,9 +16,15 @@ namespace {
 // (function bodies come last in a module).
 std::vector<uint32_t> read_spirv(const std::string& name) {
     const auto path = shader_dir() / (name + ".spv");
-    if (const std::optional<std::string> why = why_unreadable(path); why == "no such file")
-        throw Error("shader " + path.string() + " not found (was the project built?)");
-    else if (why)
+    if (const std::optional<std::string> why = why_unreadable(path); why == "no such file") {
+        // Beside the others the build compiled, a missing one is a name no shader file has.
+        std::error_code ec;
+        const bool built = !std::filesystem::is_empty(shader_dir(), ec) && !ec;
+        throw Error("shader " + path.string() + " not found (" +
+                    (built ? "the build compiled no shaders/" + name + ": is the name right?"
+                           : std::string("was the project built?")) +
+                    ")");
+    } else if (why)
         throw Error("shader " + path.string() + " cannot be read (" + *why +
                     "): build the project again");
     std::ifstream file(path, std::ios::binary | std::ios::ate);

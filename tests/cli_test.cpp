@@ -613,6 +613,9 @@ TEST(RuntimeErrors, MissingOrDamagedShaderIsNamed) {
         std::ifstream in(vert, std::ios::binary);
         spirv.assign(std::istreambuf_iterator<char>(in), {});
     }
+    // Missing beside the others: a name no shader has (a new sample's typo), not a build.
+    fs::remove(vert);
+    expect_named("not found (the build compiled no shaders/01_unlit.vert: is the name right?)");
     ASSERT_GT(spirv.size(), 200u);
     auto write_vert = [&](const std::string& bytes) {
         std::ofstream(vert, std::ios::binary | std::ios::trunc) << bytes;
