@@ -17,6 +17,7 @@ Progress goes to stderr; the report replaces docs/performance.md and docs/images
 """
 
 import argparse
+import json
 import os
 import platform
 import re
@@ -124,13 +125,12 @@ def timed(command, **kwargs):
     return time.monotonic() - start, result
 
 
-def registry():
-    ids = []
-    for line in (ROOT / "samples" / "registry.cmake").read_text().splitlines():
-        m = re.match(r"lit_sample\((\d+)\s+(\w+)", line)
-        if m:
-            ids.append(f"{m.group(1)}_{m.group(2)}")
-    return ids
+def registry(build_dir):
+    """The sample ids in course order, from the registry.json the build wrote."""
+    path = build_dir / "registry.json"
+    if not path.is_file():
+        raise SystemExit(f"bench: {path} is missing: configure and build the project first")
+    return [sample["id"] for sample in json.loads(path.read_text())]
 
 
 def context():
@@ -197,7 +197,7 @@ def main():
     md = []
 
     # --- every sample -------------------------------------------------------------------------
-    samples = registry()
+    samples = registry(bin_dir.parent)
     rows = []
     for i, sample in enumerate(samples, 1):
         progress(f"[{i}/{len(samples)}] {sample}")
