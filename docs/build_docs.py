@@ -7,7 +7,8 @@ A page source, docs/pages/NN_name.md, quotes code by tag instead of pasting it. 
 
 becomes a fenced code block holding the lines between `docs:begin diffuse_term` and
 `docs:end diffuse_term` in that file (paths from the repository root). A missing file, a missing
-or repeated tag, or an unclosed region is an error, so a renamed tag fails the docs build.
+or repeated tag, or an unclosed region is an error, so a renamed tag fails the docs build. Each
+page ends with links to the pages before and after it, by their numbers.
 
     build_docs.py pages [--check]      expand docs/pages/*.md into docs/*.md (--check: only
                                        fail when a committed page is out of date)
@@ -78,10 +79,33 @@ def region(path: str, tag: str) -> list[str]:
     return [line[indent:] for line in body]
 
 
+def title(source: Path) -> str:
+    """A page's title: its first line, `# NN Title`."""
+    first = source.read_text().split("\n", 1)[0]
+    if not first.startswith("# "):
+        raise DocsError(f"docs/pages/{source.name}:1: a page starts with `# NN Title`")
+    return first[2:].strip()
+
+
+def footer(source: Path) -> str:
+    """The links to the pages before and after this one, in course order (the pages' numbers)."""
+    pages = page_sources()
+    at = pages.index(source)
+    links = []
+    if at > 0:
+        links.append(f"Previous: [{pages[at - 1].name[:2]}]({pages[at - 1].name}).")
+    if at + 1 < len(pages):
+        links.append(f"Next: [{title(pages[at + 1])}]({pages[at + 1].name}).")
+    return " ".join(links)
+
+
 def expand(source: Path) -> str:
     out = [f"<!-- Generated from docs/pages/{source.name} by docs/build_docs.py: edit that "
            "file, then run `cmake --build --preset default --target docs_pages`. -->"]
     for number, line in enumerate(source.read_text().splitlines(), 1):
+        if line.startswith(("Previous: [", "Next: [")):
+            raise DocsError(f"docs/pages/{source.name}:{number}: the links to the previous and "
+                            "next pages are written by build_docs.py; remove this line")
         match = INCLUDE.match(line)
         if not match:
             out.append(line)
@@ -93,7 +117,9 @@ def expand(source: Path) -> str:
             raise DocsError(f"docs/pages/{source.name}:{number}: {e}") from None
         language = LANGUAGES.get(Path(path).suffix, "")
         out += [f"```{language}", f"// {path}", *body, "```"]
-    return "\n".join(out) + "\n"
+    while out and not out[-1].strip():
+        out.pop()
+    return "\n".join(out + ["", footer(source)]) + "\n"
 
 
 def page_sources() -> list[Path]:
