@@ -288,8 +288,9 @@ def main():
         shutil.copytree(bin_dir.parent / "shaders", tree / "shaders")
         for linked in ["assets", "lib"]:
             (tree / linked).symlink_to(bin_dir.parent / linked)
-        replaced = [("10_full_lighting.frag", source), ("04_lighting_components.vert", vertex_source)]
-        for shader, text in replaced:
+        shaders = [("10_full_lighting.frag", source),
+                   ("04_lighting_components.vert", vertex_source)]
+        for shader, text in shaders:
             if text is None:
                 continue
             path = work / f"{name}-{shader}"
@@ -375,7 +376,7 @@ void main() {
     # What reading the Scene block costs a fragment shader: two shaders above without those
     # reads. glmark2's, with its light's direction a constant too (the one horse_args gives the
     # sample); and the sample's own, its Scene handed over by the vertex shader as a flat input,
-    # read there once a vertex. Both draw the same pictures as the shaders they vary.
+    # read there once a vertex, which must draw the sample's picture (checked below).
     reads = [
         ("flat-scene", "the sample's `lighting()`, the Scene a flat input from the vertex shader",
          "sample"),
@@ -770,9 +771,10 @@ void main() {
         f"The sample's `lighting()` with the Scene as a flat input draws the same picture, byte "
         f"for byte (the bench checks), in {flat_cpu:.2f} CPU ms against {sample_cpu:.2f}, "
         f"{100 * (1 - flat_cpu / sample_cpu):.0f}% less CPU time ({lit_cpu / flat_cpu:.2f}x "
-        f"glmark2's lit frame by the same measure, against {lit_cpu / sample_cpu:.2f}x). The suite keeps the uniform block: passing the light and "
-        f"material through every vertex shader as vertex outputs is a workaround for one "
-        f"driver, which a reader of the lesson would have to unlearn on any other" + (
+        f"glmark2's lit frame by the same measure, against {lit_cpu / sample_cpu:.2f}x). The "
+        f"suite keeps the uniform block: passing the light and material through every vertex "
+        f"shader as vertex outputs is a workaround for one driver, which a reader of the lesson "
+        f"would have to unlearn on any other" + (
             ", and it leaves the target out of reach."
             if variant_fps["flat-scene"] < TARGET_RATIO * peers[0][2]["fps"] else "."),
         "",
