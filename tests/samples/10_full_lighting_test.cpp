@@ -57,6 +57,17 @@ TEST(FullLighting, AnotherLightAndMaterial) {
           light, material);
 }
 
+// A highlight so broad that it reaches the terminator: past it, where the surface faces away
+// from the light, there is no specular term however near the mirror direction the eye is.
+TEST(FullLighting, ABroadHighlightStopsAtTheTerminator) {
+    Material material = together::material();
+    material.specular = {1.0f, 1.0f, 1.0f};
+    material.shininess = 2.0f;
+    check("broad-highlight",
+          set("material_specular", material.specular) + set("shininess", material.shininess),
+          together::light(), material);
+}
+
 TEST(FullLighting, TermsSwitchedOff) {
     Terms terms;
     terms.ambient = false;

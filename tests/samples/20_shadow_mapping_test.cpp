@@ -255,6 +255,17 @@ TEST(ShadowMapping, LightFromTheLeftWithoutPcf) {
           light);
 }
 
+// A light behind the objects as the camera sees them: the floor's highlight, half way between
+// the light and the eye, falls in their shadows, which must take it away with the diffuse term.
+// Without PCF: from here the penumbra on the floor is wider than the band the comparison leaves
+// out around a shadow's edge.
+TEST(ShadowMapping, ShadowsTakeTheHighlightAway) {
+    PointLight light = shadows::light();
+    light.position = {-2.0f, 3.0f, -2.0f};
+    check("behind", set("light_position", light.position) + bias(0, shadows::kBiasConstant, 1.0f),
+          light);
+}
+
 // A light low and near the scene: the floor far from it lies outside the light's frustum, which
 // the shadow map does not cover, and is lit (nothing outside the frustum casts a shadow). At the
 // largest map: at such a grazing light the default one's texels make shadow edges steps wider
@@ -275,21 +286,29 @@ TEST(ShadowMapping, ShadowsReachTheEdgeOfTheLightsFrustum) {
     light.position = {0.0f, 0.5f, 0.0f};
     const Checked c = check("frustum-edge", set("light_position", light.position), light);
     ASSERT_FALSE(c.frame.empty());
-    // The occluded pixels in the frustum's outer tenth.
-    Count rim;
+    // The occluded pixels in the frustum's outer tenth, and the lit ones there and just past it:
+    // PCF's taps at the rim stay in the square the depth pass drew (the texels past it hold
+    // nothing the map was given).
+    Count rim, rim_lit;
     for (int y = 0; y < c.frame.height; ++y)
         for (int x = 0; x < c.frame.width; ++x) {
             const oracle::Pixel& p = c.shadowed.expected.at(x, y);
             const size_t i = size_t(y * c.frame.width + x);
             const float ndc = in_light_view(light.position, p.surface.position);
-            if (c.shadowed.compared[i] && c.shadowed.state[i] == Occluded && ndc > 0.9f &&
-                ndc <= 1.0f)
+            if (!c.shadowed.compared[i] || ndc <= 0.9f)
+                continue;
+            if (c.shadowed.state[i] == Occluded && ndc <= 1.0f)
                 rim.add(to_rgba8(p.color), c.frame.at(x, y));
+            if (c.shadowed.state[i] == Lit && ndc <= 1.1f)
+                rim_lit.add(to_rgba8(p.color), c.frame.at(x, y));
         }
-    std::printf("[frustum] %zu of %zu occluded pixels in the frustum's outer tenth lit\n",
-                rim.wrong, rim.pixels);
+    std::printf("[frustum] %zu of %zu occluded pixels in the frustum's outer tenth lit, %zu of "
+                "%zu lit ones about its edge shadowed\n",
+                rim.wrong, rim.pixels, rim_lit.wrong, rim_lit.pixels);
     EXPECT_GT(rim.pixels, 50u) << "the shadows should reach the frustum's edge";
     EXPECT_EQ(rim.wrong, 0u);
+    EXPECT_GT(rim_lit.pixels, 500u);
+    EXPECT_EQ(rim_lit.wrong, 0u);
 }
 
 // A light at the floor's centre, where the light's view has no direction to look in: the floor
