@@ -8,7 +8,7 @@
 //   in the ambient light, which the tiles around it shade). The equation is the lecture's; glTF
 //   only supplies the maps. N, S and O switch the normal, specular and occlusion maps off to
 //   compare; 2 and 3 switch the diffuse and specular terms off to see the ambient term and its
-//   occlusion alone.
+//   occlusion alone; spin turns the model under the light.
 //   --model PATH lights any glTF 2.0 file the same way, framed by its bounds; what a file
 //   lacks (normals, texture coordinates, tangents, maps) is made up and named on stderr.
 // See also: shaders/21_gltf_model.frag, framework/gltf.hpp, 16_normal_mapping,
@@ -32,6 +32,8 @@ public:
     void declare(lit::Params& params) override {
         params.add("light_position", offset_, -20.0f, 20.0f,
                    "where the point light is, in bounding radii from the model's centre");
+        params.add("spin", spin_, -5.0f, 5.0f,
+                   "radians per second the model turns about its vertical axis (0: still)");
         params.add("shininess", material_.shininess, 1.0f, 512.0f,
                    "specular exponent: the larger, the smaller and sharper the highlight");
         params.add_color("material_specular", material_.specular,
@@ -134,11 +136,14 @@ public:
                           use_occlusion_ ? 1.0f : 0.0f, 0.0f};
             part.sets.update(LIT_BINDING_MODEL_MATERIAL, frame.slot, m);
             frame.bind_sample_set(pipeline_, part.sets);
-            // The loader has applied the node transforms: the parts are in model space.
-            frame.push(pipeline_, glm::mat4(1.0f), frame.aspect());
+            // The loader has applied the node transforms: the parts are in model space, and the
+            // model matrix only turns the whole model.
+            frame.push(pipeline_, model::turn(frame_, frame.time * spin_), frame.aspect());
             part.mesh.draw(frame.cmd);
         }
     }
+
+    bool animated() const override { return spin_ != 0; }
 
 private:
     struct Part {
@@ -159,6 +164,7 @@ private:
     }
 
     glm::vec3 offset_ = model::kLightOffset;
+    float spin_ = 0.0f;
     lit::Material material_ = model::material();
     lit::Terms terms_;
     bool use_normal_ = true, use_specular_ = true, use_occlusion_ = true;

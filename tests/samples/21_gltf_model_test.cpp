@@ -99,15 +99,16 @@ oracle::Shader gltf_equation(const oracle::Light& light, const oracle::Material&
 }
 
 // The oracle's frame of `data` (the scene the sample builds from the same file), seen from the
-// camera fitted to `lo`, `hi`: the test's own idea of the model's bounds.
+// camera fitted to `lo`, `hi`: the test's own idea of the model's bounds; placed by `placed`.
 oracle::Expected expect_model(const img::Image& frame, const ModelData& data, glm::vec3 lo,
                               glm::vec3 hi, const oracle::Terms& terms = {}, Switches on = {},
-                              const std::vector<const MeshData*>& meshes = {}) {
+                              const std::vector<const MeshData*>& meshes = {},
+                              const glm::mat4& placed = glm::mat4(1.0f)) {
     const model::Frame f = model::frame(lo, hi);
     const OrbitCamera camera = model::camera(f);
     std::vector<oracle::Object> objects;
     for (size_t i = 0; i < data.parts.size(); ++i)
-        objects.push_back({meshes.empty() ? &data.parts[i].mesh : meshes[i]});
+        objects.push_back({meshes.empty() ? &data.parts[i].mesh : meshes[i], placed});
     const PointLight light = model::light(model::light_position(f, model::kLightOffset));
     return oracle::expect(
         camera, full_frame(frame), frame.width, frame.height, objects,
@@ -150,6 +151,24 @@ TEST(GltfModel, BundledModelAgreesWithTheOracle) {
     // The normal map must show: lit with the geometric normal, the oracle differs widely.
     EXPECT_GT(differing(frame, expect_model(frame, bundled(), kLo, kHi, {}, {.normal = false})),
               2000u);
+}
+
+// spin turns the model about the vertical axis through its centre while the light and the
+// camera stay: positions, normals and the normal map's tangents must all turn with it (the
+// oracle turns the mesh itself by the angle worked out here), or the light falls on the model as
+// if it had not turned.
+TEST(GltfModel, ATurnedModelIsLitAsItNowFaces) {
+    const float spin = 0.9f, time = 1.5f;
+    const img::Image frame =
+        render(LIT_SAMPLE_ID, "turned",
+               set("spin", spin) + std::vector<std::string>{"--time", "1.5"}, kSize);
+    ASSERT_FALSE(frame.empty());
+    const glm::vec3 centre = (kLo + kHi) * 0.5f;
+    const glm::mat4 turned = glm::translate(glm::mat4(1.0f), centre) *
+                             glm::rotate(glm::mat4(1.0f), spin * time, glm::vec3(0, 1, 0)) *
+                             glm::translate(glm::mat4(1.0f), -centre);
+    oracle::expect_agreement(frame, expect_model(frame, bundled(), kLo, kHi, {}, {}, {}, turned),
+                             "turned", artifact_dir(LIT_SAMPLE_ID), 2, kLitFraction);
 }
 
 TEST(GltfModel, AmbientTermIsOcclusionTimesLightTimesMaterial) {
@@ -618,7 +637,7 @@ TEST(GltfModel, MissingModelFileIsAnError) {
 
 TEST(GltfModel, Help) {
     expect_parameters(LIT_SAMPLE_ID,
-                      {"light_position", "shininess", "normal_map", "specular_map", "occlusion_map",
-                       "ambient_term"},
+                      {"light_position", "spin", "shininess", "normal_map", "specular_map",
+                       "occlusion_map", "ambient_term"},
                       {"N", "S", "O", "1", "2", "3"});
 }
