@@ -226,8 +226,10 @@ def cmd_site(args) -> int:
             shutil.copy(source, target)
     config = (DOCS / "mkdocs.yml").read_text()
     (out / "mkdocs.yml").write_text(config)
-    command = [*shlex.split(args.mkdocs), "build", "--strict", "--clean", "--config-file",
-               str(out / "mkdocs.yml")]
+    # --quiet: its warnings still show (and fail the build); its INFO lines included the
+    # DeprecationWarning traceback of the jinja2 Debian ships.
+    command = [*shlex.split(args.mkdocs), "build", "--strict", "--quiet", "--clean",
+               "--config-file", str(out / "mkdocs.yml")]
     result = subprocess.run(command, cwd=out)
     if result.returncode != 0:
         raise DocsError("mkdocs build --strict failed")
