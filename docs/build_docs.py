@@ -226,11 +226,19 @@ def cmd_site(args) -> int:
             shutil.copy(source, target)
     config = (DOCS / "mkdocs.yml").read_text()
     (out / "mkdocs.yml").write_text(config)
-    # --quiet: its warnings still show (and fail the build); its INFO lines included the
-    # DeprecationWarning traceback of the jinja2 Debian ships.
-    command = [*shlex.split(args.mkdocs), "build", "--strict", "--quiet", "--clean",
-               "--config-file", str(out / "mkdocs.yml")]
-    result = subprocess.run(command, cwd=out)
+    command = [*shlex.split(args.mkdocs), "build", "--strict", "--clean", "--config-file",
+               str(out / "mkdocs.yml")]
+    result = subprocess.run(command, cwd=out, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                            text=True)
+    # mkdocs logs each DeprecationWarning of the Python packages it runs, as an INFO line and
+    # the indented lines of a traceback: Debian's jinja2 gives one on every build. Not shown.
+    deprecation = False
+    for line in result.stdout.splitlines():
+        if line.startswith("INFO") and "DeprecationWarning:" in line:
+            deprecation = True
+        elif not deprecation or (line.strip() and not line.startswith(" ")):
+            deprecation = False
+            print(line)
     if result.returncode != 0:
         raise DocsError("mkdocs build --strict failed")
     print(f"site: {out / 'site' / 'index.html'}")
