@@ -1,6 +1,7 @@
 #include "mesh.hpp"
 
 #include <glm/gtc/constants.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 
 namespace lit {
 
@@ -125,6 +126,12 @@ void Mesh::draw(VkCommandBuffer cmd) const {
     vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
     vkCmdBindIndexBuffer(cmd, indices_, 0, VK_INDEX_TYPE_UINT32);
     vkCmdDrawIndexed(cmd, index_count_, 1, 0, 0, 0);
+}
+
+glm::mat4 turned(float angle, glm::vec3 centre) {
+    return glm::translate(glm::mat4(1.0f), centre) *
+           glm::rotate(glm::mat4(1.0f), angle, glm::vec3(0.0f, 1.0f, 0.0f)) *
+           glm::translate(glm::mat4(1.0f), -centre);
 }
 
 } // namespace lit

@@ -34,6 +34,10 @@ public:
         params.add("light_directional", light_.directional,
                    "the light at infinity in the direction light_position (w = 0): the same L "
                    "everywhere, no attenuation");
+        params.add("spin", spin_, -5.0f, 5.0f,
+                   "radians per second a --model model turns about its vertical axis (0: still)");
+        params.ignored_when(
+            "spin", [this] { return model_path_.empty() ? "only a --model model turns" : ""; });
         params.option("--model", "PATH", model_path_,
                       "a glTF 2.0 model (.gltf or .glb) to light instead of sphere and floor, "
                       "fitted into the unit sphere, which fills the frame's shorter side: its "
@@ -56,7 +60,10 @@ public:
     void draw(lit::Frame& frame) override {
         lit::write_scene(frame.scene, light_, material_, terms_);
         frame.bind(pipeline_);
-        frame.push(pipeline_, glm::mat4(1.0f), frame.aspect());
+        // A --model model turns about its centre, the origin once fitted; the sphere stays.
+        frame.push(pipeline_,
+                   model_path_.empty() ? glm::mat4(1.0f) : lit::turned(frame.time * spin_),
+                   frame.aspect());
         sphere_.draw(frame.cmd);
         if (model_path_.empty()) {
             frame.push(pipeline_, together::floor_model(), frame.aspect());
@@ -65,11 +72,14 @@ public:
     }
     // docs:end setup
 
+    bool animated() const override { return spin_ != 0 && !model_path_.empty(); }
+
 private:
     lit::PointLight light_ = together::light();
     lit::Material material_ = together::material();
     lit::Terms terms_;
     std::string model_path_;
+    float spin_ = 0.0f;
     lit::Mesh sphere_, floor_; // with --model, sphere_ holds the model and there is no floor
     lit::Pipeline pipeline_;
 };

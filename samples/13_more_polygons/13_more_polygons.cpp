@@ -34,6 +34,10 @@ public:
         params.ignored_when("segments", [this] {
             return model_path_.empty() ? "" : "--model draws the model in place of the spheres";
         });
+        params.add("spin", spin_, -5.0f, 5.0f,
+                   "radians per second a --model model turns about its vertical axis (0: still)");
+        params.ignored_when(
+            "spin", [this] { return model_path_.empty() ? "only a --model model turns" : ""; });
         params.add("light_position", light_.position, -20.0f, 20.0f,
                    "where the point light is, in world space");
         params.add("shininess", material_.shininess, 1.0f, 512.0f,
@@ -68,7 +72,7 @@ public:
         lit::write_scene(frame.scene, light_, material_, terms_);
         frame.bind(pipeline_);
         if (!model_path_.empty()) {
-            frame.push(pipeline_, glm::mat4(1.0f), frame.aspect());
+            frame.push(pipeline_, lit::turned(frame.time * spin_), frame.aspect());
             model_.draw(frame.cmd);
             return;
         }
@@ -87,6 +91,8 @@ public:
         }
     }
 
+    bool animated() const override { return spin_ != 0 && !model_path_.empty(); }
+
 private:
     const lit::Mesh& mesh(int segments) const {
         for (size_t i = 0; i < more_polygons::kSegments.size(); ++i)
@@ -96,6 +102,7 @@ private:
     }
 
     int segments_ = 0;
+    float spin_ = 0.0f;
     lit::PointLight light_ = lighting::light();
     lit::Material material_ = lighting::material();
     lit::Terms terms_;

@@ -137,8 +137,9 @@ public:
             part.sets.update(LIT_BINDING_MODEL_MATERIAL, frame.slot, m);
             frame.bind_sample_set(pipeline_, part.sets);
             // The loader has applied the node transforms: the parts are in model space, and the
-            // model matrix only turns the whole model.
-            frame.push(pipeline_, model::turn(frame_, frame.time * spin_), frame.aspect());
+            // model matrix only turns the whole model, about its centre (the light and the
+            // camera stay, so the bevels catch the light as they come round).
+            frame.push(pipeline_, lit::turned(frame.time * spin_, frame_.centre), frame.aspect());
             part.mesh.draw(frame.cmd);
         }
     }

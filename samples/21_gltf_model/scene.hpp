@@ -5,8 +5,6 @@
 #include "camera.hpp"
 #include "lighting.hpp"
 
-#include <glm/gtc/matrix_transform.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -28,15 +26,6 @@ struct Frame {
 };
 inline Frame frame(glm::vec3 lo, glm::vec3 hi) {
     return {(lo + hi) * 0.5f, glm::length(hi - lo) * 0.5f};
-}
-
-// The model turned `angle` radians about the vertical axis through the frame's centre (the
-// sample's spin: angle = spin x time). The light and the camera stay where they are, so the
-// normal map's bevels catch the light as they come round.
-inline glm::mat4 turn(const Frame& f, float angle) {
-    return glm::translate(glm::mat4(1.0f), f.centre) *
-           glm::rotate(glm::mat4(1.0f), angle, glm::vec3(0.0f, 1.0f, 0.0f)) *
-           glm::translate(glm::mat4(1.0f), -f.centre);
 }
 
 // An orbit around the centre, far enough that the bounding sphere fits the vertical field of

@@ -31,7 +31,7 @@ TEST(FullLighting, DefaultFrameAndHelp) {
     check("default", {}, together::light(), together::material());
     // --help lists the lecture quantities the sample takes and its window keys.
     expect_parameters(LIT_SAMPLE_ID,
-                      {"light_position", "light_ambient", "light_diffuse", "light_specular",
+                      {"spin", "light_position", "light_ambient", "light_diffuse", "light_specular",
                        "material_ambient", "material_diffuse", "material_specular", "shininess",
                        "kc", "kl", "kq", "ambient_term", "diffuse_term", "specular_term",
                        "attenuation"},
@@ -111,6 +111,28 @@ TEST(FullLighting, ModelFromGltf) {
                        oracle::equation(to_oracle(l), to_oracle(together::material()),
                                         to_oracle(Terms{}), camera.eye()));
     oracle::expect_agreement(frame, expected, "model", artifact_dir(LIT_SAMPLE_ID));
+}
+
+// spin turns a --model model about its vertical axis while the light and the camera stay: the
+// vertex shader must turn positions and normals with it. The oracle turns the fitted cube itself,
+// by the angle worked out here.
+TEST(FullLighting, ATurnedModelIsLitAsItNowFaces) {
+    const std::filesystem::path path =
+        std::filesystem::path(LIT_SOURCE_ASSET_DIR) / "meshes" / "cube.glb";
+    const float spin = 0.8f, time = 0.75f;
+    const img::Image frame =
+        render(LIT_SAMPLE_ID, "turned",
+               std::vector<std::string>{"--model", path.string(), "--time", text(time)} +
+                   set("spin", spin));
+    ASSERT_FALSE(frame.empty());
+    const MeshData model = fitted_mesh(load_gltf(path, false));
+    const OrbitCamera camera = unit_sphere_view(together::camera());
+    const glm::mat4 turned = glm::rotate(glm::mat4(1.0f), spin * time, glm::vec3(0, 1, 0));
+    const oracle::Expected expected = oracle::expect(
+        camera, full_frame(frame), frame.width, frame.height, {{&model, turned}},
+        oracle::equation(to_oracle(together::light()), to_oracle(together::material()),
+                         to_oracle(Terms{}), camera.eye()));
+    oracle::expect_agreement(frame, expected, "turned", artifact_dir(LIT_SAMPLE_ID));
 }
 
 // What the loader made up for a --model file is said, as every sample taking --model says it.

@@ -8,6 +8,7 @@
 #include "scene.hpp"
 
 #include <fstream>
+#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 #include <optional>
 
@@ -42,7 +43,8 @@ void expect_panels(const std::string& tag, const std::vector<std::string>& args,
 
 TEST(MorePolygons, DefaultPanelsAreGouraudOfTheirMeshesAndHelp) {
     expect_panels("default", {});
-    expect_parameters(LIT_SAMPLE_ID, {"segments", "light_position", "shininess", "specular_term"},
+    expect_parameters(LIT_SAMPLE_ID,
+                      {"segments", "spin", "light_position", "shininess", "specular_term"},
                       {"3", "Left", "Right", "Up", "Down", "PageUp", "PageDown"});
 }
 
@@ -150,6 +152,36 @@ TEST(MorePolygons, ModelFromGltfUnderADirectionalLight) {
         {{&model, glm::mat4(1), oracle::Shading::PerVertex}},
         oracle::equation(to_oracle(light), to_oracle(lighting::material()), {}, camera.eye()));
     oracle::expect_agreement(frame, e, "model", artifact_dir(LIT_SAMPLE_ID));
+}
+
+// spin turns a --model model about its vertical axis while the light and the camera stay: the
+// vertex shader, which lights per vertex, must turn positions and normals with it (the oracle
+// turns the fitted cube itself). Without --model there is nothing it turns, and that is said.
+TEST(MorePolygons, ATurnedModelIsLitAsItNowFaces) {
+    const std::filesystem::path path =
+        std::filesystem::path(LIT_SOURCE_ASSET_DIR) / "meshes" / "cube.glb";
+    const float spin = -0.7f, time = 1.0f;
+    const img::Image frame =
+        render(LIT_SAMPLE_ID, "turned",
+               std::vector<std::string>{"--model", path.string(), "--time", text(time)} +
+                   set("spin", spin),
+               "240x180");
+    ASSERT_FALSE(frame.empty());
+    const MeshData model = fitted_mesh(load_gltf(path, false));
+    const OrbitCamera camera = unit_sphere_view(lighting::camera());
+    const glm::mat4 turned = glm::rotate(glm::mat4(1.0f), spin * time, glm::vec3(0, 1, 0));
+    const oracle::Expected e =
+        oracle::expect(camera, full_frame(frame), frame.width, frame.height,
+                       {{&model, turned, oracle::Shading::PerVertex}},
+                       oracle::equation(to_oracle(lighting::light()),
+                                        to_oracle(lighting::material()), {}, camera.eye()));
+    oracle::expect_agreement(frame, e, "turned", artifact_dir(LIT_SAMPLE_ID));
+
+    const RunResult r = run(LIT_SAMPLE_ID, {"--headless", "--set", "spin=1", "--output",
+                                            (artifact_dir(LIT_SAMPLE_ID) / "spin.ppm").string()});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.err.find("--set spin=1 is ignored: only a --model model turns"), std::string::npos)
+        << r.err;
 }
 
 // What the loader made up for a --model file is said, as every sample taking --model says it;

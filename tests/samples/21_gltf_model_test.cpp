@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 #include <optional>
 #include <sstream>
