@@ -849,12 +849,12 @@ TEST(Overlay, KeysAfterATabGoToTheNextField) {
 
 // A value typed in, then a click on one of the panel's key buttons: the click ends the edit,
 // whose value is printed, then the key's. (In 10 at 800x600, the panel unfolds at 18,19, then
-// Keys at 40,453; the x field of light_position is at 50,84, and the Right button at 38,498.)
+// Keys at 40,476; the x field of light_position is at 50,84, and the Right button at 38,521.)
 TEST(Overlay, AKeyButtonAfterATypedValuePrintsBoth) {
     REQUIRE_XVFB_AND_XDOTOOL();
     const RunResult r =
         run_window("10_full_lighting", {}, {},
-                   "play:click 18,19;click 40,453;ctrl-click 50,84;keys ctrl+a 5;click 38,498");
+                   "play:click 18,19;click 40,476;ctrl-click 50,84;keys ctrl+a 5;click 38,521");
     expect_clean_exit(r);
     EXPECT_NE(r.out.find("\nlight_position=5,1.6,1.4\nlight_position=5.25,1.6,1.4\n"),
               std::string::npos)
