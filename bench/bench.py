@@ -400,19 +400,22 @@ void main() {
                                 f"normalize(vec3({horse_light}))")
     # The median fps of three runs of 10_full_lighting on the horse from each of `bins` (key ->
     # bin directory), taken in turns, so the machine's drift falls on all of them alike. With
-    # `cpu_ms`, also the CPU ms per frame of each, as for the peers above (the median over the
-    # three long runs, each less one short run), into that dict.
+    # `cpu_ms`, also the CPU ms per frame of each, as for the peers above: each long run is
+    # followed by a short one, and the median of the three differences goes into that dict.
     def horse_fps_in_turns(bins, what, cpu_ms=None):
         runs = {key: [] for key in bins}
+        cpu = {key: [] for key in bins}
         for rep in range(3):
             for key, directory in bins.items():
                 progress(f"[{rep + 1}/3] 10_full_lighting on the horse, {what(key)}")
-                runs[key].append(benchmark(directory, "10_full_lighting", horse_args, long_s))
-        for key, directory in bins.items() if cpu_ms is not None else []:
-            short = benchmark(directory, "10_full_lighting", horse_args, short_s)
-            cpu_ms[key] = statistics.median(
-                1000 * (r["cpu_s"] - short["cpu_s"]) / (r["frames"] - short["frames"])
-                for r in runs[key])
+                r = benchmark(directory, "10_full_lighting", horse_args, long_s)
+                runs[key].append(r)
+                if cpu_ms is not None:
+                    short = benchmark(directory, "10_full_lighting", horse_args, short_s)
+                    cpu[key].append(1000 * (r["cpu_s"] - short["cpu_s"]) /
+                                    (r["frames"] - short["frames"]))
+        if cpu_ms is not None:
+            cpu_ms.update({key: statistics.median(c) for key, c in cpu.items()})
         return {key: statistics.median(r["fps"] for r in rs) for key, rs in runs.items()}
     trees = {}
     for name, _, source in ladder:
@@ -447,17 +450,19 @@ void main() {
     shutil.copytree(GLMARK2_DATA / "shaders", glmark2_unlit / "shaders")
     (glmark2_unlit / "shaders" / "light-advanced.frag").write_text(
         "varying vec3 Normal;\nvoid main(void) { gl_FragColor = vec4(0.8, 0.3, 0.1, 1.0); }\n")
-    # Lit and unlit in turns, three of each, with CPU ms per frame as for the peers.
+    # Lit and unlit in turns, three of each, with CPU ms per frame as above: each long run less
+    # the short one after it, the median of three.
     glmark2_runs = {None: [], glmark2_unlit: []}
+    glmark2_cpu = {None: [], glmark2_unlit: []}
     for rep in range(3):
         for data_path, runs in glmark2_runs.items():
             runs.append(glmark2(peers[0][1], long_s, data_path=data_path))
-    glmark2_fps_of, glmark2_cpu_of = {}, {}
-    for data_path, runs in glmark2_runs.items():
-        short = glmark2(peers[0][1], short_s, data_path=data_path)
-        glmark2_fps_of[data_path] = statistics.median(r["fps"] for r in runs)
-        glmark2_cpu_of[data_path] = statistics.median(
-            1000 * (r["cpu_s"] - short["cpu_s"]) / (r["frames"] - short["frames"]) for r in runs)
+            short = glmark2(peers[0][1], short_s, data_path=data_path)
+            glmark2_cpu[data_path].append(1000 * (runs[-1]["cpu_s"] - short["cpu_s"]) /
+                                          (runs[-1]["frames"] - short["frames"]))
+    glmark2_fps_of = {k: statistics.median(r["fps"] for r in runs)
+                      for k, runs in glmark2_runs.items()}
+    glmark2_cpu_of = {k: statistics.median(c) for k, c in glmark2_cpu.items()}
     print(f"glmark2 lit {glmark2_cpu_of[None]:.2f} and unlit {glmark2_cpu_of[glmark2_unlit]:.2f} "
           f"CPU ms per frame; the suite's {variant_cpu['sample']:.2f} and "
           f"{variant_cpu['unlit']:.2f}", flush=True)
@@ -731,8 +736,9 @@ void main() {
         "",
         "The sample's shader taken apart, on the same frame (each row is the one above with one "
         "more part of the work left out, its fragment shader compiled into a copy of the build "
-        "tree as above; fps the median of three runs, CPU ms per frame as for the peers; the "
-        "pictures are no longer the lecture's, these rows measure cost only):",
+        "tree as above; fps the median of three runs, CPU ms per frame the median of three "
+        "differences, a long run's CPU time less that of the 1 s run after it over the frames "
+        "between; the pictures are no longer the lecture's, these rows measure cost only):",
         "",
         "| fragment shader | fps | CPU ms / frame | CPU ms less than the row above |",
         "|---|---|---|---|",
