@@ -253,22 +253,24 @@ def main():
     ]
     # Three long runs of each, taken in turns, so a change in the machine's load falls on both;
     # the medians are compared. The CPU time per frame, from the difference between a long and
-    # a short run (start-up cancels), depends less on how busy the machine is than wall time.
+    # a short run (start-up cancels), depends less on how busy the machine is than wall time:
+    # each long run is followed by a short one, and the median of the three differences is kept.
     long_s, short_s = max(d, 3.0), 1.0
+    def cpu_ms_per_frame(long, short):
+        return 1000 * (long["cpu_s"] - short["cpu_s"]) / (long["frames"] - short["frames"])
     for label, peer, sample, sample_args, note in comparisons:
         benchmark(bin_dir, sample, sample_args, 0.1)
-        gs, ss = [], []
+        gs, ss, g_cpu, s_cpu = [], [], [], []
         for rep in range(3):
             progress(f"[{rep + 1}/3] glmark2 {peer}")
             gs.append(glmark2(peer, long_s))
+            g_cpu.append(cpu_ms_per_frame(gs[-1], glmark2(peer, short_s)))
             progress(f"[{rep + 1}/3] {sample} {' '.join(sample_args)}")
             ss.append(benchmark(bin_dir, sample, sample_args, long_s))
-        g_short = glmark2(peer, short_s)
-        s_short = benchmark(bin_dir, sample, sample_args, short_s)
+            s_cpu.append(cpu_ms_per_frame(ss[-1], benchmark(bin_dir, sample, sample_args, short_s)))
         g = dict(gs[0], fps=statistics.median(r["fps"] for r in gs), all=[r["fps"] for r in gs])
         s = dict(ss[0], fps=statistics.median(r["fps"] for r in ss), all=[r["fps"] for r in ss])
-        g["cpu_ms"] = 1000 * (gs[0]["cpu_s"] - g_short["cpu_s"]) / (gs[0]["frames"] - g_short["frames"])
-        s["cpu_ms"] = 1000 * (ss[0]["cpu_s"] - s_short["cpu_s"]) / (ss[0]["frames"] - s_short["frames"])
+        g["cpu_ms"], s["cpu_ms"] = statistics.median(g_cpu), statistics.median(s_cpu)
         peers.append((label, peer, g, sample, sample_args, s, note))
         print(f"{label}: glmark2 {g['fps']:.0f} fps, suite {s['fps']:.0f} fps, "
               f"ratio {s['fps'] / g['fps']:.2f}x (CPU ms per frame {g['cpu_ms']:.2f} against "
@@ -411,9 +413,8 @@ void main() {
                 r = benchmark(directory, "10_full_lighting", horse_args, long_s)
                 runs[key].append(r)
                 if cpu_ms is not None:
-                    short = benchmark(directory, "10_full_lighting", horse_args, short_s)
-                    cpu[key].append(1000 * (r["cpu_s"] - short["cpu_s"]) /
-                                    (r["frames"] - short["frames"]))
+                    cpu[key].append(cpu_ms_per_frame(
+                        r, benchmark(directory, "10_full_lighting", horse_args, short_s)))
         if cpu_ms is not None:
             cpu_ms.update({key: statistics.median(c) for key, c in cpu.items()})
         return {key: statistics.median(r["fps"] for r in rs) for key, rs in runs.items()}
@@ -457,9 +458,8 @@ void main() {
     for rep in range(3):
         for data_path, runs in glmark2_runs.items():
             runs.append(glmark2(peers[0][1], long_s, data_path=data_path))
-            short = glmark2(peers[0][1], short_s, data_path=data_path)
-            glmark2_cpu[data_path].append(1000 * (runs[-1]["cpu_s"] - short["cpu_s"]) /
-                                          (runs[-1]["frames"] - short["frames"]))
+            glmark2_cpu[data_path].append(
+                cpu_ms_per_frame(runs[-1], glmark2(peers[0][1], short_s, data_path=data_path)))
     glmark2_fps_of = {k: statistics.median(r["fps"] for r in runs)
                       for k, runs in glmark2_runs.items()}
     glmark2_cpu_of = {k: statistics.median(c) for k, c in glmark2_cpu.items()}
@@ -677,8 +677,9 @@ void main() {
         "",
         "Each side ran three times, in turns; fps is the median (all three in brackets), and "
         "the ratio is the suite's fps over glmark2's. CPU ms per frame is the CPU time (user and "
-        "system, every thread) of a long run less that of a 1 s run, over the frames between: "
-        "less sensitive to the other work on the machine than fps.",
+        "system, every thread) of a long run less that of the 1 s run after it, over the frames "
+        "between, the median of the three: less sensitive to the other work on the machine than "
+        "fps.",
         "",
         "| what | glmark2 | fps | CPU ms / frame | suite | fps | CPU ms / frame | suite / glmark2 (fps) | note |",
         "|---|---|---|---|---|---|---|---|---|",
@@ -736,9 +737,8 @@ void main() {
         "",
         "The sample's shader taken apart, on the same frame (each row is the one above with one "
         "more part of the work left out, its fragment shader compiled into a copy of the build "
-        "tree as above; fps the median of three runs, CPU ms per frame the median of three "
-        "differences, a long run's CPU time less that of the 1 s run after it over the frames "
-        "between; the pictures are no longer the lecture's, these rows measure cost only):",
+        "tree as above; fps the median of three runs, CPU ms per frame as for the peers; the "
+        "pictures are no longer the lecture's, these rows measure cost only):",
         "",
         "| fragment shader | fps | CPU ms / frame | CPU ms less than the row above |",
         "|---|---|---|---|",
