@@ -41,7 +41,7 @@ MeshData make_plane(float half, uint32_t cells = 1);
 MeshData make_torus(float major, float minor, uint32_t segments, uint32_t sides);
 
 // The model matrix of an object on a turntable: turned `angle` radians about the vertical axis
-// (+Y) through `centre`. A sample's `spin` turns its model by spin x time.
+// (+Y) through `centre`; a sample's `spin` is radians per second, so the angle is spin x time.
 glm::mat4 turned(float angle, glm::vec3 centre = glm::vec3(0.0f));
 
 class Mesh {

@@ -17,11 +17,13 @@ namespace {
 std::vector<uint32_t> read_spirv(const std::string& name) {
     const auto path = shader_dir() / (name + ".spv");
     if (const std::optional<std::string> why = why_unreadable(path); why == "no such file") {
-        // Beside the others the build compiled, a missing one is a name no shader file has.
+        // Beside the others the build compiled, a missing one is a name no shader file has, or
+        // one added since the last build.
         std::error_code ec;
         const bool built = !std::filesystem::is_empty(shader_dir(), ec) && !ec;
         throw Error("shader " + path.string() + " not found (" +
-                    (built ? "the build compiled no shaders/" + name + ": is the name right?"
+                    (built ? "the build compiled no shaders/" + name +
+                                 ": is the name right, and was the project built since?"
                            : std::string("was the project built?")) +
                     ")");
     } else if (why)

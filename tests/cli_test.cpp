@@ -603,7 +603,7 @@ TEST(RuntimeErrors, MissingOrDamagedShaderIsNamed) {
         EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
         EXPECT_FALSE(fs::exists(root / "x.ppm"));
     };
-    expect_named("not found");
+    expect_named("not found (was the project built?)");
 
     const fs::path shaders = sample_path(kSample).parent_path().parent_path() / "shaders";
     fs::copy(shaders, root / "shaders");
@@ -615,7 +615,8 @@ TEST(RuntimeErrors, MissingOrDamagedShaderIsNamed) {
     }
     // Missing beside the others: a name no shader has (a new sample's typo), not a build.
     fs::remove(vert);
-    expect_named("not found (the build compiled no shaders/01_unlit.vert: is the name right?)");
+    expect_named("not found (the build compiled no shaders/01_unlit.vert: is the name right, and "
+                 "was the project built since?)");
     ASSERT_GT(spirv.size(), 200u);
     auto write_vert = [&](const std::string& bytes) {
         std::ofstream(vert, std::ios::binary | std::ios::trunc) << bytes;

@@ -17,7 +17,7 @@ inline glm::vec3 default_color{0.85f, 0.85f, 0.85f};
 inline float default_spin = 0.5f; // radians per second
 
 inline glm::mat4 model(float time, float spin) {
-    return glm::rotate(glm::mat4(1.0f), time * spin, glm::vec3(0, 1, 0));
+    return lit::turned(time * spin);
 }
 
 inline lit::MeshData mesh() {

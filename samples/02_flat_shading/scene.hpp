@@ -47,7 +47,7 @@ inline lit::MeshData mesh() {
 inline float default_spin = 0.5f; // radians per second about +Y
 
 inline glm::mat4 model(float time, float spin) {
-    return glm::rotate(glm::mat4(1.0f), time * spin, glm::vec3(0, 1, 0));
+    return lit::turned(time * spin);
 }
 
 } // namespace corner_cube

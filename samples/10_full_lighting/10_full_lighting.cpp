@@ -23,7 +23,7 @@ class FullLighting : public lit::Sample {
 public:
     FullLighting() {
         camera = together::camera();
-        fold_panel = true; // unfolded, its fifteen rows cover the sphere's left half
+        fold_panel = true; // unfolded, its seventeen rows cover the sphere's left half
     }
 
     void declare(lit::Params& params) override {

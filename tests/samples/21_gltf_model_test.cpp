@@ -162,7 +162,7 @@ TEST(GltfModel, ATurnedModelIsLitAsItNowFaces) {
     const float spin = 0.9f, time = 1.5f;
     const img::Image frame =
         render(LIT_SAMPLE_ID, "turned",
-               set("spin", spin) + std::vector<std::string>{"--time", "1.5"}, kSize);
+               set("spin", spin) + std::vector<std::string>{"--time", text(time)}, kSize);
     ASSERT_FALSE(frame.empty());
     const glm::vec3 centre = (kLo + kHi) * 0.5f;
     const glm::mat4 turned = glm::translate(glm::mat4(1.0f), centre) *
@@ -260,11 +260,27 @@ TEST(GltfModel, MovedAndScaledModelIsFramedTheSame) {
 
         const img::Image frame = render(LIT_SAMPLE_ID, name, {"--model", path.string()}, kSize);
         ASSERT_FALSE(frame.empty());
-        if (scale > 1.0f)
+        if (scale > 1.0f) {
+            const glm::vec3 lo = kLo * scale + offset, hi = kHi * scale + offset;
+            oracle::expect_agreement(frame, expect_model(frame, load_gltf(path), lo, hi), name,
+                                     artifact_dir(LIT_SAMPLE_ID), 2, kLitFraction);
+            // spin turns the copy about its own centre, where the camera looks, not the origin.
+            const float spin = 0.6f, time = 2.0f;
+            const std::string tag = std::string(name) + "-turned";
+            const img::Image turned =
+                render(LIT_SAMPLE_ID, tag,
+                       std::vector<std::string>{"--model", path.string(), "--time", text(time)} +
+                           set("spin", spin),
+                       kSize);
+            ASSERT_FALSE(turned.empty());
+            const glm::mat4 about_centre =
+                glm::translate(glm::mat4(1.0f), offset) *
+                glm::rotate(glm::mat4(1.0f), spin * time, glm::vec3(0, 1, 0)) *
+                glm::translate(glm::mat4(1.0f), -offset);
             oracle::expect_agreement(
-                frame,
-                expect_model(frame, load_gltf(path), kLo * scale + offset, kHi * scale + offset),
-                name, artifact_dir(LIT_SAMPLE_ID), 2, kLitFraction);
+                turned, expect_model(turned, load_gltf(path), lo, hi, {}, {}, {}, about_centre),
+                tag, artifact_dir(LIT_SAMPLE_ID), 2, kLitFraction);
+        }
         const img::DiffReport d = img::diff(frame, original, 2);
         EXPECT_LT(d.over_tolerance, size_t(frame.width * frame.height) / 200)
             << name << ": " << d.describe();
