@@ -258,6 +258,9 @@ def main():
     long_s, short_s = max(d, 3.0), 1.0
     def cpu_ms_per_frame(long, short):
         return 1000 * (long["cpu_s"] - short["cpu_s"]) / (long["frames"] - short["frames"])
+    # A difference of CPU ms as the page says it; on a noisy day it can have either sign.
+    def more_or_less(delta):
+        return f"{abs(delta):.2f} ms {'more' if delta >= 0 else 'less'}"
     for label, peer, sample, sample_args, note in comparisons:
         benchmark(bin_dir, sample, sample_args, 0.1)
         gs, ss, g_cpu, s_cpu = [], [], [], []
@@ -719,15 +722,15 @@ void main() {
         f"one constant colour, `--data-path`), three runs in turns with three lit ones, takes "
         f"{glmark2_cpu_of[glmark2_unlit]:.2f} CPU ms a frame ({glmark2_fps_of[glmark2_unlit]:.0f}"
         f" fps) against {glmark2_cpu_of[None]:.2f} lit ({glmark2_fps_of[None]:.0f} fps); the "
-        f"suite's unlit frame takes {variant_cpu['unlit']:.2f}. By CPU time, lighting adds "
-        f"{glmark2_cpu_of[None] - glmark2_cpu_of[glmark2_unlit]:.2f} ms to glmark2's frame and "
-        f"{variant_cpu['sample'] - variant_cpu['unlit']:.2f} ms to the suite's.",
+        f"suite's unlit frame takes {variant_cpu['unlit']:.2f}. By CPU time, glmark2's frame "
+        f"lit takes {more_or_less(glmark2_cpu_of[None] - glmark2_cpu_of[glmark2_unlit])} than "
+        f"unlit, the suite's {more_or_less(variant_cpu['sample'] - variant_cpu['unlit'])}.",
         "",
         f"The same frame with glmark2's shader ported in its place (its constants, the viewer at "
         f"infinity; the light's direction from the Scene block) renders {glmark2_fps:.0f} fps, "
         f"{glmark2_fps / peers[0][2]['fps']:.2f}x glmark2, in {variant_cpu['glmark2']:.2f} CPU "
-        f"ms a frame against glmark2's {peers[0][2]['cpu_ms']:.2f}; below, what its three reads "
-        f"of the Scene block cost." +
+        f"ms a frame against glmark2's {glmark2_cpu_of[None]:.2f} (its lit runs above); below, "
+        f"what its three reads of the Scene block cost." +
         f" By rasterizer threads (`LP_NUM_THREADS`, three runs of each in turns): glmark2 "
         f"{threads[('glmark2', 1)]:.0f} fps with one and {threads[('glmark2', 2)]:.0f} with two "
         f"({threads[('glmark2', 2)] / threads[('glmark2', 1)]:.2f}x), the suite with glmark2's "
@@ -748,20 +751,21 @@ void main() {
         md.append(f"| {label} | {variant_fps[name]:.0f} | {variant_cpu[name]:.2f} | {saved} |")
     flat_cpu, sample_cpu = variant_cpu["flat-scene"], variant_cpu["sample"]
     constant_cpu, ported_cpu = variant_cpu["glmark2-constant"], variant_cpu["glmark2"]
-    lit_cpu = peers[0][2]["cpu_ms"]
+    lit_cpu = glmark2_cpu_of[None]
     md += [
         "",
         "lavapipe runs a fragment shader on eight pixels at once (AVX2's 256-bit registers), "
         "every instruction for all eight, so both sides of a choice are evaluated. And every "
-        "value it reads from a uniform block is read pixel by pixel: Mesa 22.3's gallivm has no "
-        "uniform path for fragment shaders (a group of eight may start with its first pixel "
-        "inactive; `invocation_0_must_be_active` in `lp_bld_nir_soa.c`), so each value is eight "
+        "value it reads from a uniform block is read pixel by pixel: in Mesa 22.3, whose source "
+        "this was read in, gallivm has no uniform path for fragment shaders (a group of eight "
+        "may start with its first pixel inactive; `invocation_0_must_be_active` in "
+        "`lp_bld_nir_soa.c`), so each value is eight "
         "loads and a bounds check in every group of eight pixels. `lighting()` names 32 of the "
         "Scene block's values (light, material, attenuation, switches, eye), glmark2's ported "
         "shader 3 (the light's direction); glmark2's own shader reads none, its values are "
         "constants folded away when it is compiled. The same two shaders without those reads, "
-        "on the same frame (measured in turns with the rows above; glmark2's lit frame takes "
-        f"{lit_cpu:.2f} CPU ms):",
+        "on the same frame (measured in turns with the rows above; glmark2's lit frame, "
+        f"measured in turns with its unlit one, takes {lit_cpu:.2f} CPU ms):",
         "",
         "| fragment shader | fps | CPU ms / frame | glmark2 / suite (CPU ms per frame) |",
         "|---|---|---|---|",
@@ -772,17 +776,19 @@ void main() {
                       f"{lit_cpu / variant_cpu[key]:.2f}x |")
     md += [
         "",
-        f"Without its three reads, glmark2's shader takes {ported_cpu - constant_cpu:.2f} CPU ms "
-        f"a frame less ({constant_cpu:.2f} against {ported_cpu:.2f}; glmark2 {lit_cpu:.2f}). "
+        f"Without its three reads, glmark2's shader takes {more_or_less(constant_cpu - ported_cpu)}"
+        f" CPU time a frame ({constant_cpu:.2f} against {ported_cpu:.2f}; glmark2 {lit_cpu:.2f}). "
         f"The sample's `lighting()` with the Scene as a flat input draws the same picture, byte "
-        f"for byte (the bench checks), in {flat_cpu:.2f} CPU ms against {sample_cpu:.2f}, "
-        f"{100 * (1 - flat_cpu / sample_cpu):.0f}% less CPU time ({lit_cpu / flat_cpu:.2f}x "
-        f"glmark2's lit frame by the same measure, against {lit_cpu / sample_cpu:.2f}x). The "
-        f"suite keeps the uniform block: passing the light and material through every vertex "
-        f"shader as vertex outputs is a workaround for one driver, which a reader of the lesson "
-        f"would have to unlearn on any other" + (
-            ", and it leaves the target out of reach."
-            if variant_fps["flat-scene"] < TARGET_RATIO * peers[0][2]["fps"] else "."),
+        f"for byte (the bench checks), in {flat_cpu:.2f} CPU ms against {sample_cpu:.2f} "
+        f"({lit_cpu / flat_cpu:.2f}x glmark2's lit frame by the same measure, against "
+        f"{lit_cpu / sample_cpu:.2f}x). The suite keeps the uniform block: passing the light and "
+        f"material through every vertex shader as vertex outputs is a workaround for one driver, "
+        f"which a reader of the lesson would have to unlearn on any other. " + (
+            f"Even that frame, at {variant_fps['flat-scene']:.0f} fps, is short of the target "
+            f"({TARGET_RATIO}x glmark2's {peers[0][2]['fps']:.0f})."
+            if variant_fps["flat-scene"] < TARGET_RATIO * peers[0][2]["fps"] else
+            f"That frame, at {variant_fps['flat-scene']:.0f} fps, would meet the target "
+            f"({TARGET_RATIO}x glmark2's {peers[0][2]['fps']:.0f})."),
         "",
         "## Frames in flight",
         "",
