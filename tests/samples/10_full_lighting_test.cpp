@@ -134,12 +134,7 @@ TEST(FullLighting, ATurnedModelIsLitAsItNowFaces) {
                          to_oracle(Terms{}), camera.eye()));
     oracle::expect_agreement(frame, expected, "turned", artifact_dir(LIT_SAMPLE_ID));
 
-    // Without --model nothing turns, and that is said.
-    const RunResult r = run(LIT_SAMPLE_ID, {"--headless", "--set", "spin=1", "--output",
-                                            (artifact_dir(LIT_SAMPLE_ID) / "spin.ppm").string()});
-    EXPECT_EQ(r.exit_code, 0) << r.err;
-    EXPECT_NE(r.err.find("--set spin=1 is ignored: only a --model model turns"), std::string::npos)
-        << r.err;
+    expect_spin_ignored_without_model(LIT_SAMPLE_ID);
 }
 
 // What the loader made up for a --model file is said, as every sample taking --model says it.

@@ -126,6 +126,16 @@ inline void save_gltf_without(const std::filesystem::path& path, const MeshData&
     std::ofstream(path) << text;
 }
 
+// Sample `id` (10, 13), whose spin turns only a --model model, run without one: the spin is
+// said to be ignored, and the run goes on.
+inline void expect_spin_ignored_without_model(const std::string& id) {
+    const RunResult r = run(id, {"--headless", "--set", "spin=1", "--output",
+                                 (artifact_dir(id) / "spin.ppm").string()});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.err.find("--set spin=1 is ignored: only a --model model turns"), std::string::npos)
+        << r.err;
+}
+
 // Sample `id` run headless with `mesh`, saved without its attribute `without`, as its --model
 // (and `args` after): it renders, and names each of `warnings` on stderr as "ID: warning: ...".
 inline void expect_model_warnings(const std::string& id, const MeshData& mesh,
