@@ -125,6 +125,14 @@ const ModelData& bundled() {
 // The bundled model's box: the mesh the generator writes is the unit-radius rounded cube.
 const glm::vec3 kLo{-1.0f}, kHi{1.0f};
 
+// The model turned `angle` radians about the vertical axis through `centre`, worked out here
+// rather than with the sample's lit::turned.
+glm::mat4 turned_about(glm::vec3 centre, float angle) {
+    return glm::translate(glm::mat4(1.0f), centre) *
+           glm::rotate(glm::mat4(1.0f), angle, glm::vec3(0, 1, 0)) *
+           glm::translate(glm::mat4(1.0f), -centre);
+}
+
 // The share of the fully lit model's pixels that must agree within 2/255. The base colour scales
 // the ambient and the diffuse term, so along the grout's texel-sharp edges, where lavapipe's
 // filtering and the oracle's differ a little, the two differences add up: about 0.6% of the
@@ -164,10 +172,7 @@ TEST(GltfModel, ATurnedModelIsLitAsItNowFaces) {
         render(LIT_SAMPLE_ID, "turned",
                set("spin", spin) + std::vector<std::string>{"--time", text(time)}, kSize);
     ASSERT_FALSE(frame.empty());
-    const glm::vec3 centre = (kLo + kHi) * 0.5f;
-    const glm::mat4 turned = glm::translate(glm::mat4(1.0f), centre) *
-                             glm::rotate(glm::mat4(1.0f), spin * time, glm::vec3(0, 1, 0)) *
-                             glm::translate(glm::mat4(1.0f), -centre);
+    const glm::mat4 turned = turned_about((kLo + kHi) * 0.5f, spin * time);
     oracle::expect_agreement(frame, expect_model(frame, bundled(), kLo, kHi, {}, {}, {}, turned),
                              "turned", artifact_dir(LIT_SAMPLE_ID), 2, kLitFraction);
 }
@@ -273,10 +278,7 @@ TEST(GltfModel, MovedAndScaledModelIsFramedTheSame) {
                            set("spin", spin),
                        kSize);
             ASSERT_FALSE(turned.empty());
-            const glm::mat4 about_centre =
-                glm::translate(glm::mat4(1.0f), offset) *
-                glm::rotate(glm::mat4(1.0f), spin * time, glm::vec3(0, 1, 0)) *
-                glm::translate(glm::mat4(1.0f), -offset);
+            const glm::mat4 about_centre = turned_about(offset, spin * time);
             oracle::expect_agreement(
                 turned, expect_model(turned, load_gltf(path), lo, hi, {}, {}, {}, about_centre),
                 tag, artifact_dir(LIT_SAMPLE_ID), 2, kLitFraction);
