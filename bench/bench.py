@@ -261,19 +261,29 @@ def main():
     # A difference of CPU ms as the page says it; on a noisy day it can have either sign.
     def more_or_less(delta):
         return f"{abs(delta):.2f} ms {'more' if delta >= 0 else 'less'}"
+    # Three rounds of `runs` (key -> (what it runs, a function of the duration that runs it)),
+    # each key in turn: a long run, then with `cpu` a short one right after it. Per key, the
+    # first long run's line with the median fps, all three fps, and the median CPU ms per frame.
+    def in_turns(runs, cpu=True):
+        longs = {key: [] for key in runs}
+        cpus = {key: [] for key in runs}
+        for rep in range(3):
+            for key, (what, run) in runs.items():
+                progress(f"[{rep + 1}/3] {what}")
+                longs[key].append(run(long_s))
+                if cpu:
+                    cpus[key].append(cpu_ms_per_frame(longs[key][-1], run(short_s)))
+        return {key: dict(rs[0], fps=statistics.median(r["fps"] for r in rs),
+                          all=[r["fps"] for r in rs],
+                          cpu_ms=statistics.median(cpus[key]) if cpu else None)
+                for key, rs in longs.items()}
     for label, peer, sample, sample_args, note in comparisons:
         benchmark(bin_dir, sample, sample_args, 0.1)
-        gs, ss, g_cpu, s_cpu = [], [], [], []
-        for rep in range(3):
-            progress(f"[{rep + 1}/3] glmark2 {peer}")
-            gs.append(glmark2(peer, long_s))
-            g_cpu.append(cpu_ms_per_frame(gs[-1], glmark2(peer, short_s)))
-            progress(f"[{rep + 1}/3] {sample} {' '.join(sample_args)}")
-            ss.append(benchmark(bin_dir, sample, sample_args, long_s))
-            s_cpu.append(cpu_ms_per_frame(ss[-1], benchmark(bin_dir, sample, sample_args, short_s)))
-        g = dict(gs[0], fps=statistics.median(r["fps"] for r in gs), all=[r["fps"] for r in gs])
-        s = dict(ss[0], fps=statistics.median(r["fps"] for r in ss), all=[r["fps"] for r in ss])
-        g["cpu_ms"], s["cpu_ms"] = statistics.median(g_cpu), statistics.median(s_cpu)
+        measured = in_turns({
+            "glmark2": (f"glmark2 {peer}", lambda t: glmark2(peer, t)),
+            "suite": (f"{sample} {' '.join(sample_args)}",
+                      lambda t: benchmark(bin_dir, sample, sample_args, t))})
+        g, s = measured["glmark2"], measured["suite"]
         peers.append((label, peer, g, sample, sample_args, s, note))
         print(f"{label}: glmark2 {g['fps']:.0f} fps, suite {s['fps']:.0f} fps, "
               f"ratio {s['fps'] / g['fps']:.2f}x (CPU ms per frame {g['cpu_ms']:.2f} against "
@@ -403,24 +413,12 @@ void main() {
         "    gl_Position =", "    v_scene = scene;\n    gl_Position =")
     glmark2_constant = replaced(glmark2_source, "normalize(scene.light_position.xyz)",
                                 f"normalize(vec3({horse_light}))")
-    # The median fps of three runs of 10_full_lighting on the horse from each of `bins` (key ->
-    # bin directory), taken in turns, so the machine's drift falls on all of them alike. With
-    # `cpu_ms`, also the CPU ms per frame of each, as for the peers above: each long run is
-    # followed by a short one, and the median of the three differences goes into that dict.
-    def horse_fps_in_turns(bins, what, cpu_ms=None):
-        runs = {key: [] for key in bins}
-        cpu = {key: [] for key in bins}
-        for rep in range(3):
-            for key, directory in bins.items():
-                progress(f"[{rep + 1}/3] 10_full_lighting on the horse, {what(key)}")
-                r = benchmark(directory, "10_full_lighting", horse_args, long_s)
-                runs[key].append(r)
-                if cpu_ms is not None:
-                    cpu[key].append(cpu_ms_per_frame(
-                        r, benchmark(directory, "10_full_lighting", horse_args, short_s)))
-        if cpu_ms is not None:
-            cpu_ms.update({key: statistics.median(c) for key, c in cpu.items()})
-        return {key: statistics.median(r["fps"] for r in rs) for key, rs in runs.items()}
+    # 10_full_lighting on the horse from each of `bins` (key -> bin directory), in turns.
+    def horse_in_turns(bins, what, cpu=True):
+        return in_turns({key: (f"10_full_lighting on the horse, {what(key)}",
+                               lambda t, d=directory: benchmark(d, "10_full_lighting", horse_args,
+                                                                t))
+                         for key, directory in bins.items()}, cpu)
     trees = {}
     for name, _, source in ladder:
         progress(f"10_full_lighting on the horse, {name} fragment shader: compiled")
@@ -436,16 +434,16 @@ void main() {
                        stdout=subprocess.DEVNULL)
     if frames[0].read_bytes() != frames[1].read_bytes():
         raise SystemExit("bench: the Scene as a flat input drew another picture than the sample")
-    variant_cpu = {}
-    variant_fps = horse_fps_in_turns({name: tree / "bin" for name, tree in trees.items()},
-                                     lambda name: f"{name} fragment shader", variant_cpu)
+    variants = horse_in_turns({name: tree / "bin" for name, tree in trees.items()},
+                              lambda name: f"{name} fragment shader")
+    variant_fps = {name: v["fps"] for name, v in variants.items()}
+    variant_cpu = {name: v["cpu_ms"] for name, v in variants.items()}
     for name, fps in variant_fps.items():
         print(f"{name}: {fps:.0f} fps, {fps / peers[0][2]['fps']:.2f}x glmark2's lit frame; "
               f"{variant_cpu[name]:.2f} CPU ms per frame", flush=True)
     floor_fps, glmark2_fps = variant_fps["unlit"], variant_fps["glmark2"]
     glmark2_tree = trees["glmark2"]
     # glmark2's frame unlit the same way: its data directory copied with the shader replaced.
-    progress("glmark2 on the horse, unlit fragment shader")
     glmark2_unlit = work / "glmark2-unlit"
     glmark2_unlit.mkdir()
     for entry in GLMARK2_DATA.iterdir():
@@ -454,18 +452,13 @@ void main() {
     shutil.copytree(GLMARK2_DATA / "shaders", glmark2_unlit / "shaders")
     (glmark2_unlit / "shaders" / "light-advanced.frag").write_text(
         "varying vec3 Normal;\nvoid main(void) { gl_FragColor = vec4(0.8, 0.3, 0.1, 1.0); }\n")
-    # Lit and unlit in turns, three of each, with CPU ms per frame as above: each long run less
-    # the short one after it, the median of three.
-    glmark2_runs = {None: [], glmark2_unlit: []}
-    glmark2_cpu = {None: [], glmark2_unlit: []}
-    for rep in range(3):
-        for data_path, runs in glmark2_runs.items():
-            runs.append(glmark2(peers[0][1], long_s, data_path=data_path))
-            glmark2_cpu[data_path].append(
-                cpu_ms_per_frame(runs[-1], glmark2(peers[0][1], short_s, data_path=data_path)))
-    glmark2_fps_of = {k: statistics.median(r["fps"] for r in runs)
-                      for k, runs in glmark2_runs.items()}
-    glmark2_cpu_of = {k: statistics.median(c) for k, c in glmark2_cpu.items()}
+    # Lit and unlit in turns, with CPU ms per frame as above.
+    lit_and_unlit = in_turns({
+        data_path: (f"glmark2 on the horse, {'unlit' if data_path else 'lit'}",
+                    lambda t, p=data_path: glmark2(peers[0][1], t, data_path=p))
+        for data_path in [None, glmark2_unlit]})
+    glmark2_fps_of = {k: m["fps"] for k, m in lit_and_unlit.items()}
+    glmark2_cpu_of = {k: m["cpu_ms"] for k, m in lit_and_unlit.items()}
     print(f"glmark2 lit {glmark2_cpu_of[None]:.2f} and unlit {glmark2_cpu_of[glmark2_unlit]:.2f} "
           f"CPU ms per frame; the suite's {variant_cpu['sample']:.2f} and "
           f"{variant_cpu['unlit']:.2f}", flush=True)
@@ -508,8 +501,9 @@ void main() {
                        capture_output=True, check=True)
         in_flight_bins[n] = src / "build" / "bin"
         benchmark(in_flight_bins[n], "10_full_lighting", horse_args, 0.1)
-    in_flight = horse_fps_in_turns(dict(sorted(in_flight_bins.items())),
-                                   lambda n: f"{n} in flight")
+    in_flight = {n: m["fps"] for n, m in horse_in_turns(dict(sorted(in_flight_bins.items())),
+                                                          lambda n: f"{n} in flight",
+                                                          cpu=False).items()}
 
     # --- start-up levers ----------------------------------------------------------------------
     progress("start-up levers")
